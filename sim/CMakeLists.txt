@@ -1,0 +1,10 @@
+# The SUMO side: libsumo adapter, closed loop, metrics, file I/O; and the thin CLI.
+file(GLOB SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(inlane_sim STATIC ${SIM_SOURCES})
+target_include_directories(inlane_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(inlane_sim PUBLIC inlane_planner SUMO::libsumocpp nlohmann_json::nlohmann_json)
+target_compile_definitions(inlane_sim PUBLIC INLANE_VERSION="${PROJECT_VERSION}")
+
+file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(inlane ${CLI_SOURCES})
+target_link_libraries(inlane PRIVATE inlane_sim Boost::program_options)

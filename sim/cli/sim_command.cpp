@@ -1,0 +1,13 @@
+// `inlane sim`: placeholder until its issue lands; says so and fails.
+#include <iostream>
+
+#include "sim/cli/commands.hpp"
+
+namespace inlane::cli {
+
+int sim_command(int /*argc*/, char** /*argv*/) {
+  std::cerr << "inlane sim: not implemented yet\n";
+  return 2;
+}
+
+}  // namespace inlane::cli

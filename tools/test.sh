@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# Setup (packages, build), then the whole ctest suite: unit tests and smoke simulations.
+# Extra arguments go to ctest, e.g. `tools/test.sh -L unit` or `-R Spiral`.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+"$root/tools/setup.sh"
+export SUMO_HOME=${SUMO_HOME:-/usr/share/sumo}
+cd "${INLANE_BUILD_DIR:-$root/build}"
+ctest --output-on-failure --parallel "$(nproc)" --timeout 900 "$@" </dev/null
