@@ -1,0 +1,102 @@
+#pragma once
+// The paper's path-time obstacle graph ("Safety"): predicted footprints projected onto
+// the guide line at each planning time, one pass-behind / pass-ahead decision per
+// obstacle from simple heuristics on the dynamics, and the resulting free interval
+// s_free(t_i) = [s_min_i, s_max_i] for the ego's FRONT bumper, which Phase II enforces.
+#include <string>
+#include <vector>
+
+#include "planner/guide_line.hpp"
+#include "planner/nlp.hpp"
+#include "planner/prediction.hpp"
+
+namespace inlane {
+
+// Planning times t_i = t0_s + i * dt_s, i = 0 .. num_points - 1 (Phase II's grid).
+struct TimeGrid {
+  double t0_s = 0.0;
+  double dt_s = 0.1;
+  int num_points = 81;
+  double time(int i) const { return t0_s + dt_s * i; }
+};
+
+struct EgoGeometry {
+  double length_m = 5.0;  // front bumper to rear bumper
+  double width_m = 1.8;
+};
+
+struct PathTimeOptions {
+  double standstill_buffer_m = 5.0;  // d0: gap kept at standstill
+  double time_gap_s = 0.0;           // buffer = d0 + T_gap * v_obstacle (paper: 0)
+  double lateral_margin_m = 0.0;     // widens the ego's corridor on each side
+  double max_lateral_m = 6.0;        // footprint points farther from the line are dropped
+  // Ego limits used by the pass-ahead heuristic (Phase II's limits).
+  double ego_max_speed_mps = 30.0;
+  double ego_max_accel_mps2 = 2.0;
+  double ego_max_decel_mps2 = 4.0;  // positive number
+};
+
+// Which side of an obstacle the ego's plan goes.
+enum class ObstacleDecision {
+  Ignore,     // never bounds s: outside the corridor, behind the ego, or already passed
+  Follow,     // stay behind a vehicle ahead in the lane (or cutting in): upper bound on s
+  Yield,      // pass behind a vehicle entering/crossing the path: upper bound on s
+  PassAhead,  // pass in front of it (it enters the path behind the ego): lower bound on s
+};
+const char* to_string(ObstacleDecision decision);
+
+// Why the decision was taken (for the JSON summary and for debugging).
+enum class DecisionReason {
+  NeverInCorridor,    // no footprint overlaps the ego's corridor within the horizon
+  BehindEgo,          // in the corridor behind the ego: its driver keeps the gap
+  AheadInLane,        // in the corridor ahead of the ego from the start
+  EntersAhead,        // enters the corridor ahead of where the ego can be
+  CannotPassAhead,    // the ego cannot clear it within its speed/accel limits
+  CanPassAheadSafely, // the ego clears it at its current speed with the buffer to spare
+  Contradictory,      // passing ahead would conflict with another bound: follow (safety)
+};
+const char* to_string(DecisionReason reason);
+
+// Part of the guide line an obstacle's footprint covers at grid time t_i (no buffer).
+struct BlockedRegion {
+  int obstacle = 0;  // index into the predictions vector
+  int time_index = 0;
+  double t_s = 0.0;
+  double s_lo = 0.0;
+  double s_hi = 0.0;
+};
+
+struct ObstacleDecisionRecord {
+  std::string id;
+  ObstacleDecision decision = ObstacleDecision::Ignore;
+  DecisionReason reason = DecisionReason::NeverInCorridor;
+  int first_blocked_index = -1;  // grid indices of its first and last blocked time (-1: none)
+  int last_blocked_index = -1;
+};
+
+struct PathTimeGraph {
+  TimeGrid grid;
+  // Bounds on the ego's front-bumper arc length at each grid time. Free sides are
+  // -kNlpInfinity / +kNlpInfinity (planner/nlp.hpp); always s_min[i] <= s_max[i].
+  std::vector<double> s_min;
+  std::vector<double> s_max;
+  // Index of the obstacle that sets each bound (-1: none), for gaps and plots.
+  std::vector<int> s_min_obstacle;
+  std::vector<int> s_max_obstacle;
+  std::vector<BlockedRegion> blocked;               // in time order per obstacle
+  std::vector<ObstacleDecisionRecord> decisions;    // one per prediction, same order
+  int contradictions_resolved = 0;  // grid points where a lower bound gave way to safety
+};
+
+// Empty when the input is usable; otherwise a one-line message naming the field.
+std::string validate_input(const GuideLine& line, const EgoGeometry& ego, double ego_s_front0,
+                           double ego_v0, const std::vector<PredictedVehicle>& predictions,
+                           const TimeGrid& grid, const PathTimeOptions& options);
+
+// Throws std::invalid_argument with validate_input()'s message on bad input.
+PathTimeGraph build_path_time_graph(const GuideLine& line, const EgoGeometry& ego,
+                                    double ego_s_front0, double ego_v0,
+                                    const std::vector<PredictedVehicle>& predictions,
+                                    const TimeGrid& grid, const PathTimeOptions& options = {});
+
+}  // namespace inlane

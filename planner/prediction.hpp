@@ -1,0 +1,28 @@
+#pragma once
+// Predicted trajectories of other vehicles, as the planner sees them: plain data.
+// The SUMO side fills these from libsumo; tests and the CLI build them directly.
+#include <string>
+#include <vector>
+
+namespace inlane {
+
+// Pose of a vehicle's CENTRE (not its front bumper) at time t_s on the planner's clock
+// (the same clock as TimeGrid: t = 0 is "now").
+struct PredictedPose {
+  double t_s = 0.0;
+  double x = 0.0;
+  double y = 0.0;
+  double heading = 0.0;  // rad, counter-clockwise from +x
+};
+
+// One predicted vehicle. poses are in strictly increasing t_s. Outside
+// [poses.front().t_s, poses.back().t_s] the vehicle is absent (not yet seen, or it has
+// left the scene): it blocks nothing then.
+struct PredictedVehicle {
+  std::string id;
+  double length = 5.0;  // m, bumper to bumper
+  double width = 1.8;   // m
+  std::vector<PredictedPose> poses;
+};
+
+}  // namespace inlane
