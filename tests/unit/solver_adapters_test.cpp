@@ -1,0 +1,138 @@
+// The solver adapters on Hock-Schittkowski problem 71 (known optimum f* = 17.0140173),
+// and the derivative checks on a problem with a deliberately wrong Hessian.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "planner/ipopt_solver.hpp"
+#include "planner/slsqp_solver.hpp"
+#include "tests/support/derivative_check.hpp"
+
+namespace {
+
+using inlane::NlpProblem;
+using inlane::SparsityPattern;
+
+constexpr double kHs071Optimum = 17.0140173;
+
+// min x0 x3 (x0 + x1 + x2) + x2  s.t.  x0 x1 x2 x3 >= 25,  sum x^2 = 40,  1 <= x <= 5.
+class Hs071 : public NlpProblem {
+ public:
+  explicit Hs071(bool wrong_hessian = false) : wrong_hessian_(wrong_hessian) {
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < 4; ++i) {
+        jac_.rows.push_back(j);
+        jac_.cols.push_back(i);
+      }
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c <= r; ++c) {
+        hess_.rows.push_back(r);
+        hess_.cols.push_back(c);
+      }
+  }
+  int num_variables() const override { return 4; }
+  int num_constraints() const override { return 2; }
+  void variable_bounds(double* lo, double* hi) const override {
+    for (int i = 0; i < 4; ++i) lo[i] = 1.0, hi[i] = 5.0;
+  }
+  void constraint_bounds(double* lo, double* hi) const override {
+    lo[0] = 25.0, hi[0] = inlane::kNlpInfinity;
+    lo[1] = hi[1] = 40.0;
+  }
+  void initial_point(double* x) const override { x[0] = 1, x[1] = 5, x[2] = 5, x[3] = 1; }
+  double objective(const double* x) const override { return x[0] * x[3] * (x[0] + x[1] + x[2]) + x[2]; }
+  void objective_gradient(const double* x, double* g) const override {
+    g[0] = x[3] * (2 * x[0] + x[1] + x[2]);
+    g[1] = x[0] * x[3];
+    g[2] = x[0] * x[3] + 1;
+    g[3] = x[0] * (x[0] + x[1] + x[2]);
+  }
+  void constraints(const double* x, double* g) const override {
+    g[0] = x[0] * x[1] * x[2] * x[3];
+    g[1] = x[0] * x[0] + x[1] * x[1] + x[2] * x[2] + x[3] * x[3];
+  }
+  const SparsityPattern& jacobian_pattern() const override { return jac_; }
+  void jacobian_values(const double* x, double* v) const override {
+    v[0] = x[1] * x[2] * x[3], v[1] = x[0] * x[2] * x[3], v[2] = x[0] * x[1] * x[3], v[3] = x[0] * x[1] * x[2];
+    for (int i = 0; i < 4; ++i) v[4 + i] = 2 * x[i];
+  }
+  const SparsityPattern& hessian_pattern() const override { return hess_; }
+  void hessian_values(const double* x, double s, const double* l, double* v) const override {
+    // Lower triangle, row-major: (0,0) (1,0) (1,1) (2,0) (2,1) (2,2) (3,0) (3,1) (3,2) (3,3)
+    v[0] = s * 2 * x[3] + l[1] * 2;
+    v[1] = s * x[3] + l[0] * x[2] * x[3];
+    v[2] = l[1] * 2;
+    v[3] = s * x[3] + l[0] * x[1] * x[3];
+    v[4] = l[0] * x[0] * x[3];
+    v[5] = l[1] * 2;
+    v[6] = s * (2 * x[0] + x[1] + x[2]) + l[0] * x[1] * x[2];
+    v[7] = s * x[0] + l[0] * x[0] * x[2];
+    v[8] = s * x[0] + l[0] * x[0] * x[1];
+    v[9] = l[1] * 2 + (wrong_hessian_ ? 0.5 : 0.0);
+  }
+
+ private:
+  bool wrong_hessian_;
+  SparsityPattern jac_, hess_;
+};
+
+TEST(IpoptAdapter, SolvesHs071) {
+  const Hs071 problem;
+  const auto result = inlane::solve_ipopt(problem, {});
+  ASSERT_TRUE(result.success) << result.status;
+  EXPECT_EQ(result.solver, inlane::SolverKind::Ipopt);
+  EXPECT_NEAR(result.objective, kHs071Optimum, 1e-5);
+  EXPECT_LT(result.max_violation, 1e-6);
+  EXPECT_GT(result.iterations, 0);
+  EXPECT_EQ(result.lambda.size(), 2u);
+}
+
+TEST(IpoptAdapter, WarmStartFromTheSolutionTakesFewIterations) {
+  const Hs071 problem;
+  const auto cold = inlane::solve_ipopt(problem, {});
+  ASSERT_TRUE(cold.success);
+  inlane::IpoptSettings warm_settings;
+  warm_settings.numeric_options = {{"mu_init", 1e-8}};
+  const auto warm = inlane::solve_ipopt(problem, warm_settings, &cold);
+  ASSERT_TRUE(warm.success) << warm.status;
+  EXPECT_NEAR(warm.objective, kHs071Optimum, 1e-5);
+  EXPECT_LT(warm.iterations, cold.iterations);
+}
+
+TEST(IpoptAdapter, IterationLimitIsReportedNotThrown) {
+  const Hs071 problem;
+  inlane::IpoptSettings settings;
+  settings.max_iterations = 1;
+  const auto result = inlane::solve_ipopt(problem, settings);
+  EXPECT_FALSE(result.success);
+  EXPECT_EQ(result.status, "Maximum_Iterations_Exceeded");
+  EXPECT_EQ(result.x.size(), 4u);
+}
+
+TEST(SlsqpAdapter, SolvesHs071) {
+  const Hs071 problem;
+  const auto result = inlane::solve_slsqp(problem, {});
+  ASSERT_TRUE(result.success) << result.status;
+  EXPECT_EQ(result.solver, inlane::SolverKind::Slsqp);
+  EXPECT_NEAR(result.objective, kHs071Optimum, 1e-4);
+  EXPECT_LT(result.max_violation, 1e-5);
+}
+
+TEST(DerivativeCheck, ExactDerivativesPassAndAWrongHessianEntryIsFound) {
+  const std::vector<double> x = {1.3, 4.2, 3.7, 1.9}, lambda = {0.7, -1.1};
+  const auto good = inlane::testing::check_derivatives(Hs071(), x, lambda);
+  EXPECT_LT(good.gradient.worst_error, 1e-6) << good.gradient.where;
+  EXPECT_LT(good.jacobian.worst_error, 1e-6) << good.jacobian.where;
+  EXPECT_LT(good.hessian.worst_error, 1e-6) << good.hessian.where;
+  const auto bad = inlane::testing::check_derivatives(Hs071(true), x, lambda);
+  EXPECT_GT(bad.hessian.worst_error, 0.1);
+  EXPECT_NE(bad.hessian.where.find("hessian(3,3)"), std::string::npos) << bad.hessian.where;
+}
+
+TEST(IpoptDerivativeChecker, CountsErrors) {
+  EXPECT_EQ(inlane::ipopt_derivative_check(Hs071()).errors, 0);
+  const auto bad = inlane::ipopt_derivative_check(Hs071(true));
+  EXPECT_GE(bad.errors, 1) << bad.output;
+}
+
+}  // namespace
