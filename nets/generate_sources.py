@@ -104,7 +104,31 @@ def uturn():
     return net
 
 
-NETS = [uturn]
+def signal():
+    """A curvy approach (S-bends of radius 50 m) to a signalised crossing of two one-way
+    one-lane streets; the signal program is nets/signal.tll.xml."""
+    bend_radius_m = 50.0
+    approach = (Path(0, 0, 0).straight(60).arc(bend_radius_m, 45).arc(bend_radius_m, -90)
+                .arc(bend_radius_m, 45).straight(80))
+    jx, jy = approach.x, approach.y
+    exit_road = Path(jx, jy, 0).straight(250)
+    cross_in = Path(jx, jy + 150, -90).straight(150)
+    cross_out = Path(jx, jy, -90).straight(150)
+    net = NetSource("signal", f"Curvy approach (R={bend_radius_m} m S-bends, "
+                              f"{approach.length():.1f} m) to a signalised crossing.")
+    net.node("approach_start", approach.points[0], "dead_end")
+    net.node("crossing", (jx, jy), "traffic_light")
+    net.node("exit_end", exit_road.points[-1], "dead_end")
+    net.node("cross_start", cross_in.points[0], "dead_end")
+    net.node("cross_end", cross_out.points[-1], "dead_end")
+    net.edge("approach", "approach_start", "crossing", approach.points, speed=13.89)
+    net.edge("exit", "crossing", "exit_end", exit_road.points, speed=13.89)
+    net.edge("cross_in", "cross_start", "crossing", cross_in.points, speed=13.89)
+    net.edge("cross_out", "crossing", "cross_end", cross_out.points, speed=13.89)
+    return net
+
+
+NETS = [uturn, signal]
 
 if __name__ == "__main__":
     if len(sys.argv) != 2:
