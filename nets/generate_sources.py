@@ -20,6 +20,7 @@ class Path:
         self.x, self.y = float(x), float(y)
         self.heading = math.radians(heading_deg)
         self.points = [(self.x, self.y)]
+        self.marks = []
 
     def straight(self, length_m, step_m=None):
         pieces = 1 if step_m is None else max(1, math.ceil(length_m / step_m))
@@ -44,6 +45,16 @@ class Path:
         self.heading += angle
         self.x, self.y = self.points[-1]
         return self
+
+    def mark(self):
+        """Remembers the current vertex as an edge boundary (see split())."""
+        self.marks.append(len(self.points) - 1)
+        return self
+
+    def split(self):
+        """The polyline cut at the marks: one vertex list per edge."""
+        bounds = [0] + self.marks + [len(self.points) - 1]
+        return [self.points[a:b + 1] for a, b in zip(bounds, bounds[1:]) if b > a]
 
     def length(self):
         return sum(math.dist(a, b) for a, b in zip(self.points, self.points[1:]))
@@ -128,7 +139,35 @@ def signal():
     return net
 
 
-NETS = [uturn, signal]
+def mountain():
+    """A switchback climb: hairpins of radius 12-15 m between straights with mixed bends
+    of radius 25-80 m, 25 m/s speed limit, split into several edges."""
+    road = (Path(0, 0, 0)
+            .straight(150).arc(60, 30).arc(80, -30).straight(100)
+            .arc(12, 180).mark()                       # hairpin left, R = 12 m
+            .straight(80).arc(40, -45).arc(40, 45).straight(120)
+            .arc(15, -180).mark()                      # hairpin right, R = 15 m
+            .straight(60).arc(25, 60).arc(25, -60).straight(140)
+            .arc(13, 180).mark()                       # hairpin left, R = 13 m
+            .straight(100).arc(80, 25).arc(50, -50).arc(80, 25).straight(80)
+            .arc(14, -180).mark()                      # hairpin right, R = 14 m
+            .straight(120).arc(30, -40).arc(30, 80).arc(30, -40).straight(60)
+            .arc(12, 180).mark()                       # hairpin left, R = 12 m
+            .straight(150).arc(70, -35).arc(35, 70).arc(70, -35).straight(150)
+            .arc(45, 90).straight(120).arc(25, -120).arc(60, 30).straight(200))
+    pieces = road.split()
+    net = NetSource("mountain", f"Mountain road, {road.length():.0f} m: five hairpins "
+                                "(R 12-15 m) and bends of R 25-80 m, 25 m/s.")
+    node_ids = ["foot"] + [f"bend{i}" for i in range(1, len(pieces))] + ["summit"]
+    for i, node_id in enumerate(node_ids):
+        point = pieces[0][0] if i == 0 else pieces[i - 1][-1]
+        net.node(node_id, point, "dead_end" if i in (0, len(pieces)) else "priority")
+    for i, points in enumerate(pieces):
+        net.edge(f"m{i}", node_ids[i], node_ids[i + 1], points, speed=25.0)
+    return net
+
+
+NETS = [uturn, signal, mountain]
 
 if __name__ == "__main__":
     if len(sys.argv) != 2:
