@@ -1,0 +1,54 @@
+#pragma once
+// The lanes a vehicle will drive, in order, internal junction lanes included, and their
+// concatenated centre-line shape. Built from plain lane data (lane_info.hpp), so it is
+// testable without SUMO.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/lane_info.hpp"
+#include "sim/polyline.hpp"
+
+namespace inlane::sim {
+
+struct LaneSpan {
+  std::string lane_id;
+  double start_s = 0.0;         // arc length of the lane's first shape point on the polyline
+  double shape_length_m = 0.0;  // length of its shape
+  double lane_length_m = 0.0;   // SUMO's length (lane positions are in these units)
+  double speed_limit_mps = 0.0;
+  bool internal = false;
+};
+
+struct LaneSequence {
+  std::vector<LaneSpan> lanes;
+  Polyline path;                  // starts at first_lane_pos_m on lanes.front()
+  double first_lane_pos_m = 0.0;  // lane position on lanes.front() where the path starts
+  bool complete = true;           // false when a link to the next lane was missing
+
+  double length() const { return path.length(); }
+  std::vector<std::string> lane_ids() const;
+  int index_of(const std::string& lane_id, int from = 0) const;  // -1 when absent
+  // Arc length on path of a lane position (SUMO units); nullopt if the lane is absent.
+  std::optional<double> s_at(const std::string& lane_id, double lane_pos_m, int from = 0) const;
+  // Speed limit of the lane that holds arc length s (the last lane beyond the end).
+  double speed_limit_at(double s) const;
+};
+
+// Lane ids from current_lane along `continuation` (the normal lanes of SUMO's best-lane
+// continuation; a leading copy of current_lane is skipped), with the internal lanes of
+// every junction in between, found from the lanes' links. Stops early (complete=false)
+// when no link leads to the next continuation lane.
+struct LaneChain {
+  std::vector<std::string> lane_ids;
+  bool complete = true;
+};
+LaneChain chain_lanes(const std::string& current_lane, const std::vector<std::string>& continuation,
+                      const LaneLookup& lanes);
+
+// The shape of lane_ids from start_lane_pos_m on the first lane, cut once it is at
+// least min_length_m long (whole lanes are kept up to that point, the last one is cut).
+LaneSequence make_lane_sequence(const std::vector<std::string>& lane_ids, const LaneLookup& lanes,
+                                double start_lane_pos_m, double min_length_m);
+
+}  // namespace inlane::sim
