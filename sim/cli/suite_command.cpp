@@ -1,13 +1,93 @@
-// `inlane suite`: placeholder until its issue lands; says so and fails.
-#include <iostream>
+// `inlane suite`: every scenario with every planner preset and the SUMO baseline.
+#include <boost/program_options.hpp>
 
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "sim/atomic_file.hpp"
 #include "sim/cli/commands.hpp"
+#include "sim/suite.hpp"
+#include "sim/suite_report.hpp"
 
 namespace inlane::cli {
+namespace {
 
-int suite_command(int /*argc*/, char** /*argv*/) {
-  std::cerr << "inlane suite: not implemented yet\n";
-  return 2;
+namespace fs = std::filesystem;
+namespace po = boost::program_options;
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> items;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) items.push_back(item);
+  return items;
+}
+
+}  // namespace
+
+int suite_command(int argc, char** argv) {
+  std::string scenarios, presets = "comfort,sport", out, routes_dir = std::string(INLANE_SOURCE_DIR) + "/routes";
+  sim::SuiteOptions options;
+  po::options_description desc(
+      "usage: inlane suite [options] --out DIR\n\n"
+      "Runs every scenario (routes/<name>.sumocfg) with the planner, once per preset, and\n"
+      "with SUMO's own driver, each as its own `inlane sim` process; writes DIR/<scenario>/\n"
+      "<controller>[-<preset>]/ per run, DIR/summary.csv, DIR/report.md and DIR/plots/.\n"
+      "Exit 0 when every run completed, 3 when some failed (they are in the report).\n\noptions");
+  desc.add_options()
+      ("help", "this text")
+      ("scenarios", po::value(&scenarios), "comma-separated scenario names (default: every .sumocfg in --routes-dir)")
+      ("presets", po::value(&presets)->default_value(presets), "planner presets, comma-separated: comfort,sport")
+      ("end", po::value(&options.end_s)->default_value(0.0), "simulated seconds per run (0: the scenario's own end)")
+      ("out", po::value(&out), "output folder (required)")
+      ("routes-dir", po::value(&routes_dir)->default_value(routes_dir), "where the scenarios' .sumocfg files are")
+      ("seed", po::value(&options.seed)->default_value(options.seed), "SUMO --seed for every run")
+      ("run-timeout", po::value(&options.run_timeout_s)->default_value(options.run_timeout_s), "wall seconds after which a run is killed")
+      ("no-plots", "skip tools/report.py");
+  po::variables_map vm;
+  po::store(po::parse_command_line(argc, argv, desc), vm);
+  po::notify(vm);
+  if (vm.count("help")) {
+    std::cout << desc << '\n';
+    return 0;
+  }
+  if (out.empty()) {
+    std::cerr << "inlane suite: --out is required (see --help)\n";
+    return 2;
+  }
+  options.scenarios = split_list(scenarios);
+  options.presets = split_list(presets);
+  options.out_dir = fs::absolute(out);
+  options.routes_dir = fs::absolute(routes_dir);
+  options.inlane_exe = fs::read_symlink("/proc/self/exe");
+  const fs::path script = fs::path(INLANE_SOURCE_DIR) / "tools" / "report.py";
+  if (!vm.count("no-plots") && fs::exists(script)) options.report_script = script;
+  sim::validate_suite_options(options);
+  fs::create_directories(options.out_dir);
+
+  const auto runs = sim::run_suite(options);
+  std::vector<sim::SuiteRow> rows;
+  for (const auto& run : runs) rows.push_back(sim::read_suite_row(run, options.out_dir));
+
+  std::string command = "inlane";
+  for (int i = 0; i < argc; ++i) command += std::string(" ") + argv[i];
+  const auto context = sim::describe_environment(INLANE_SOURCE_DIR, command);
+  sim::write_file_atomically(options.out_dir / "summary.csv", sim::summary_csv(rows));
+  sim::write_file_atomically(options.out_dir / "report.md", sim::report_markdown(rows, context));
+
+  if (!options.report_script.empty()) {
+    const std::string plot = "/usr/bin/python3 '" + options.report_script.string() + "' '" +
+                             options.out_dir.string() + "' > '" + (options.out_dir / "report.log").string() + "' 2>&1";
+    if (std::system(plot.c_str()) != 0)
+      std::cerr << "inlane suite: plotting failed, see " << (options.out_dir / "report.log").string() << '\n';
+  }
+
+  int failed = 0;
+  for (const auto& row : rows) failed += row.complete ? 0 : 1;
+  std::cerr << "inlane suite: " << runs.size() - failed << " of " << runs.size() << " runs complete; report: "
+            << (options.out_dir / "report.md").string() << '\n';
+  return failed == 0 ? 0 : 3;
 }
 
 }  // namespace inlane::cli

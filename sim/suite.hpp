@@ -1,0 +1,43 @@
+#pragma once
+// `inlane suite`: every scenario x controller (x preset), each run an independent
+// `inlane sim` process, then summary.csv and report.md over all of them.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace inlane::sim {
+
+struct SuiteOptions {
+  std::vector<std::string> scenarios;  // names of routes/<name>.sumocfg; empty: all found
+  std::vector<std::string> presets = {"comfort", "sport"};
+  double end_s = 0.0;                  // 0: each scenario's own end
+  std::filesystem::path routes_dir;    // where <name>.sumocfg live
+  std::filesystem::path out_dir;
+  std::filesystem::path inlane_exe;    // the `inlane` binary that runs each `sim`
+  std::filesystem::path report_script; // tools/report.py; empty: no plots
+  double run_timeout_s = 900.0;        // a run still going after this is killed and reported
+  int seed = 42;
+};
+
+// One run of the suite, as planned and as it ended.
+struct SuiteRun {
+  std::string scenario;
+  std::string controller;  // planner | sumo
+  std::string preset;      // empty for sumo
+  std::string label() const { return preset.empty() ? controller : controller + "-" + preset; }
+  std::filesystem::path dir;
+  int exit_code = -1;
+  bool timed_out = false;
+  std::string failure;     // empty when the run completed
+};
+
+// Scenario names found in routes_dir (every *.sumocfg, sorted).
+std::vector<std::string> discover_scenarios(const std::filesystem::path& routes_dir);
+
+// Throws std::invalid_argument naming the option when the request cannot be run.
+void validate_suite_options(const SuiteOptions& options);
+
+// Runs everything; returns the runs with their outcome. Progress goes to stderr.
+std::vector<SuiteRun> run_suite(const SuiteOptions& options);
+
+}  // namespace inlane::sim

@@ -1,0 +1,198 @@
+#include "sim/suite_report.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <sys/utsname.h>
+#include <thread>
+
+namespace inlane::sim {
+namespace {
+
+constexpr double kMissing = std::numeric_limits<double>::quiet_NaN();
+
+double number_or_missing(const nlohmann::json& j, const char* key) {
+  const auto it = j.find(key);
+  if (it == j.end() || !it->is_number()) return kMissing;
+  return it->get<double>();
+}
+
+// Min and max of the `a` column of a steps.csv (header row, comma separated).
+std::pair<double, double> acceleration_range(const std::filesystem::path& steps_csv) {
+  std::ifstream in(steps_csv);
+  std::string line;
+  if (!std::getline(in, line)) return {kMissing, kMissing};
+  int column = -1, index = 0;
+  std::stringstream header(line);
+  for (std::string name; std::getline(header, name, ','); ++index)
+    if (name == "a") column = index;
+  if (column < 0) return {kMissing, kMissing};
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::string cell;
+    for (int i = 0; i <= column && std::getline(row, cell, ','); ++i) {}
+    char* end = nullptr;
+    const double a = std::strtod(cell.c_str(), &end);
+    if (end == cell.c_str() || !std::isfinite(a)) continue;
+    lo = std::min(lo, a);
+    hi = std::max(hi, a);
+  }
+  if (lo > hi) return {kMissing, kMissing};
+  return {lo, hi};
+}
+
+std::string format(double value, int decimals = 2) {
+  if (!std::isfinite(value)) return "";
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+  return buffer;
+}
+
+std::string cell(double value, int decimals = 2) {
+  const std::string text = format(value, decimals);
+  return text.empty() ? "–" : text;
+}
+
+std::string run_command(const std::string& command) {
+  std::string output;
+  if (FILE* pipe = popen(command.c_str(), "r")) {
+    std::array<char, 256> buffer{};
+    while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) output += buffer.data();
+    pclose(pipe);
+  }
+  while (!output.empty() && (output.back() == '\n' || output.back() == ' ')) output.pop_back();
+  return output;
+}
+
+std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
+
+}  // namespace
+
+SuiteRow read_suite_row(const SuiteRun& run, const std::filesystem::path& suite_dir) {
+  SuiteRow row;
+  row.scenario = run.scenario;
+  row.controller = run.controller;
+  row.preset = run.preset;
+  row.run_dir = std::filesystem::relative(run.dir, suite_dir).string();
+  row.reason = run.failure;
+  std::ifstream in(run.dir / "summary.json");
+  nlohmann::json summary;
+  try {
+    if (in) in >> summary;
+  } catch (const nlohmann::json::exception&) {
+    summary = nlohmann::json();
+  }
+  if (!summary.is_object()) {
+    if (row.reason.empty()) row.reason = "no readable summary.json";
+    return row;
+  }
+  row.has_metrics = true;
+  row.complete = summary.value("complete", false) && run.failure.empty();
+  if (row.reason.empty() && summary.contains("reason") && summary["reason"].is_string())
+    row.reason = summary["reason"].get<std::string>();
+  row.travel_time_s = number_or_missing(summary, "travel_time_s");
+  row.distance_m = number_or_missing(summary, "distance_m");
+  row.max_abs_ac = number_or_missing(summary, "max_abs_ac");
+  row.seconds_over_ac = number_or_missing(summary, "seconds_over_ac");
+  row.rms_jerk = number_or_missing(summary, "rms_jerk");
+  row.max_abs_jerk = number_or_missing(summary, "max_abs_jerk");
+  row.max_a = number_or_missing(summary, "max_a");
+  row.min_a = number_or_missing(summary, "min_a");
+  if (!std::isfinite(row.max_a) || !std::isfinite(row.min_a))
+    std::tie(row.min_a, row.max_a) = acceleration_range(run.dir / "steps.csv");
+  row.min_gap_m = number_or_missing(summary, "min_gap_m");
+  const double collisions = number_or_missing(summary, "collisions");
+  row.collisions = std::isfinite(collisions) ? static_cast<int>(collisions) : 0;
+  row.solve_ms_p99 = number_or_missing(summary, "solve_ms_p99");
+  row.realtime_factor = number_or_missing(summary, "realtime_factor");
+  return row;
+}
+
+std::string summary_csv(const std::vector<SuiteRow>& rows) {
+  std::ostringstream out;
+  out << "scenario,controller,preset,complete,reason,travel_time_s,distance_m,max_abs_ac,"
+         "seconds_over_ac,rms_jerk,max_abs_jerk,max_a,min_a,min_gap_m,collisions,"
+         "solve_ms_p99,realtime_factor,run_dir\n";
+  for (const auto& r : rows) {
+    std::string reason = r.reason;
+    std::replace(reason.begin(), reason.end(), ',', ';');
+    std::replace(reason.begin(), reason.end(), '\n', ' ');
+    out << r.scenario << ',' << r.controller << ',' << r.preset << ',' << (r.complete ? 1 : 0) << ','
+        << reason << ',' << format(r.travel_time_s) << ',' << format(r.distance_m) << ','
+        << format(r.max_abs_ac, 3) << ',' << format(r.seconds_over_ac) << ',' << format(r.rms_jerk, 3)
+        << ',' << format(r.max_abs_jerk, 3) << ',' << format(r.max_a, 3) << ',' << format(r.min_a, 3)
+        << ',' << format(r.min_gap_m) << ',' << (r.has_metrics ? std::to_string(r.collisions) : "")
+        << ',' << format(r.solve_ms_p99, 3) << ',' << format(r.realtime_factor, 1) << ','
+        << r.run_dir << '\n';
+  }
+  return out.str();
+}
+
+ReportContext describe_environment(const std::filesystem::path& source_dir, const std::string& command) {
+  ReportContext context;
+  context.command = command;
+  context.sumo_version = first_line(run_command("sumo --version 2>/dev/null"));
+  context.commit = run_command("git -C '" + source_dir.string() + "' describe --always --dirty 2>/dev/null");
+  if (context.commit.empty()) context.commit = "unknown";
+  std::string cpu = run_command("grep -m1 'model name' /proc/cpuinfo 2>/dev/null | cut -d: -f2");
+  utsname uts{};
+  uname(&uts);
+  context.machine = std::string(uts.sysname) + " " + uts.release + " " + uts.machine + ", " +
+                    std::to_string(std::thread::hardware_concurrency()) + " cores" +
+                    (cpu.empty() ? "" : "," + cpu);
+  return context;
+}
+
+std::string report_markdown(const std::vector<SuiteRow>& rows, const ReportContext& context) {
+  std::ostringstream out;
+  out << "# inlane suite report\n\n"
+      << "- command: `" << context.command << "`\n"
+      << "- SUMO: " << (context.sumo_version.empty() ? "unknown" : context.sumo_version) << "\n"
+      << "- commit: " << context.commit << "\n"
+      << "- machine: " << context.machine << "\n"
+      << "- lateral limit a_c,max = " << format(context.a_c_max, 1)
+      << " m/s²; physics metrics are deterministic (fixed seeds), timings are this machine's.\n\n"
+      << "Columns: travel time; max |a_c| = max |v²κ| on the smoothed guide line; seconds "
+         "with |a_c| over the limit; RMS and max |jerk|; max and min longitudinal a; min gap "
+         "to the leader (bumper to bumper); SUMO collisions; planner solve time p99 per step; "
+         "real-time factor (simulated s per wall s).\n";
+
+  std::vector<std::string> scenarios;
+  for (const auto& r : rows)
+    if (std::find(scenarios.begin(), scenarios.end(), r.scenario) == scenarios.end())
+      scenarios.push_back(r.scenario);
+  for (const auto& scenario : scenarios) {
+    out << "\n## " << scenario << "\n\n"
+        << "| controller | preset | travel time [s] | max \\|ac\\| [m/s²] | over limit [s] | "
+           "RMS jerk [m/s³] | max \\|jerk\\| [m/s³] | max a [m/s²] | min a [m/s²] | "
+           "min gap [m] | collisions | solve p99 [ms] | real-time factor | status |\n"
+        << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& r : rows) {
+      if (r.scenario != scenario) continue;
+      std::string status = r.complete ? "complete" : "FAILED: " + (r.reason.empty() ? "incomplete" : r.reason);
+      std::replace(status.begin(), status.end(), '|', '/');
+      std::replace(status.begin(), status.end(), '\n', ' ');
+      out << "| [" << r.controller << "](" << r.run_dir << ") | " << (r.preset.empty() ? "–" : r.preset)
+          << " | " << cell(r.travel_time_s, 1) << " | " << cell(r.max_abs_ac) << " | "
+          << cell(r.seconds_over_ac, 1) << " | " << cell(r.rms_jerk) << " | " << cell(r.max_abs_jerk)
+          << " | " << cell(r.max_a) << " | " << cell(r.min_a) << " | " << cell(r.min_gap_m, 1) << " | "
+          << (r.has_metrics ? std::to_string(r.collisions) : "–") << " | " << cell(r.solve_ms_p99)
+          << " | " << cell(r.realtime_factor, 1) << " | " << status << " |\n";
+    }
+    out << "\nPlots: ![speed over distance](plots/" << scenario << "_speed.png) "
+        << "![a, jerk, ac over time](plots/" << scenario << "_dynamics.png) "
+        << "![path-time graph](plots/" << scenario << "_path_time.png) "
+        << "![guide line](plots/" << scenario << "_guide_line.png)\n";
+  }
+  return out.str();
+}
+
+}  // namespace inlane::sim
