@@ -56,7 +56,20 @@ class GuideLine {
 
   // Nearest point on the line. With a hint, the search stays near the hint's arc
   // length so that a U-turn's other leg is never chosen.
+  // Without a hint: global nearest over a dense sampling, refined by safeguarded Newton.
+  // s is in [0, length()]; d is the offset along the normal at s (left > 0), so past an
+  // end it is the lateral offset from the end's tangent.
   FrenetPoint project(double x, double y, std::optional<double> hint_s = std::nullopt) const;
+  // With a hint, only arc lengths in [hint_s - window_s, hint_s + window_s] are searched.
+  static constexpr double kDefaultProjectionWindowS = 20.0;
+  FrenetPoint project(double x, double y, double hint_s, double window_s) const;
+
+  // Points every step_m from s = 0, the last one exactly at length(); step_m > 0.
+  std::vector<GuidePoint> sample(double step_m) const;
+
+  // Largest distance between the end of segment i and knot i + 1 (0 for an exact line);
+  // evaluate() starts each segment at its own knot, so this is its jump at the knots.
+  double max_joint_gap() const;
 
   const std::vector<GuideKnot>& knots() const { return knots_; }
   const std::vector<double>& knot_s() const { return knot_s_; }  // arc length at each knot
@@ -66,6 +79,13 @@ class GuideLine {
   std::vector<GuideKnot> knots_;
   std::vector<double> knot_s_;
   std::vector<QuinticSpiral> segments_;
+  // Dense (s, x, y) samples for the coarse stage of project().
+  std::vector<double> sample_s_;
+  std::vector<double> sample_x_;
+  std::vector<double> sample_y_;
+
+  int segment_index(double s) const;
+  FrenetPoint project_in_range(double x, double y, double s_min, double s_max) const;
 };
 
 }  // namespace inlane
