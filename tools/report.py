@@ -1,0 +1,246 @@
+#!/usr/bin/python3
+"""Draw the plots of an `inlane suite` folder (Debian's python3-matplotlib).
+
+usage: /usr/bin/python3 tools/report.py SUITE_DIR
+
+For each scenario in SUITE_DIR/summary.csv it writes, into SUITE_DIR/plots/:
+  <scenario>_speed.png       v(s) per run with the speed limit and the curvature envelope
+  <scenario>_dynamics.png    a(t), jerk(t), ac(t) with their bounds, all runs overlaid
+  <scenario>_path_time.png   blocked regions of the path-time graph and planned s(t)
+  <scenario>_guide_line.png  the guide line like the paper's Fig. 2: x-y with knots, theta(s), kappa(s)
+Missing inputs (a failed run, no obstacles) give a plot that says so, never a crash.
+"""
+import csv
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+# The paper's limits, used when a run's summary.json does not state its own.
+DEFAULT_LIMITS = {"a_min": -4.0, "a_max": 2.0, "jerk_min": -4.0, "jerk_max": 4.0, "ac_max": 2.0}
+
+
+def read_csv(path):
+    """Rows of a CSV with a header as dicts of floats (non-numbers kept as text)."""
+    if not os.path.exists(path):
+        return []
+    with open(path, newline="") as f:
+        rows = []
+        for row in csv.DictReader(f):
+            parsed = {}
+            for key, value in row.items():
+                try:
+                    parsed[key] = float(value)
+                except (TypeError, ValueError):
+                    parsed[key] = value
+            rows.append(parsed)
+        return rows
+
+
+def column(rows, name):
+    return [r[name] if isinstance(r.get(name), float) else math.nan for r in rows]
+
+
+def read_json(path):
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return {}
+
+
+def limits_of(summary):
+    limits = dict(DEFAULT_LIMITS)
+    for key, value in (summary.get("limits") or {}).items():
+        if isinstance(value, (int, float)):
+            limits[key] = float(value)
+    return limits
+
+
+def say_missing(ax, text):
+    ax.text(0.5, 0.5, text, ha="center", va="center", transform=ax.transAxes, color="gray")
+
+
+class Run:
+    def __init__(self, suite_dir, row):
+        self.label = row["controller"] + ("/" + row["preset"] if row.get("preset") else "")
+        self.controller = row["controller"]
+        self.dir = os.path.join(suite_dir, row["run_dir"])
+        self.steps = read_csv(os.path.join(self.dir, "steps.csv"))
+        self.summary = read_json(os.path.join(self.dir, "summary.json"))
+        self.limits = limits_of(self.summary)
+
+
+def plot_speed(scenario, runs, out):
+    fig, ax = plt.subplots(figsize=(9, 4.5))
+    drawn_envelope = False
+    for run in runs:
+        if not run.steps:
+            continue
+        s, v = column(run.steps, "s"), column(run.steps, "v")
+        ax.plot(s, v, label=run.label)
+        if not drawn_envelope and run.controller == "planner":
+            ax.plot(s, column(run.steps, "speed_limit"), "k--", lw=1, label="speed limit")
+            ax.plot(s, column(run.steps, "v_envelope"), "r:", lw=1.2, label="speed envelope")
+            drawn_envelope = True
+    guide = next((read_csv(os.path.join(r.dir, "guide_line.csv")) for r in runs
+                  if os.path.exists(os.path.join(r.dir, "guide_line.csv"))), [])
+    if guide:
+        ac_max = runs[0].limits["ac_max"]
+        s = column(guide, "s")
+        curve = [math.sqrt(ac_max / abs(k)) if abs(k) > 1e-6 else math.nan for k in column(guide, "kappa")]
+        ax.plot(s, curve, color="orange", lw=1, alpha=0.7, label="sqrt(ac_max/|κ|)")
+    if not any(run.steps for run in runs):
+        say_missing(ax, "no run recorded steps")
+    ax.set_xlabel("s along the guide line [m]")
+    ax.set_ylabel("v [m/s]")
+    top = max([max([x for x in column(r.steps, "v") if not math.isnan(x)] or [0]) for r in runs] + [1.0])
+    ax.set_ylim(0, top * 1.4 + 1)
+    ax.set_title(f"{scenario}: speed over distance")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="upper right", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+
+
+def plot_dynamics(scenario, runs, out):
+    fig, axes = plt.subplots(3, 1, figsize=(9, 8), sharex=True)
+    specs = [("a", "a [m/s²]", "a_min", "a_max"), ("jerk", "jerk [m/s³]", "jerk_min", "jerk_max"),
+             ("ac", "a_c = v²κ [m/s²]", None, "ac_max")]
+    limits = runs[0].limits if runs else DEFAULT_LIMITS
+    for ax, (name, label, lo, hi) in zip(axes, specs):
+        for run in runs:
+            if run.steps:
+                ax.plot(column(run.steps, "t"), column(run.steps, name), label=run.label, lw=1)
+        ax.axhline(limits[hi], color="r", ls="--", lw=1)
+        ax.axhline(limits[lo] if lo else -limits[hi], color="r", ls="--", lw=1)
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+    if not any(run.steps for run in runs):
+        say_missing(axes[0], "no run recorded steps")
+    axes[0].legend(loc="upper right", fontsize=8)
+    axes[0].set_title(f"{scenario}: acceleration, jerk and centripetal acceleration (bounds dashed)")
+    axes[-1].set_xlabel("t [s]")
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+
+
+def plot_path_time(scenario, runs, out):
+    """Blocked regions and one planned s(t), from a planner run's path_time.csv and plans.csv."""
+    fig, ax = plt.subplots(figsize=(9, 4.5))
+    run = next((r for r in runs if r.controller == "planner" and os.path.exists(os.path.join(r.dir, "plans.csv"))), None)
+    if run is None:
+        say_missing(ax, "no planner run recorded plans")
+    else:
+        plans = read_csv(os.path.join(run.dir, "plans.csv"))
+        graph = read_csv(os.path.join(run.dir, "path_time.csv"))
+        # The snapshot with the most blocked area is the interesting one; else the first.
+        starts = sorted({r["t0"] for r in plans if isinstance(r.get("t0"), float)})
+        blocked_by_t0 = {}
+        for r in graph:
+            if isinstance(r.get("t0"), float):
+                blocked_by_t0.setdefault(r["t0"], []).append(r)
+        busy = [t0 for t0 in starts if any(_is_blocked(r) for r in blocked_by_t0.get(t0, []))]
+        t0 = busy[0] if busy else (starts[0] if starts else None)
+        if t0 is None:
+            say_missing(ax, "plans.csv is empty")
+        else:
+            snap = blocked_by_t0.get(t0, [])
+            if snap:
+                t = column(snap, "t")
+                lo, hi = column(snap, "s_min"), column(snap, "s_max")
+                ax.fill_between(t, [x if math.isfinite(x) else math.nan for x in lo],
+                                [x if math.isfinite(x) else math.nan for x in hi],
+                                color="green", alpha=0.12, label="s_free(t) for the ego front")
+                for key, color in (("blocked_lo", "red"),):
+                    if key in snap[0]:
+                        ax.fill_between(t, column(snap, "blocked_lo"), column(snap, "blocked_hi"),
+                                        color=color, alpha=0.4, label="blocked by obstacles")
+            plan = [r for r in plans if r.get("t0") == t0]
+            ax.plot(column(plan, "t"), column(plan, "s"), "b", label=f"planned s(t) at t0 = {t0:.1f} s")
+            ax.legend(loc="upper left", fontsize=8)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("s [m]")
+    ax.set_title(f"{scenario}: path-time graph")
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+
+
+def _is_blocked(row):
+    lo, hi = row.get("blocked_lo"), row.get("blocked_hi")
+    return isinstance(lo, float) and isinstance(hi, float) and math.isfinite(lo) and hi > lo
+
+
+def plot_guide_line(scenario, runs, out):
+    fig, axes = plt.subplots(1, 3, figsize=(14, 4.2))
+    run = next((r for r in runs if os.path.exists(os.path.join(r.dir, "guide_line.csv"))), None)
+    if run is None:
+        for ax in axes:
+            say_missing(ax, "no guide_line.csv")
+    else:
+        guide = read_csv(os.path.join(run.dir, "guide_line.csv"))
+        knots = read_csv(os.path.join(run.dir, "knots.csv"))
+        axes[0].plot(column(guide, "x"), column(guide, "y"), "g", label="guide line")
+        if knots:
+            axes[0].plot(column(knots, "x"), column(knots, "y"), "o", color="gold", ms=4, label="knots")
+        axes[0].set_aspect("equal", adjustable="datalim")
+        axes[0].set_xlabel("x [m]")
+        axes[0].set_ylabel("y [m]")
+        axes[0].legend(fontsize=8)
+        axes[1].plot(column(guide, "s"), column(guide, "theta"))
+        axes[1].set_xlabel("s [m]")
+        axes[1].set_ylabel("θ [rad]")
+        axes[2].plot(column(guide, "s"), column(guide, "kappa"))
+        axes[2].set_xlabel("s [m]")
+        axes[2].set_ylabel("κ [1/m]")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    fig.suptitle(f"{scenario}: smoothed guide line (Phase I)")
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+
+
+def main(argv):
+    if len(argv) != 2 or argv[1] in ("-h", "--help"):
+        print(__doc__.strip())
+        return 0 if len(argv) == 2 else 2
+    suite_dir = argv[1]
+    summary_path = os.path.join(suite_dir, "summary.csv")
+    if not os.path.exists(summary_path):
+        print(f"report.py: {summary_path}: no such file (run `inlane suite --out {suite_dir}` first)", file=sys.stderr)
+        return 1
+    with open(summary_path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    if not rows or "scenario" not in rows[0] or "run_dir" not in rows[0]:
+        print(f"report.py: {summary_path}: expected a header with scenario,controller,preset,...,run_dir", file=sys.stderr)
+        return 1
+    plots = os.path.join(suite_dir, "plots")
+    os.makedirs(plots, exist_ok=True)
+    scenarios = []
+    for row in rows:
+        if row["scenario"] not in scenarios:
+            scenarios.append(row["scenario"])
+    for scenario in scenarios:
+        runs = [Run(suite_dir, r) for r in rows if r["scenario"] == scenario]
+        for name, draw in (("speed", plot_speed), ("dynamics", plot_dynamics),
+                           ("path_time", plot_path_time), ("guide_line", plot_guide_line)):
+            target = os.path.join(plots, f"{scenario}_{name}.png")
+            partial = target + ".tmp.png"
+            draw(scenario, runs, partial)
+            os.replace(partial, target)
+    print(f"report.py: {len(scenarios) * 4} plots in {plots}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
