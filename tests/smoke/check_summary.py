@@ -1,0 +1,217 @@
+#!/usr/bin/python3
+"""Checks one `inlane sim` run folder (summary.json, steps.csv) against smoke criteria.
+
+    check_summary.py [CHECKS] DIR [-- COMMAND ...]
+
+With a COMMAND after `--` (e.g. `inlane sim ... --out DIR -- --seed 42`), DIR's outputs
+are removed, the command is run first, and its exit status is part of the verdict; so one
+ctest test is one run plus its check. Prints one line per failed check; exit 0 when all
+pass, 1 when a check fails, 2 on usage errors. Python standard library only.
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+
+# Contract of issue 7: summary keys and the per-step columns, in order.
+SUMMARY_KEYS = [
+    "complete", "reason", "travel_time_s", "distance_m", "max_abs_a", "rms_a",
+    "max_abs_jerk", "rms_jerk", "max_abs_ac", "rms_ac", "seconds_over_ac", "min_gap_m",
+    "min_ttc_s", "collisions", "rung_counts", "solve_ms_p50", "solve_ms_p99",
+    "solve_ms_max", "steps", "wall_s", "realtime_factor",
+]
+STEP_COLUMNS = [
+    "t", "s", "x", "y", "v", "a", "jerk", "kappa", "ac", "speed_limit", "v_envelope",
+    "gap", "ttc", "rung", "solve_ms",
+]
+# Without a leader there is no gap or time to collision: these may be null.
+NULLABLE_KEYS = {"min_gap_m", "min_ttc_s"}
+# Columns that may be empty or non-finite in a row (no leader, no plan in sumo mode).
+OPTIONAL_COLUMNS = {"gap", "ttc", "rung", "solve_ms", "v_envelope"}
+# Printed values are rounded; a recomputed maximum may differ by this much.
+CSV_TOLERANCE = 0.01
+
+
+def parse_args(argv):
+    parser = argparse.ArgumentParser(
+        description="Check an `inlane sim` run folder (summary.json, steps.csv).")
+    parser.add_argument("dir", help="the run folder given to inlane sim --out")
+    parser.add_argument("--end", type=float,
+                        help="the --end of the run: reaching it counts as completing")
+    parser.add_argument("--step-length", type=float, default=0.1,
+                        help="SUMO step length in s (tolerance for --end), default 0.1")
+    parser.add_argument("--max-abs-ac", type=float,
+                        help="fail unless summary max_abs_ac <= this (m/s^2)")
+    parser.add_argument("--exceeds-ac", type=float,
+                        help="fail unless summary max_abs_ac > this (m/s^2)")
+    parser.add_argument("--no-collisions", action="store_true",
+                        help="fail if SUMO reported a collision of the ego")
+    return parser.parse_args(argv)
+
+
+def reject_constant(name):
+    raise ValueError(f"non-standard JSON constant {name}")
+
+
+def load_summary(path, failures):
+    try:
+        with open(path, encoding="utf-8") as f:
+            return json.load(f, parse_constant=reject_constant)
+    except FileNotFoundError:
+        failures.append(f"{path}: missing")
+    except (ValueError, UnicodeDecodeError) as error:
+        failures.append(f"{path}: not valid JSON ({error})")
+    return None
+
+
+def check_summary_fields(path, summary, failures):
+    if not isinstance(summary, dict):
+        failures.append(f"{path}: expected a JSON object")
+        return
+    for key in SUMMARY_KEYS:
+        if key not in summary:
+            failures.append(f"{path}: key '{key}' missing")
+            continue
+        value = summary[key]
+        if value is None and key not in NULLABLE_KEYS:
+            failures.append(f"{path}: '{key}' is null")
+    for key in ("complete",):
+        if key in summary and not isinstance(summary[key], bool):
+            failures.append(f"{path}: 'complete' must be true or false")
+
+
+def collision_count(value):
+    if isinstance(value, bool):
+        return int(value)
+    if isinstance(value, (int, float)):
+        return int(value)
+    if isinstance(value, (list, dict)):
+        return len(value)
+    return None
+
+
+def read_steps(path, failures):
+    """Returns (last t, max |ac|, rows) from steps.csv, or None when unreadable."""
+    try:
+        with open(path, newline="", encoding="utf-8") as f:
+            reader = csv.reader(f)
+            header = next(reader, None)
+            if header is None:
+                failures.append(f"{path}: empty (no header row)")
+                return None
+            header = [name.strip() for name in header]
+            if header[:len(STEP_COLUMNS)] != STEP_COLUMNS:
+                failures.append(f"{path}: header {','.join(header)} does not start with "
+                                f"{','.join(STEP_COLUMNS)}")
+                return None
+            last_t, max_ac, rows = None, 0.0, 0
+            for line_number, row in enumerate(reader, start=2):
+                if len(row) != len(header):
+                    failures.append(f"{path}:{line_number}: {len(row)} fields, "
+                                    f"header has {len(header)}")
+                    return None
+                rows += 1
+                for name, text in zip(header, row):
+                    if name in OPTIONAL_COLUMNS or name not in STEP_COLUMNS:
+                        continue
+                    try:
+                        value = float(text)
+                    except ValueError:
+                        value = math.nan
+                    if not math.isfinite(value):
+                        failures.append(f"{path}:{line_number}: column '{name}' is "
+                                        f"'{text}', expected a finite number")
+                        return None
+                    if name == "t":
+                        last_t = value
+                    elif name == "ac":
+                        max_ac = max(max_ac, abs(value))
+            return last_t, max_ac, rows
+    except FileNotFoundError:
+        failures.append(f"{path}: missing")
+    except UnicodeDecodeError as error:
+        failures.append(f"{path}: not UTF-8 text ({error})")
+    return None
+
+
+def run_command(command, out_dir):
+    for name in ("summary.json", "steps.csv"):
+        try:
+            os.remove(os.path.join(out_dir, name))
+        except FileNotFoundError:
+            pass
+    print("running:", " ".join(command), flush=True)
+    try:
+        return subprocess.run(command, stdin=subprocess.DEVNULL, check=False).returncode
+    except OSError as error:
+        print(f"check_summary.py: cannot run {command[0]}: {error}", file=sys.stderr)
+        return 127
+
+
+def check(args, exit_status):
+    failures = []
+    if exit_status is not None and exit_status != 0:
+        failures.append(f"the run exited with status {exit_status}")
+    summary_path = os.path.join(args.dir, "summary.json")
+    steps_path = os.path.join(args.dir, "steps.csv")
+    summary = load_summary(summary_path, failures)
+    if summary is not None:
+        check_summary_fields(summary_path, summary, failures)
+    steps = read_steps(steps_path, failures)
+    if not isinstance(summary, dict):
+        return failures
+
+    complete = summary.get("complete") is True
+    reached_end = (args.end is not None and steps is not None and steps[0] is not None
+                   and steps[0] >= args.end - 1.5 * args.step_length)
+    if not complete and not reached_end:
+        where = "no rows" if steps is None or steps[0] is None else f"last t = {steps[0]:g} s"
+        failures.append(f"run incomplete ({where}, reason: {summary.get('reason')!r})")
+
+    max_ac = summary.get("max_abs_ac")
+    if not isinstance(max_ac, (int, float)) or isinstance(max_ac, bool):
+        failures.append(f"{summary_path}: 'max_abs_ac' is {max_ac!r}, expected a number")
+    else:
+        if steps is not None and steps[2] > 0 and \
+                abs(steps[1] - max_ac) > CSV_TOLERANCE + 1e-3 * abs(max_ac):
+            failures.append(f"max_abs_ac = {max_ac:g} in summary.json but max |ac| = "
+                            f"{steps[1]:g} in steps.csv")
+        if args.max_abs_ac is not None and not max_ac <= args.max_abs_ac:
+            failures.append(f"max_abs_ac = {max_ac:g} m/s^2 exceeds {args.max_abs_ac:g}")
+        if args.exceeds_ac is not None and not max_ac > args.exceeds_ac:
+            failures.append(f"max_abs_ac = {max_ac:g} m/s^2 does not exceed "
+                            f"{args.exceeds_ac:g} (the comparison shows nothing)")
+    if args.no_collisions and "collisions" in summary:
+        count = collision_count(summary["collisions"])
+        if count is None:
+            failures.append(f"{summary_path}: 'collisions' is {summary['collisions']!r}, "
+                            "expected a count")
+        elif count > 0:
+            failures.append(f"{count} collision(s) reported by SUMO")
+    return failures
+
+
+def main(argv):
+    command = None
+    if "--" in argv:
+        split = argv.index("--")
+        argv, command = argv[:split], argv[split + 1:]
+        if not command:
+            print("check_summary.py: nothing to run after --", file=sys.stderr)
+            return 2
+    args = parse_args(argv)
+    exit_status = run_command(command, args.dir) if command else None
+    failures = check(args, exit_status)
+    for failure in failures:
+        print(f"check_summary.py: {args.dir}: {failure}", file=sys.stderr)
+    if failures:
+        return 1
+    print(f"check_summary.py: {args.dir}: all checks passed")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

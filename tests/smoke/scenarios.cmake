@@ -1,0 +1,82 @@
+# Scenario checks (included by tests/CMakeLists.txt).
+#  - scenario_<name>_loads (label unit): plain SUMO runs routes/<name>.sumocfg briefly
+#    without errors and the ego departs.
+#  - smoke_<name>_<controller> (label smoke): one `inlane sim` run plus
+#    tests/smoke/check_summary.py on its summary.json / steps.csv. Planner runs must be
+#    collision-free with |ac| <= a_c,max + 0.05; the SUMO baseline on uturn must exceed
+#    a_c,max. End times are short so that the whole smoke suite takes a few minutes.
+set(INLANE_PYTHON /usr/bin/python3)
+set(INLANE_SUMO_SEED 42)
+# a_c,max of the planner presets, and the smoke bound a_c,max + 0.05 (cmake has no float math).
+set(INLANE_AC_MAX 2.0)
+set(INLANE_AC_MAX_CHECK 2.05)
+
+# The smoke runs need a working `inlane sim`; while sim_command.cpp is the placeholder they
+# are registered but DISABLED (ctest lists them as "Not Run (Disabled)").
+file(READ ${PROJECT_SOURCE_DIR}/sim/cli/sim_command.cpp _inlane_sim_source)
+if(_inlane_sim_source MATCHES "not implemented yet")
+  set(_inlane_sim_ready_default OFF)
+else()
+  set(_inlane_sim_ready_default ON)
+endif()
+option(INLANE_SIM_READY "Enable the smoke simulations (needs a working inlane sim)"
+       ${_inlane_sim_ready_default})
+
+find_program(INLANE_SUMO_BINARY sumo PATHS /usr/bin)
+
+# name and smoke end time in seconds (long enough for the scenario's key event).
+set(INLANE_SCENARIOS
+    uturn:20
+    uturn-stop:30
+    uturn-lead:25
+    signal:45
+    mountain:60
+    scurve-traffic:40
+    town:60)
+
+foreach(entry ${INLANE_SCENARIOS})
+  string(REPLACE ":" ";" entry ${entry})
+  list(GET entry 0 scenario)
+  list(GET entry 1 end_s)
+  set(config ${PROJECT_SOURCE_DIR}/routes/${scenario}.sumocfg)
+  if(NOT EXISTS ${config})
+    continue()
+  endif()
+
+  if(INLANE_SUMO_BINARY)
+    # SUMO alone: the scenario loads and runs, and the ego departs by t = 1 s (its
+    # tripinfo, written unfinished at the end, shows the departure time).
+    add_test(NAME scenario_${scenario}_loads
+             COMMAND ${INLANE_SUMO_BINARY} -c ${config} --seed ${INLANE_SUMO_SEED}
+                     --end 10 --no-step-log --tripinfo-output /dev/stdout
+                     --tripinfo-output.write-unfinished true)
+    set_tests_properties(scenario_${scenario}_loads PROPERTIES
+        LABELS "unit;scenario" TIMEOUT 120
+        ENVIRONMENT SUMO_HOME=/usr/share/sumo
+        PASS_REGULAR_EXPRESSION "<tripinfo id=\"ego\" depart=\"(0\\.[0-9]+|1\\.00)\""
+        FAIL_REGULAR_EXPRESSION "Error:")
+  endif()
+
+  foreach(controller planner sumo)
+    set(test_name smoke_${scenario}_${controller})
+    set(out_dir ${CMAKE_BINARY_DIR}/smoke/${scenario}-${controller})
+    set(checks --end ${end_s})
+    if(controller STREQUAL "planner")
+      list(APPEND checks --no-collisions --max-abs-ac ${INLANE_AC_MAX_CHECK})
+    elseif(scenario STREQUAL "uturn")
+      list(APPEND checks --exceeds-ac ${INLANE_AC_MAX})
+    endif()
+    add_test(NAME ${test_name}
+             COMMAND ${INLANE_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_summary.py
+                     ${checks} ${out_dir}
+                     -- $<TARGET_FILE:inlane> sim --config ${config}
+                        --controller ${controller} --end ${end_s} --out ${out_dir}
+                        -- --seed ${INLANE_SUMO_SEED})
+    set_tests_properties(${test_name} PROPERTIES
+        LABELS smoke TIMEOUT 600
+        ENVIRONMENT SUMO_HOME=/usr/share/sumo)
+    if(NOT INLANE_SIM_READY)
+      set_tests_properties(${test_name} PROPERTIES DISABLED TRUE)
+    endif()
+  endforeach()
+endforeach()
