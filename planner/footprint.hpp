@@ -2,7 +2,9 @@
 // Vehicle footprints as oriented rectangles, and their projection onto the guide line:
 // which arc-length interval of the line a footprint blocks for a car of a given width.
 #include <array>
+#include <cstddef>
 #include <optional>
+#include <vector>
 
 #include "planner/guide_line.hpp"
 #include "planner/prediction.hpp"
@@ -21,33 +23,85 @@ struct OrientedBox {
   std::array<std::array<double, 2>, 4> corners() const;
 };
 
-// The box of a predicted vehicle at time t_s, linearly interpolated between poses
-// (heading along the shorter arc); nullopt when the vehicle is absent at t_s.
-std::optional<OrientedBox> footprint_at(const PredictedVehicle& vehicle, double t_s);
+// A predicted vehicle at one instant: its box and its velocity (m/s, map frame).
+struct VehicleSnapshot {
+  OrientedBox box;
+  double vx = 0.0;
+  double vy = 0.0;
+};
+
+// Linear interpolation between poses (heading along the shorter arc; velocity of the
+// bracketing pair); nullopt when the vehicle is absent at t_s (outside its poses' span).
+// cursor remembers the bracketing pose between calls with increasing t_s (start at 0).
+std::optional<VehicleSnapshot> snapshot_at(const PredictedVehicle& vehicle, double t_s,
+                                           std::size_t& cursor);
+std::optional<VehicleSnapshot> snapshot_at(const PredictedVehicle& vehicle, double t_s);
+
+// Foot of a point on the line: arc length, signed lateral offset (left > 0) and the
+// line's heading there. s is extrapolated past the ends (s < 0 or s > length).
+struct LineFoot {
+  double s = 0.0;
+  double d = 0.0;
+  double theta = 0.0;
+};
+
+// Fast Frenet projection for the path-time hot path: the line sampled once, each query
+// walks from a hint sample and solves on that sample's osculating circle (exact on arcs,
+// within millimetres of GuideLine::project on spirals sampled every metre). It does no
+// allocation per query; GuideLine::project (a window search plus Newton) is too slow to
+// call for every corner of every obstacle at every grid time.
+class LineProjector {
+ public:
+  static constexpr double kDefaultSpacingM = 1.0;
+  explicit LineProjector(const GuideLine& line, double spacing_m = kDefaultSpacingM);
+  // Samples in increasing s (at least two), e.g. from GuideLine::sample().
+  explicit LineProjector(std::vector<GuidePoint> samples);
+
+  double length() const { return length_; }
+  double max_abs_kappa() const { return max_abs_kappa_; }
+  double spacing_m() const { return spacing_m_; }
+  // hint_index < 0: global nearest sample (first call); it is updated to the sample used.
+  LineFoot project(double x, double y, int& hint_index) const;
+
+ private:
+  struct Sample {
+    double s, x, y, cos_theta, sin_theta, theta, kappa;
+  };
+  std::vector<Sample> samples_;
+  double length_ = 0.0;
+  double max_abs_kappa_ = 0.0;
+  double spacing_m_ = 0.0;
+  double start_s_ = 0.0;
+};
 
 struct FootprintProjectionOptions {
   // Half of the corridor the ego sweeps: ego_width / 2 (+ any lateral margin).
   double corridor_half_width_m = 0.9;
-  // Points of the footprint farther than this from the line are not trusted to project
-  // onto the right part of it (e.g. the other leg of a U-turn) and are dropped.
+  // Footprint points farther than this from the line (e.g. projected across the inside
+  // of a hairpin) are clamped to this offset: they are outside the corridor either way.
   double max_lateral_m = 6.0;
 };
 
-// Blocked interval of the guide line, in arc length, and the footprint's lateral span
-// there (both from the part of the footprint that overlaps the corridor).
+// Part of the guide line covered by the footprint within the corridor.
 struct BlockedInterval {
   double s_lo = 0.0;
   double s_hi = 0.0;
-  double d_min = 0.0;  // lateral span of the whole projected footprint
-  double d_max = 0.0;
-  double s_centre = 0.0;  // arc length of the box's centre (a hint for the next time)
 };
 
-// Projects the box's corners and edge points onto the line (searching near hint_s when
-// given), clips the Frenet image to |d| <= corridor_half_width_m and returns its s range;
-// nullopt when the box does not overlap the corridor or lies beyond the line's ends.
-std::optional<BlockedInterval> project_footprint(const GuideLine& line, const OrientedBox& box,
+// Where the box's centre projects (always computed, also for boxes that do not block).
+struct BoxFoot {
+  LineFoot centre;
+  double relative_heading = 0.0;  // box heading minus line heading, in (-pi, pi]
+};
+
+// Projects the box's boundary (corners, and edge points at most 2.5 m apart) onto the
+// line, starting at hint_index (updated), and returns the s range of the part of its
+// Frenet image inside |d| <= corridor_half_width_m, clamped to [0, length]; nullopt when
+// it does not overlap the corridor or lies wholly beyond the line's ends. Boxes clearly
+// clear of the corridor are rejected from the centre's projection alone.
+std::optional<BlockedInterval> project_footprint(const LineProjector& projector,
+                                                 const OrientedBox& box,
                                                  const FootprintProjectionOptions& options,
-                                                 std::optional<double> hint_s = std::nullopt);
+                                                 int& hint_index, BoxFoot* foot = nullptr);
 
 }  // namespace inlane

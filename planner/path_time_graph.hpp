@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/footprint.hpp"
 #include "planner/guide_line.hpp"
 #include "planner/nlp.hpp"
 #include "planner/prediction.hpp"
@@ -30,10 +31,16 @@ struct PathTimeOptions {
   double time_gap_s = 0.0;           // buffer = d0 + T_gap * v_obstacle (paper: 0)
   double lateral_margin_m = 0.0;     // widens the ego's corridor on each side
   double max_lateral_m = 6.0;        // footprint points farther from the line are dropped
-  // Ego limits used by the pass-ahead heuristic (Phase II's limits).
+  // Ego limits used by the decision heuristics (Phase II's limits). Profiles start at
+  // zero acceleration and ramp at ego_max_jerk_mps3 (the ego's a0 is not known here).
   double ego_max_speed_mps = 30.0;
   double ego_max_accel_mps2 = 2.0;
   double ego_max_decel_mps2 = 4.0;  // positive number
+  double ego_max_jerk_mps3 = 4.0;
+  // The ego passes ahead of a crossing or merging vehicle when it clears it (rear beyond
+  // it by the buffer) with no more than this acceleration; otherwise it yields if it can
+  // still stop behind, and only if it cannot, passes ahead with its full acceleration.
+  double pass_ahead_accel_mps2 = 1.0;
 };
 
 // Which side of an obstacle the ego's plan goes.
@@ -47,13 +54,16 @@ const char* to_string(ObstacleDecision decision);
 
 // Why the decision was taken (for the JSON summary and for debugging).
 enum class DecisionReason {
-  NeverInCorridor,    // no footprint overlaps the ego's corridor within the horizon
-  BehindEgo,          // in the corridor behind the ego: its driver keeps the gap
-  AheadInLane,        // in the corridor ahead of the ego from the start
-  EntersAhead,        // enters the corridor ahead of where the ego can be
-  CannotPassAhead,    // the ego cannot clear it within its speed/accel limits
-  CanPassAheadSafely, // the ego clears it at its current speed with the buffer to spare
-  Contradictory,      // passing ahead would conflict with another bound: follow (safety)
+  NeverInCorridor,   // no footprint overlaps the ego's corridor within the horizon
+  BehindEgo,         // enters the corridor behind the ego, moving along it: its driver
+                     // keeps the gap (the ego is not pushed by a tailgater)
+  AheadInLane,       // in the corridor ahead of the ego from the first grid time
+  EntersAhead,       // enters the corridor ahead of the ego (cut-in, oncoming)
+  CanPassAhead,      // the ego clears it with at most pass_ahead_accel_mps2
+  CannotPassAhead,   // the ego would need more than that, and can stop behind it
+  CannotStopBehind,  // the ego cannot stop behind it but clears it at full acceleration
+  Unavoidable,       // neither is possible within the limits: yield (safety first)
+  Contradictory,     // its lower bound crossed another obstacle's upper bound: yield
 };
 const char* to_string(DecisionReason reason);
 
@@ -85,16 +95,35 @@ struct PathTimeGraph {
   std::vector<int> s_max_obstacle;
   std::vector<BlockedRegion> blocked;               // in time order per obstacle
   std::vector<ObstacleDecisionRecord> decisions;    // one per prediction, same order
-  int contradictions_resolved = 0;  // grid points where a lower bound gave way to safety
+  int contradictions_resolved = 0;  // PassAhead decisions turned into Yield (safety)
 };
 
 // Empty when the input is usable; otherwise a one-line message naming the field.
-std::string validate_input(const GuideLine& line, const EgoGeometry& ego, double ego_s_front0,
-                           double ego_v0, const std::vector<PredictedVehicle>& predictions,
-                           const TimeGrid& grid, const PathTimeOptions& options);
+// (The line is checked by build_path_time_graph: it must not be empty.)
+std::string validate_input(const EgoGeometry& ego, double ego_s_front0, double ego_v0,
+                           const std::vector<PredictedVehicle>& predictions, const TimeGrid& grid,
+                           const PathTimeOptions& options);
 
 // Throws std::invalid_argument with validate_input()'s message on bad input.
+// Rules (one decision per obstacle, taken where it first blocks the corridor, against
+// the ego's constant-speed position there):
+// - moving along the line (|relative heading| <= 45 deg or >= 135 deg): wholly behind the
+//   ego's rear -> Ignore; wholly ahead of its front -> Follow (same direction) or Yield
+//   (oncoming); overlapping the ego -> resolved like a crossing vehicle;
+// - crossing: PassAhead if the ego clears it gently, else Yield if it can stop behind,
+//   else PassAhead at full acceleration, else Yield.
+// Upper bounds (Follow, Yield): s <= s_lo - buffer at every blocked time. Lower bounds
+// (PassAhead): s >= s_hi + buffer + ego length while the obstacle crosses (and at its
+// first blocked time); once it runs along the lane behind the ego it is the follower's
+// job. A lower bound above any upper bound turns that PassAhead into Yield, so
+// s_min <= s_max always. Bounds may still be unreachable (a vehicle cutting in too
+// close): Phase II's slack handles that and reports it.
 PathTimeGraph build_path_time_graph(const GuideLine& line, const EgoGeometry& ego,
+                                    double ego_s_front0, double ego_v0,
+                                    const std::vector<PredictedVehicle>& predictions,
+                                    const TimeGrid& grid, const PathTimeOptions& options = {});
+// Same, with the line already sampled (reuse it while the guide line is unchanged).
+PathTimeGraph build_path_time_graph(const LineProjector& projector, const EgoGeometry& ego,
                                     double ego_s_front0, double ego_v0,
                                     const std::vector<PredictedVehicle>& predictions,
                                     const TimeGrid& grid, const PathTimeOptions& options = {});
