@@ -1,0 +1,27 @@
+#pragma once
+// The last rung of the fallback chain: a jerk-limited stop on Phase II's own time grid,
+// feasible by construction for the v, a and jerk bounds and the constant-jerk dynamics
+// (it ramps to the strongest allowed braking, then ramps back so that v and a reach 0
+// together, then stands still).
+#include <vector>
+
+#include "planner/plan_result.hpp"
+#include "planner/speed_limits.hpp"
+
+namespace inlane {
+
+struct MotionState {
+  double s = 0.0;
+  double v = 0.0;
+  double a = 0.0;
+};
+
+// num_points grid points t_i = i * dt_s from the initial state (a0 clamped into the
+// acceleration bounds, v0 >= 0 expected).
+std::vector<TrajectoryPoint> braking_profile(const MotionState& start, const SpeedLimits& limits,
+                                             double dt_s, int num_points);
+
+// One constant-jerk step of the paper's continuity equations.
+MotionState step_constant_jerk(const MotionState& state, double jerk, double dt_s);
+
+}  // namespace inlane

@@ -1,0 +1,62 @@
+#pragma once
+// What a Phase II plan says about itself: which rung of the fallback chain produced it,
+// how it ended, what it cost, and the trajectory on the time grid.
+#include <string>
+#include <vector>
+
+namespace inlane {
+
+// The fallback chain, in order: Ipopt, then NLopt SLSQP on the condensed problem, then
+// a jerk-limited braking profile that is feasible by construction.
+enum class Rung { Ipopt, Slsqp, Braking };
+
+enum class PlanStatus {
+  Optimal,         // a solver converged and every constraint holds (no slack used)
+  LeastViolation,  // infeasible start: the solver minimised the (L1) violation; slack used
+  Fallback,        // both solvers disabled or failed: the braking profile
+  InvalidInput,    // validate_input() refused the input; no trajectory
+};
+
+inline const char* to_string(Rung rung) {
+  switch (rung) {
+    case Rung::Ipopt: return "ipopt";
+    case Rung::Slsqp: return "slsqp";
+    case Rung::Braking: return "braking";
+  }
+  return "unknown";
+}
+
+inline const char* to_string(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::Optimal: return "optimal";
+    case PlanStatus::LeastViolation: return "least_violation";
+    case PlanStatus::Fallback: return "fallback";
+    case PlanStatus::InvalidInput: return "invalid_input";
+  }
+  return "unknown";
+}
+
+// One grid point; jerk is the constant jerk from this point to the next (0 at the last).
+struct TrajectoryPoint {
+  double t = 0.0;
+  double s = 0.0;
+  double v = 0.0;
+  double a = 0.0;
+  double jerk = 0.0;
+};
+
+struct PlanResult {
+  Rung rung = Rung::Braking;
+  PlanStatus status = PlanStatus::InvalidInput;
+  int iterations = 0;          // of the solver that produced the plan (0 for braking)
+  double solve_ms = 0.0;       // wall time of every attempt, failed ones included
+  double objective = 0.0;      // Phase II objective without the slack penalty
+  double max_violation = 0.0;  // largest constraint violation of the plan (slack included)
+  double slack_used = 0.0;     // sum of slack variables (> 0 only for LeastViolation)
+  std::string message;         // why this rung (earlier rungs' failures), or the input error
+  std::vector<TrajectoryPoint> trajectory;
+
+  bool ok() const { return status != PlanStatus::InvalidInput; }
+};
+
+}  // namespace inlane
