@@ -2,7 +2,8 @@
 # Rebuilds every SUMO net of nets/: writes the plain-XML sources with generate_sources.py,
 # then runs netconvert on each *.netccfg. Deterministic: same inputs, same bytes (except
 # the date in netconvert's header comment).
-#   nets/build.sh            rebuild in place (nets/)
+#   nets/build.sh            rebuild in place (nets/; files whose content is unchanged
+#                            are left untouched)
 #   nets/build.sh OUTDIR     build into OUTDIR instead
 #   nets/build.sh --check    build into a temporary directory and fail if any committed
 #                            source or net differs (netconvert's header comment ignored)
@@ -47,4 +48,19 @@ if [ "${1:-}" = "--check" ]; then
   exit $status
 fi
 
-build_into "${1:-$here}"
+if [ -n "${1:-}" ]; then
+  build_into "$1"
+  exit 0
+fi
+# In place: build aside, then replace only the files whose content changed, so that a
+# rebuild of unchanged sources leaves the committed files (and their dates) alone.
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+build_into "$tmp" >/dev/null
+for built in "$tmp"/*.nod.xml "$tmp"/*.edg.xml "$tmp"/*.net.xml; do
+  target="$here/$(basename "$built")"
+  if [ ! -e "$target" ] || ! cmp -s <(strip_header "$built") <(strip_header "$target"); then
+    cp "$built" "$target"
+    echo "nets/build.sh: rebuilt nets/$(basename "$built")"
+  fi
+done

@@ -21,6 +21,7 @@ class Path:
         self.heading = math.radians(heading_deg)
         self.points = [(self.x, self.y)]
         self.marks = []
+        self.mark_headings = []
 
     def straight(self, length_m, step_m=None):
         pieces = 1 if step_m is None else max(1, math.ceil(length_m / step_m))
@@ -49,6 +50,7 @@ class Path:
     def mark(self):
         """Remembers the current vertex as an edge boundary (see split())."""
         self.marks.append(len(self.points) - 1)
+        self.mark_headings.append(math.degrees(self.heading))
         return self
 
     def split(self):
@@ -167,7 +169,39 @@ def mountain():
     return net
 
 
-NETS = [uturn, signal, mountain]
+def scurve_traffic():
+    """Two-lane one-way road of S-bends (R 60-100 m, lane centres +-1.6 m off that), 20 m/s,
+    with off-ramps at join1 and join3 and an on-ramp at join2: traffic bound for an exit
+    has to change into the right lane, i.e. it cuts in ahead of whoever drives there."""
+    road = (Path(0, 0, 0)
+            .straight(150).arc(80, 60).arc(80, -120).arc(80, 60).mark()
+            .straight(100).arc(60, -90).arc(60, 90).mark()
+            .straight(150).arc(100, 45).arc(100, -90).arc(100, 45).mark()
+            .straight(80).arc(70, -60).arc(70, 120).arc(70, -60).straight(200))
+    pieces = road.split()
+    net = NetSource("scurve-traffic", f"Two-lane S-bends, {road.length():.0f} m, "
+                                      "R 60-100 m, 20 m/s, with ramps.")
+    node_ids = ["west"] + [f"join{i}" for i in range(1, len(pieces))] + ["east"]
+    for i, node_id in enumerate(node_ids):
+        point = pieces[0][0] if i == 0 else pieces[i - 1][-1]
+        net.node(node_id, point, "dead_end" if i in (0, len(pieces)) else "priority")
+    for i, points in enumerate(pieces):
+        net.edge(f"s{i}", node_ids[i], node_ids[i + 1], points, lanes=2, speed=20.0)
+    ramp_angle_deg, ramp_m = 15.0, 120.0
+    for junction in (1, 3):  # off-ramps leave to the right
+        (x, y), heading = pieces[junction - 1][-1], road.mark_headings[junction - 1]
+        ramp = Path(x, y, heading - ramp_angle_deg).straight(ramp_m)
+        net.node(f"exit{junction}_end", ramp.points[-1], "dead_end")
+        net.edge(f"exit{junction}", f"join{junction}", f"exit{junction}_end", ramp.points,
+                 speed=20.0)
+    (x, y), heading = pieces[1][-1], road.mark_headings[1]  # on-ramp joins from the right
+    back = math.radians(heading + 180 + ramp_angle_deg)
+    start = (x + ramp_m * math.cos(back), y + ramp_m * math.sin(back))
+    net.node("entry2_start", start, "dead_end")
+    net.edge("entry2", "entry2_start", "join2", [start, (x, y)], speed=20.0)
+    return net
+
+NETS = [uturn, signal, mountain, scurve_traffic]
 
 if __name__ == "__main__":
     if len(sys.argv) != 2:

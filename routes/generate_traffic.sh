@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Regenerates the random traffic of the scenarios with SUMO's own randomTrips.py (fixed
+# seeds, so the same files come out). Run after nets/build.sh changed a net.
+#   routes/generate_traffic.sh
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+export SUMO_HOME=${SUMO_HOME:-/usr/share/sumo}
+random_trips=$SUMO_HOME/tools/randomTrips.py
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+cd "$here"
+
+trips() {  # trips NET ROUTE_FILE randomTrips-options...
+  local net=$1 out=$2
+  shift 2
+  /usr/bin/python3 "$random_trips" --net-file "../nets/$net.net.xml" \
+    --route-file "$out" --output-trip-file "$scratch/$out.trips.xml" --seed 42 "$@" >/dev/null
+  echo "$out: $(grep -c '<vehicle ' "$out") vehicles"
+}
+
+# scurve-traffic: faster-than-the-ego drivers (speedFactor ~1.2) that keep right eagerly,
+# entering at the west end and the on-ramp, leaving at the east end or the off-ramps.
+scurve_attrs='departLane="random" departSpeed="max" speedFactor="normc(1.2,0.1,0.8,1.5)" lcKeepRight="5"'
+# A burst at t = 0.1-1.1 s anywhere on the road, so the ego meets traffic ahead at once...
+trips scurve-traffic scurve-traffic.prefill.rou.xml --begin 0.1 --end 1.1 --period 0.015 \
+  --random-departpos --prefix pre --vehicle-class passenger --trip-attributes "$scurve_attrs"
+# ...then a steady stream from the fringe (about 5000 vehicles/h).
+trips scurve-traffic scurve-traffic.traffic.rou.xml --begin 1 --end 600 --period 0.7 \
+  --fringe-factor 10 --prefix car --vehicle-class passenger --trip-attributes "$scurve_attrs"
