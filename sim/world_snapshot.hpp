@@ -4,12 +4,11 @@
 #include <string>
 #include <vector>
 
+#include "planner/point2.hpp"
+
 namespace inlane::sim {
 
-struct Point2 {
-  double x = 0.0;
-  double y = 0.0;
-};
+using Point2 = inlane::Point2;
 
 // SUMO reports the FRONT bumper position; heading is mathematical (rad, x axis, CCW).
 struct VehicleState {

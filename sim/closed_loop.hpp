@@ -1,0 +1,40 @@
+#pragma once
+// The closed loop: step SUMO, read the world, keep the guide line, let the controller
+// command the ego's speed, log one row per step, summarise the run.
+#include <memory>
+#include <string>
+
+#include "planner/speed_limits.hpp"
+#include "sim/controller.hpp"
+#include "sim/guide_line_tracker.hpp"
+#include "sim/run_summary.hpp"
+#include "sim/sumo_session.hpp"
+#include "sim/sumo_world_reader.hpp"
+
+namespace inlane::sim {
+
+struct ClosedLoopOptions {
+  SumoSessionOptions sumo;
+  std::string ego_id = "ego";
+  std::string controller_name = "planner";  // for the summary
+  std::string preset_name = "comfort";
+  double horizon_s = 8.0;
+  double end_s = -1.0;               // stop at this SUMO time; negative: the config's end
+  double depart_timeout_s = 300.0;    // SUMO seconds to wait for the ego to appear
+  std::string out_dir;
+  WorldReaderOptions reader;
+  GuideLineTrackerOptions guide;
+  SpeedLimits limits;                // envelope and metrics (a_c,max) for both controllers
+  double envelope_decel_mps2 = 2.0;
+  bool progress = false;             // a progress line on stderr
+};
+
+// The guide-line builder both controllers share (Phase I on the lanes ahead).
+GuideLineBuilder phase_one_builder();
+
+// Runs to the end and writes DIR/steps.csv (as it goes), DIR/summary.json and the
+// report files (run_artifacts.hpp). Never throws for SUMO or planner trouble: the
+// summary says what happened (complete=false with the reason).
+RunSummary run_closed_loop(const ClosedLoopOptions& options, Controller& controller);
+
+}  // namespace inlane::sim

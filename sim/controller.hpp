@@ -1,0 +1,47 @@
+#pragma once
+// A speed controller for the ego: either SUMO's own driver (no command) or the planner.
+#include <optional>
+#include <string>
+
+#include "planner/speed_envelope.hpp"
+#include "sim/guide_line_tracker.hpp"
+#include "sim/world_snapshot.hpp"
+
+namespace inlane::sim {
+
+class RunArtifacts;
+
+struct ControlInput {
+  const WorldSnapshot& world;
+  const GuideLineTracker& guide;
+  const SpeedEnvelope& envelope;  // of guide.line(), same for both controllers
+  bool line_rebuilt = false;      // the guide line changed since the last step
+  double step_s = 0.1;
+  RunArtifacts* artifacts = nullptr;  // where to record plan snapshots (may be null)
+  LaneLookup lanes;                   // static lane data (neighbours' lanes ahead)
+};
+
+struct ControlOutput {
+  std::optional<double> speed_mps;  // speed at the end of the next step; none: SUMO drives
+  std::string rung = "sumo";
+  double solve_ms = 0.0;
+};
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  virtual const char* name() const = 0;
+  // Called once, the first step the ego is in the network (e.g. to set its speed mode).
+  virtual void on_departure(const std::string& /*ego_id*/) {}
+  virtual ControlOutput control(const ControlInput& input) = 0;
+};
+
+// The baseline: the ego's own SUMO car-following model (Krauss unless its vType says
+// otherwise), untouched.
+class SumoController final : public Controller {
+ public:
+  const char* name() const override { return "sumo"; }
+  ControlOutput control(const ControlInput&) override { return {}; }
+};
+
+}  // namespace inlane::sim

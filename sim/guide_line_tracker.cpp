@@ -1,0 +1,112 @@
+#include "sim/guide_line_tracker.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace inlane::sim {
+
+GuideLineTracker::GuideLineTracker(const GuideLineTrackerOptions& options, GuideLineBuilder builder,
+                                   LaneLookup lanes)
+    : options_(options), builder_(std::move(builder)), lookup_(std::move(lanes)) {}
+
+bool GuideLineTracker::needs_rebuild(const EgoState& ego, const LaneChain& chain) const {
+  if (line_.empty()) return true;
+  const int index = lanes_.index_of(ego.lane_id, ego_lane_index_);
+  if (index < 0) return true;  // lane change, reroute, or we drove off the line's lanes
+  // The lanes ahead must still be the line's lanes (overlap compared).
+  for (size_t k = 0; k < chain.lane_ids.size() && index + k < lanes_.lanes.size(); ++k)
+    if (chain.lane_ids[k] != lanes_.lanes[index + k].lane_id) return true;
+  const auto path_s = lanes_.s_at(ego.lane_id, ego.lane_pos_m, index);
+  const double remaining = lanes_.length() - path_s.value_or(0.0);
+  if (remaining >= options_.lookahead_m) return false;
+  // Short of road ahead: worth rebuilding only if the lanes go on beyond the line.
+  double chain_length = 0.0;
+  for (const auto& id : chain.lane_ids) chain_length += lookup_(id).length_m;
+  return chain_length - ego.lane_pos_m > remaining + 1.0;
+}
+
+void GuideLineTracker::rebuild(const EgoState& ego, const LaneChain& chain) {
+  const auto start = std::chrono::steady_clock::now();
+  const double back = std::max(0.0, ego.lane_pos_m - options_.behind_m);
+  const double start_pos = std::floor(back / options_.start_chunk_m) * options_.start_chunk_m;
+  const double wanted = (ego.lane_pos_m - start_pos) + options_.lookahead_m + options_.extension_m;
+  LaneSequence lanes = make_lane_sequence(chain.lane_ids, lookup_, start_pos, wanted);
+  lanes.complete = chain.complete;
+  if (lanes.path.empty()) throw std::runtime_error("lane '" + ego.lane_id + "' has no usable shape");
+  GuideLine line = builder_(lanes.path.points());
+  if (!line_.empty()) {
+    // The new line starts behind the ego, on the old line: continue its route distance.
+    const GuidePoint p = line.evaluate(0.0);
+    route_offset_m_ += line_.project(p.x, p.y, std::max(0.0, ego_s_ - options_.behind_m)).s;
+  }
+  lanes_ = std::move(lanes);
+  line_ = std::move(line);
+  ego_lane_index_ = 0;
+  road_ends_ = lanes_.length() + 1e-6 < wanted;
+  ++builds_;
+  last_build_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  max_build_ms_ = std::max(max_build_ms_, last_build_ms_);
+}
+
+bool GuideLineTracker::update(const EgoState& ego) {
+  const LaneChain chain = chain_lanes(ego.lane_id, ego.continuation_lanes, lookup_);
+  bool rebuilt = false;
+  if (needs_rebuild(ego, chain)) {
+    rebuild(ego, chain);
+    rebuilt = true;
+  }
+  const int index = lanes_.index_of(ego.lane_id, ego_lane_index_);
+  if (index >= 0) ego_lane_index_ = index;
+  // The lane position gives a hint that keeps the projection on the right leg of a
+  // U-turn; the projection itself is on the smoothed line.
+  const auto path_s = lanes_.s_at(ego.lane_id, ego.lane_pos_m, ego_lane_index_);
+  const double hint = rebuilt || !path_s ? path_s.value_or(0.0) : *path_s;
+  const FrenetPoint f = line_.project(ego.x, ego.y, hint);
+  ego_s_ = f.s;
+  ego_d_ = f.d;
+  return rebuilt;
+}
+
+double GuideLineTracker::line_s_of_path_s(double path_s) const {
+  const Point2 p = lanes_.path.point_at(path_s);
+  return line_.project(p.x, p.y, path_s).s;
+}
+
+std::optional<double> GuideLineTracker::s_of(const std::string& lane_id, double lane_pos_m) const {
+  const auto path_s = lanes_.s_at(lane_id, lane_pos_m, ego_lane_index_);
+  if (!path_s) return std::nullopt;
+  return line_s_of_path_s(*path_s);
+}
+
+std::vector<SpeedLimitZone> GuideLineTracker::speed_limit_zones() const {
+  std::vector<SpeedLimitZone> zones;
+  for (const auto& lane : lanes_.lanes) {
+    if (lane.shape_length_m <= 0.0) continue;
+    const double begin = lane.start_s;
+    const double end = lane.start_s + lane.shape_length_m;
+    // Merge neighbours with the same limit (internal lanes usually share it).
+    if (!zones.empty() && zones.back().v_max_mps == lane.speed_limit_mps) {
+      zones.back().s_end_m = end;
+      continue;
+    }
+    zones.push_back({begin, end, lane.speed_limit_mps});
+  }
+  // Polyline arc length ~ guide-line arc length; map the joints by projection.
+  for (auto& zone : zones) {
+    zone.s_begin_m = line_s_of_path_s(zone.s_begin_m);
+    zone.s_end_m = line_s_of_path_s(zone.s_end_m);
+  }
+  if (!zones.empty()) {
+    zones.front().s_begin_m = 0.0;
+    zones.back().s_end_m = std::max(zones.back().s_end_m, line_.length());
+  }
+  return zones;
+}
+
+// Polyline and guide-line arc lengths agree to within the smoothing; a lane's limit
+// changes at its joints, where that difference does not matter.
+double GuideLineTracker::speed_limit_at(double s) const { return lanes_.speed_limit_at(s); }
+
+}  // namespace inlane::sim

@@ -1,0 +1,81 @@
+#pragma once
+// The guide line the ego drives on: Phase I over the lanes ahead, built once per lane
+// sequence and reused until the sequence changes (lane change, reroute) or the ego
+// nears its end. Both controllers use the same tracker, so metrics use the same line.
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planner/guide_line.hpp"
+#include "planner/speed_limits.hpp"
+#include "sim/lane_sequence.hpp"
+#include "sim/world_snapshot.hpp"
+
+namespace inlane::sim {
+
+struct GuideLineTrackerOptions {
+  // The line covers at least this much road ahead of the ego at every step.
+  double lookahead_m = 400.0;
+  // Each build covers lookahead_m + extension_m, so rebuilds are that far apart.
+  double extension_m = 400.0;
+  // Road kept behind the ego's front bumper; the start is rounded down to a multiple
+  // of start_chunk_m of lane position, so both controllers start their lines alike.
+  double behind_m = 15.0;
+  double start_chunk_m = 25.0;
+};
+
+// Phase I: a centre-line polyline (dense or sparse) to a smoothed guide line. Throws
+// on failure.
+using GuideLineBuilder = std::function<GuideLine(const std::vector<Point2>& polyline)>;
+
+class GuideLineTracker {
+ public:
+  GuideLineTracker(const GuideLineTrackerOptions& options, GuideLineBuilder builder, LaneLookup lanes);
+
+  // Rebuilds when needed and locates the ego; returns true when the line was rebuilt
+  // (arc lengths of the previous line are then meaningless).
+  bool update(const EgoState& ego);
+
+  bool ready() const { return !line_.empty(); }
+  const GuideLine& line() const { return line_; }
+  const LaneSequence& lanes() const { return lanes_; }
+  double ego_s() const { return ego_s_; }          // front bumper arc length on line()
+  double ego_lateral_m() const { return ego_d_; }  // signed offset from the line
+  // Distance along the route (from the first line's start) of line() at s = 0, so that
+  // offset + s is continuous across rebuilds (steps.csv's s, guide_line.csv's s).
+  double route_offset_m() const { return route_offset_m_; }
+  // Arc length on line() of a lane position; nullopt if the lane is not on the line.
+  std::optional<double> s_of(const std::string& lane_id, double lane_pos_m) const;
+  // Speed-limit zones of the lanes, in line() arc length.
+  std::vector<SpeedLimitZone> speed_limit_zones() const;
+  double speed_limit_at(double s) const;
+
+  int builds() const { return builds_; }
+  double last_build_ms() const { return last_build_ms_; }
+  double max_build_ms() const { return max_build_ms_; }
+  // True when the lanes ahead end within the line (route end or dead end).
+  bool road_ends_on_line() const { return road_ends_; }
+
+ private:
+  bool needs_rebuild(const EgoState& ego, const LaneChain& chain) const;
+  void rebuild(const EgoState& ego, const LaneChain& chain);
+  // Polyline arc length -> guide-line arc length, by projection.
+  double line_s_of_path_s(double path_s) const;
+
+  GuideLineTrackerOptions options_;
+  GuideLineBuilder builder_;
+  LaneLookup lookup_;
+  LaneSequence lanes_;
+  GuideLine line_;
+  int ego_lane_index_ = 0;
+  double ego_s_ = 0.0;
+  double ego_d_ = 0.0;
+  double route_offset_m_ = 0.0;
+  bool road_ends_ = false;
+  int builds_ = 0;
+  double last_build_ms_ = 0.0;
+  double max_build_ms_ = 0.0;
+};
+
+}  // namespace inlane::sim

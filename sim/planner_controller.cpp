@@ -1,0 +1,174 @@
+#include "sim/planner_controller.hpp"
+
+#include <libsumo/libsumo.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "sim/run_artifacts.hpp"
+
+namespace inlane::sim {
+namespace {
+
+// Below this speed a yellow light is always stopped for.
+constexpr double kComfortDecelForYellow_mps2 = 3.0;
+
+// State of a plan at time t (grid times from 0), linear between grid points.
+TrajectoryPoint plan_at(const std::vector<TrajectoryPoint>& trajectory, double t) {
+  if (trajectory.empty()) return {};
+  if (t <= trajectory.front().t) return trajectory.front();
+  for (size_t i = 1; i < trajectory.size(); ++i) {
+    if (t <= trajectory[i].t) {
+      const auto& p = trajectory[i - 1];
+      const auto& q = trajectory[i];
+      const double u = (t - p.t) / std::max(q.t - p.t, 1e-9);
+      return {t, p.s + u * (q.s - p.s), p.v + u * (q.v - p.v), p.a + u * (q.a - p.a), p.jerk};
+    }
+  }
+  return trajectory.back();
+}
+
+}  // namespace
+
+PlannerController::PlannerController(PlannerControllerOptions options)
+    : options_(std::move(options)), limits_(options_.limits), v_ref_mps_(options_.default_v_ref_mps) {}
+
+void PlannerController::on_departure(const std::string& ego_id) {
+  libsumo::Vehicle::setSpeedMode(ego_id, options_.speed_mode);
+  const std::string v_ref_text = libsumo::Vehicle::getParameter(ego_id, "inlane.vref");
+  if (!v_ref_text.empty()) {
+    try {
+      size_t used = 0;
+      const double value = std::stod(v_ref_text, &used);
+      if (used != v_ref_text.size() || !std::isfinite(value) || value <= 0.0) throw std::invalid_argument("");
+      v_ref_mps_ = value;
+    } catch (const std::exception&) {
+      throw std::invalid_argument("vehicle '" + ego_id + "' param inlane.vref: expected a speed in m/s > 0, got '" +
+                                  v_ref_text + "'");
+    }
+  }
+  limits_.v_max_mps = std::min(limits_.v_max_mps, libsumo::Vehicle::getMaxSpeed(ego_id));
+}
+
+std::vector<PredictedVehicle> PlannerController::predict_neighbours(const ControlInput& input) const {
+  std::vector<PredictedVehicle> out;
+  out.reserve(input.world.neighbours.size());
+  for (const auto& n : input.world.neighbours) {
+    const LaneChain chain = chain_lanes(n.lane_id, n.continuation_lanes, input.lanes);
+    const double wanted = predicted_travel_m(n, options_.predictor) + n.length_m + 5.0;
+    const LaneSequence lanes = make_lane_sequence(chain.lane_ids, input.lanes, n.lane_pos_m, wanted);
+    // Lanes that end before the prediction does: at the end of its route it leaves the
+    // scene; where only our knowledge ends (a lane change it must make) it waits.
+    const PathEnd end = chain.complete ? PathEnd::Leaves : PathEnd::Holds;
+    out.push_back(predict_along_path(n, lanes.path, end, options_.predictor));
+  }
+  return out;
+}
+
+std::optional<double> PlannerController::stop_target(const ControlInput& input) const {
+  const auto& ego = input.world.ego;
+  const double s0 = input.guide.ego_s();
+  std::optional<double> target;
+  for (const auto& signal : input.world.signals) {
+    const bool yellow = signal.state == 'y' || signal.state == 'Y';
+    const double braking_needed = ego.speed_mps * ego.speed_mps / (2.0 * std::max(signal.distance_m, 0.1));
+    // A yellow light too close to stop comfortably is passed.
+    if (yellow && braking_needed > kComfortDecelForYellow_mps2) continue;
+    const double s = s0 + signal.distance_m - options_.stop_margin_m;
+    target = std::min(target.value_or(s), s);
+    break;
+  }
+  for (const auto& stop : input.world.stops) {
+    const auto s_stop = input.guide.s_of(stop.lane_id, stop.end_pos_m);
+    if (!s_stop) continue;  // beyond the line: a later build sees it
+    const double s = *s_stop - options_.stop_margin_m;
+    // A stop we already stand at (SUMO holds us there) keeps us at rest.
+    target = std::min(target.value_or(s), std::max(s, s0));
+    break;
+  }
+  return target;
+}
+
+ControlOutput PlannerController::control(const ControlInput& input) {
+  const auto start = std::chrono::steady_clock::now();
+  const auto& ego = input.world.ego;
+  if (input.line_rebuilt || !planner_) {
+    SpeedPlannerSettings settings;
+    planner_ = std::make_unique<SpeedPlanner>(input.guide.line(), settings, input.guide.speed_limit_zones());
+    have_plan_ = false;
+  }
+
+  SpeedPlannerInput in;
+  in.horizon_s = options_.horizon_s;
+  in.dt_s = options_.dt_s;
+  in.limits = limits_;
+  in.weights = preset_weights(options_.preset);
+  in.v_ref_mps = std::min(v_ref_mps_ > 0.0 ? v_ref_mps_ : ego.allowed_speed_mps, limits_.v_max_mps);
+  const double elapsed = input.world.time_s - last_plan_time_s_;
+  // s and v are measured; the acceleration is the plan's (SUMO reports the mean over the
+  // last step, which lags a jerk-limited plan by half a step).
+  in.start.s = input.guide.ego_s();
+  in.start.v = std::max(0.0, ego.speed_mps);
+  in.start.a = ego.accel_mps2;
+  if (have_plan_) {
+    const TrajectoryPoint expected = plan_at(last_plan_.trajectory, elapsed);
+    if (std::abs(expected.v - ego.speed_mps) < 0.05) in.start.a = expected.a;
+  }
+  in.start.a = std::clamp(in.start.a, limits_.a_min_mps2, limits_.a_max_mps2);
+
+  // Neighbours -> path-time graph -> s_free(t).
+  TimeGrid grid;
+  grid.t0_s = 0.0;
+  grid.dt_s = options_.dt_s;
+  grid.num_points = in.num_points();
+  PathTimeOptions pt = options_.path_time;
+  pt.ego_max_speed_mps = limits_.v_max_mps;
+  pt.ego_max_accel_mps2 = limits_.a_max_mps2;
+  pt.ego_max_decel_mps2 = -limits_.a_min_mps2;
+  const auto predictions = predict_neighbours(input);
+  const PathTimeGraph graph = build_path_time_graph(input.guide.line(), EgoGeometry{ego.length_m, ego.width_m},
+                                                    in.start.s, in.start.v, predictions, grid, pt);
+  in.s_min = graph.s_min;
+  in.s_max = graph.s_max;
+
+  if (const auto stop_s = stop_target(input)) {
+    const double distance = *stop_s - in.start.s;
+    // Resting within the horizon is the Stop task; a stop farther than the distance a
+    // linear slow-down over the horizon covers is only a bound (and caps v_ref) for now.
+    if (distance <= 0.5 * in.start.v * in.horizon_s + 15.0) {
+      in.task = SpeedTask::Stop;
+      in.stop_s = std::max(*stop_s, in.start.s);
+    } else {
+      in.v_ref_mps = std::min(in.v_ref_mps, std::sqrt(2.0 * 1.5 * distance));
+    }
+    for (auto& s_max : in.s_max) s_max = std::min(s_max, std::max(*stop_s, in.start.s));
+    for (size_t i = 0; i < in.s_max.size(); ++i) in.s_min[i] = std::min(in.s_min[i], in.s_max[i]);
+  }
+
+  const std::string invalid = planner_->validate_input(in);
+  PlanResult plan;
+  if (!invalid.empty()) {
+    // Our own input is wrong (a bug, not solver trouble): stop the run with the message.
+    throw std::runtime_error("planner input: " + invalid);
+  }
+  plan = have_plan_ ? planner_->replan(in, elapsed) : planner_->plan(in);
+  last_plan_ = plan;
+  have_plan_ = !plan.trajectory.empty();
+  last_plan_time_s_ = input.world.time_s;
+
+  ControlOutput out;
+  out.rung = to_string(plan.rung);
+  out.speed_mps = std::max(0.0, plan_at(plan.trajectory, input.step_s).v);
+  out.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+
+  if (input.artifacts && input.world.time_s - last_snapshot_time_s_ >= options_.snapshot_period_s - 1e-9) {
+    last_snapshot_time_s_ = input.world.time_s;
+    input.artifacts->write_plan(input.world.time_s, input.guide.route_offset_m(), plan);
+    input.artifacts->write_path_time(input.world.time_s, input.guide.route_offset_m(), graph);
+  }
+  return out;
+}
+
+}  // namespace inlane::sim

@@ -1,0 +1,58 @@
+#pragma once
+// The `planner` controller: neighbours -> predictions -> path-time graph -> Phase II
+// (warm-started replan) -> the speed at the end of the next step, every SUMO step.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planner/path_time_graph.hpp"
+#include "planner/speed_planner.hpp"
+#include "planner/speed_presets.hpp"
+#include "sim/controller.hpp"
+#include "sim/predictor.hpp"
+
+namespace inlane::sim {
+
+// The speed mode the planner drives with (Vehicle::setSpeedMode bits): SUMO keeps its
+// safe speed (bit 0: never closer than its car-following model allows), right of way at
+// junctions (bit 3) and braking for red lights (bit 4); its acceleration and
+// deceleration limits (bits 1, 2) are off so that the plan's speed is applied as planned.
+constexpr int kPlannerSpeedMode = 0b011001;
+
+struct PlannerControllerOptions {
+  SpeedPreset preset = SpeedPreset::Comfort;
+  double horizon_s = 8.0;
+  double dt_s = 0.1;  // Phase II grid
+  SpeedLimits limits;
+  PredictorOptions predictor;
+  PathTimeOptions path_time;
+  double default_v_ref_mps = -1.0;     // when the ego has no inlane.vref param: the lane limit
+  double stop_margin_m = 0.5;          // rest this far before a stop line
+  double snapshot_period_s = 1.0;      // plans.csv / path_time.csv every this many seconds
+  int speed_mode = kPlannerSpeedMode;
+};
+
+class PlannerController final : public Controller {
+ public:
+  explicit PlannerController(PlannerControllerOptions options);
+  const char* name() const override { return "planner"; }
+  void on_departure(const std::string& ego_id) override;
+  ControlOutput control(const ControlInput& input) override;
+
+ private:
+  std::vector<PredictedVehicle> predict_neighbours(const ControlInput& input) const;
+  // Stop task from signals and <stop>s: the guide-line s where the front must rest.
+  std::optional<double> stop_target(const ControlInput& input) const;
+
+  PlannerControllerOptions options_;
+  SpeedLimits limits_;  // options_.limits with v_max capped by the vType's maxSpeed
+  double v_ref_mps_ = -1.0;
+  std::unique_ptr<SpeedPlanner> planner_;
+  PlanResult last_plan_;
+  bool have_plan_ = false;
+  double last_plan_time_s_ = 0.0;
+  double last_snapshot_time_s_ = -1e300;
+};
+
+}  // namespace inlane::sim
