@@ -12,8 +12,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 // Boundary points of a footprint are at most this far apart along its edges, so that
 // its Frenet image stays close to a polygon on bends of a few metres' radius.
-constexpr double kMaxEdgeStepM = 2.5;
-constexpr int kMaxPiecesPerEdge = 8;
+constexpr double kMaxEdgeStepM = 1.0;
+constexpr int kMaxPiecesPerEdge = 16;
 constexpr int kMaxBoundaryPoints = 4 * kMaxPiecesPerEdge;
 
 double wrap_angle(double a) {
@@ -185,22 +185,30 @@ std::optional<BlockedInterval> project_footprint(const LineProjector& projector,
     }
   }
 
-  // s range of (Frenet polygon) ∩ (|d| < half_w): inside vertices and edge crossings of
-  // the strip's two borders. Touching the border does not block.
+  // s range of (Frenet polygon) ∩ (|d| < half_w): each edge, linear in (s, d), is
+  // clipped to the open strip; the clipped pieces' ends are the candidates. An edge that
+  // only touches a border does not block; one from border to border crosses the strip.
   double s_lo = std::numeric_limits<double>::infinity();
   double s_hi = -std::numeric_limits<double>::infinity();
-  auto take = [&](double s) {
-    s_lo = std::min(s_lo, s);
-    s_hi = std::max(s_hi, s);
-  };
   for (int j = 0; j < count; ++j) {
     const int k = (j + 1) % count;
-    if (std::abs(pd[j]) < half_w) take(ps[j]);
-    for (const double border : {half_w, -half_w}) {
-      const double fj = pd[j] - border;
-      const double fk = pd[k] - border;
-      if ((fj < 0.0 && fk > 0.0) || (fj > 0.0 && fk < 0.0)) take(ps[j] + fj / (fj - fk) * (ps[k] - ps[j]));
+    const double slope = pd[k] - pd[j];
+    double u_lo = 0.0;
+    double u_hi = 1.0;
+    if (slope == 0.0) {
+      if (!(std::abs(pd[j]) < half_w)) continue;
+    } else {
+      double u1 = (-half_w - pd[j]) / slope;
+      double u2 = (half_w - pd[j]) / slope;
+      if (u1 > u2) std::swap(u1, u2);
+      u_lo = std::max(u_lo, u1);
+      u_hi = std::min(u_hi, u2);
+      if (!(u_lo < u_hi)) continue;
     }
+    const double a = ps[j] + u_lo * (ps[k] - ps[j]);
+    const double b = ps[j] + u_hi * (ps[k] - ps[j]);
+    s_lo = std::min(s_lo, std::min(a, b));
+    s_hi = std::max(s_hi, std::max(a, b));
   }
   if (!(s_lo <= s_hi)) return std::nullopt;
   if (s_hi < 0.0 || s_lo > projector.length()) return std::nullopt;

@@ -94,7 +94,7 @@ struct BoxFoot {
   double relative_heading = 0.0;  // box heading minus line heading, in (-pi, pi]
 };
 
-// Projects the box's boundary (corners, and edge points at most 2.5 m apart) onto the
+// Projects the box's boundary (corners, and edge points at most 1 m apart) onto the
 // line, starting at hint_index (updated), and returns the s range of the part of its
 // Frenet image inside |d| <= corridor_half_width_m, clamped to [0, length]; nullopt when
 // it does not overlap the corridor or lies wholly beyond the line's ends. Boxes clearly

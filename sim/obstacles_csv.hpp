@@ -1,7 +1,11 @@
 #pragma once
 // `--obstacles FILE.csv`: predicted vehicles from a CSV with the header
-// id,t,x,y,heading,length,width (centre x, y in m; heading in rad; t in s), rows of one
-// vehicle in increasing t. Errors name the file, the line and the field.
+// id,t,x,y,heading,length,width (columns in any order; x, y the vehicle's CENTRE in m,
+// heading in rad counter-clockwise from +x, t in s on the planner's clock, length and
+// width in m, the same on every row of a vehicle). Rows of one vehicle are in increasing
+// t; vehicles may interleave (e.g. written time step by time step). Blank lines are
+// skipped. The planner interpolates the poses onto its grid (planner/footprint.hpp).
+// A file with only the header means no obstacles.
 #include <string>
 #include <vector>
 

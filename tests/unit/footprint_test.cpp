@@ -1,0 +1,271 @@
+// Footprints and their projection onto the guide line: box geometry, interpolation of
+// predictions, the fast projector against GuideLine::project, and the blocked interval
+// against a brute-force oracle (dense interior points projected exactly).
+#include "planner/footprint.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+namespace inlane {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+GuideLine straight_line(double length_m) { return GuideLine({{0, 0, 0, 0, 0}, {length_m, 0, 0, 0, 0}}, {length_m}); }
+
+// Circle arc of radius_m from (0, 0) heading +x, turning left, in equal pieces.
+GuideLine circle_arc(double radius_m, double angle_rad, int pieces) {
+  std::vector<GuideKnot> knots;
+  std::vector<double> lengths(pieces, radius_m * angle_rad / pieces);
+  for (int i = 0; i <= pieces; ++i) {
+    const double phi = angle_rad * i / pieces;
+    knots.push_back({radius_m * std::sin(phi), radius_m * (1.0 - std::cos(phi)), phi, 1.0 / radius_m, 0.0});
+  }
+  return GuideLine(knots, lengths);
+}
+
+// Brute force: s range of interior points of the box whose exact |d| < half_width.
+std::optional<BlockedInterval> oracle_interval(const GuideLine& line, const OrientedBox& box, double half_width) {
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -lo;
+  const int nl = 150;
+  const int nw = 60;
+  const double c = std::cos(box.heading);
+  const double s = std::sin(box.heading);
+  const FrenetPoint centre = line.project(box.cx, box.cy);
+  for (int i = 0; i <= nl; ++i) {
+    for (int j = 0; j <= nw; ++j) {
+      const double a = box.length * (static_cast<double>(i) / nl - 0.5);
+      const double b = box.width * (static_cast<double>(j) / nw - 0.5);
+      const FrenetPoint f = line.project(box.cx + a * c - b * s, box.cy + a * s + b * c, centre.s);
+      if (std::abs(f.d) < half_width && f.s > 0.0 && f.s < line.length()) {
+        lo = std::min(lo, f.s);
+        hi = std::max(hi, f.s);
+      }
+    }
+  }
+  if (!(lo <= hi)) return std::nullopt;
+  return BlockedInterval{lo, hi};
+}
+
+TEST(OrientedBox, CornersAreCounterClockwiseFromFrontLeft) {
+  const OrientedBox box{10.0, 5.0, kPi / 2, 4.0, 2.0};
+  const auto c = box.corners();
+  EXPECT_NEAR(c[0][0], 9.0, 1e-12);   // front-left: ahead is +y, left is -x
+  EXPECT_NEAR(c[0][1], 7.0, 1e-12);
+  EXPECT_NEAR(c[1][0], 9.0, 1e-12);   // rear-left
+  EXPECT_NEAR(c[1][1], 3.0, 1e-12);
+  EXPECT_NEAR(c[2][0], 11.0, 1e-12);  // rear-right
+  EXPECT_NEAR(c[2][1], 3.0, 1e-12);
+  EXPECT_NEAR(c[3][0], 11.0, 1e-12);  // front-right
+  EXPECT_NEAR(c[3][1], 7.0, 1e-12);
+}
+
+TEST(Snapshot, InterpolatesPositionHeadingAndVelocityAndIsAbsentOutsideItsSpan) {
+  PredictedVehicle v{"a", 4.0, 1.6, {{1.0, 0.0, 0.0, 3.0}, {2.0, 10.0, 2.0, -3.0}, {3.0, 30.0, 2.0, -3.0}}};
+  std::size_t cursor = 0;
+  EXPECT_FALSE(snapshot_at(v, 0.99, cursor));
+  const auto mid = snapshot_at(v, 1.5, cursor);
+  ASSERT_TRUE(mid);
+  EXPECT_NEAR(mid->box.cx, 5.0, 1e-12);
+  EXPECT_NEAR(mid->box.cy, 1.0, 1e-12);
+  // 3.0 -> -3.0 rad is a 0.283 rad turn through pi, not 6 rad back through 0.
+  EXPECT_NEAR(std::abs(mid->box.heading), kPi, 1e-9);
+  EXPECT_NEAR(mid->vx, 10.0, 1e-12);
+  EXPECT_NEAR(mid->vy, 2.0, 1e-12);
+  EXPECT_DOUBLE_EQ(mid->box.length, 4.0);
+  EXPECT_DOUBLE_EQ(mid->box.width, 1.6);
+  const auto late = snapshot_at(v, 2.75, cursor);
+  ASSERT_TRUE(late);
+  EXPECT_NEAR(late->box.cx, 25.0, 1e-12);
+  EXPECT_NEAR(late->vx, 20.0, 1e-12);
+  const auto back_in_time = snapshot_at(v, 1.25, cursor);  // cursor must recover
+  ASSERT_TRUE(back_in_time);
+  EXPECT_NEAR(back_in_time->box.cx, 2.5, 1e-12);
+  EXPECT_TRUE(snapshot_at(v, 3.0, cursor));
+  EXPECT_FALSE(snapshot_at(v, 3.01, cursor));
+
+  const PredictedVehicle single{"b", 5.0, 1.8, {{2.0, 1.0, 1.0, 0.0}}};
+  EXPECT_TRUE(snapshot_at(single, 2.0));
+  EXPECT_FALSE(snapshot_at(single, 2.1));
+  EXPECT_FALSE(snapshot_at(PredictedVehicle{}, 0.0));
+}
+
+TEST(LineProjector, IsExactOnAStraightLineAndExtrapolatesPastTheEnds) {
+  const LineProjector projector(straight_line(100.0));
+  int hint = -1;
+  const LineFoot f = projector.project(42.3, -1.7, hint);
+  EXPECT_NEAR(f.s, 42.3, 1e-9);
+  EXPECT_NEAR(f.d, -1.7, 1e-9);
+  EXPECT_NEAR(f.theta, 0.0, 1e-12);
+  const LineFoot before = projector.project(-3.0, 0.5, hint);
+  EXPECT_NEAR(before.s, -3.0, 1e-9);
+  EXPECT_NEAR(before.d, 0.5, 1e-9);
+  const LineFoot after = projector.project(104.0, 0.0, hint);
+  EXPECT_NEAR(after.s, 104.0, 1e-9);
+}
+
+TEST(LineProjector, MatchesTheCircleAndGuideLineProjectOnBends) {
+  const double radius = 12.0;
+  const GuideLine arc = circle_arc(radius, kPi, 6);  // a hairpin
+  const LineProjector projector(arc);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> angle(0.05, kPi - 0.05);
+  std::uniform_real_distribution<double> offset(-5.0, 5.0);
+  int hint = -1;
+  for (int k = 0; k < 300; ++k) {
+    const double phi = angle(rng);
+    const double d = offset(rng);
+    const double r = radius - d;  // left of the line is towards the centre
+    const double x = r * std::sin(phi);
+    const double y = radius - r * std::cos(phi);
+    const LineFoot f = projector.project(x, y, hint);
+    EXPECT_NEAR(f.s, radius * phi, 2e-3) << "phi " << phi << " d " << d;
+    EXPECT_NEAR(f.d, d, 2e-3);
+    EXPECT_NEAR(f.theta, phi, 2e-3);
+    const FrenetPoint exact = arc.project(x, y, f.s);
+    EXPECT_NEAR(f.s, exact.s, 5e-3);
+    EXPECT_NEAR(f.d, exact.d, 5e-3);
+  }
+}
+
+TEST(LineProjector, FollowsAHintAlongAUTurnWithoutJumpingLegs) {
+  // Straight 30 m, a 180-degree arc of radius 4 m, straight 30 m back: the legs are 8 m
+  // apart. A point 3 m right of the outbound leg is 5 m from the return leg: the hint
+  // must keep it on the outbound leg.
+  const double r = 4.0;
+  std::vector<GuideKnot> knots{{0, 0, 0, 0, 0}, {30, 0, 0, 0, 0}};
+  std::vector<double> lengths{30.0};
+  for (int i = 1; i <= 4; ++i) {
+    const double phi = kPi * i / 4;
+    knots.push_back({30 + r * std::sin(phi), r * (1 - std::cos(phi)), phi, 1 / r, 0});
+    lengths.push_back(r * kPi / 4);
+  }
+  knots.push_back({0, 2 * r, kPi, 0, 0});
+  lengths.push_back(30.0);
+  // Curvature jumps at the arc's ends: a test line, not a smoothed one.
+  const GuideLine line(knots, lengths);
+  const LineProjector projector(line);
+  int hint = -1;
+  projector.project(5.0, 0.0, hint);  // start on the outbound leg
+  for (double x = 5.0; x < 25.0; x += 0.5) {
+    const LineFoot f = projector.project(x, 5.0, hint);  // left of outbound, right of return
+    EXPECT_NEAR(f.s, x, 1e-6);
+    EXPECT_NEAR(f.d, 5.0, 1e-6);
+  }
+}
+
+TEST(ProjectFootprint, AlignedBoxInTheLaneBlocksItsLength) {
+  const LineProjector projector(straight_line(100.0));
+  FootprintProjectionOptions options;
+  options.corridor_half_width_m = 0.9;
+  int hint = -1;
+  const auto blocked = project_footprint(projector, {20.0, 0.3, 0.0, 5.0, 1.8}, options, hint);
+  ASSERT_TRUE(blocked);
+  EXPECT_NEAR(blocked->s_lo, 17.5, 1e-9);
+  EXPECT_NEAR(blocked->s_hi, 22.5, 1e-9);
+  // Exactly as wide as the corridor and centred: its sides only touch the borders, but
+  // its ends cross the corridor.
+  const auto centred = project_footprint(projector, {20.0, 0.0, 0.0, 5.0, 1.8}, options, hint);
+  ASSERT_TRUE(centred);
+  EXPECT_NEAR(centred->s_lo, 17.5, 1e-9);
+  EXPECT_NEAR(centred->s_hi, 22.5, 1e-9);
+}
+
+TEST(ProjectFootprint, LateralOverlapOfTheRectanglesDecidesNotTheCentreDistance) {
+  const LineProjector projector(straight_line(100.0));
+  FootprintProjectionOptions options;
+  options.corridor_half_width_m = 0.9;
+  int hint = -1;
+  // Centre 1.79 m off the line: its edge is 0.01 m inside the ego's corridor.
+  EXPECT_TRUE(project_footprint(projector, {20.0, 1.79, 0.0, 5.0, 1.8}, options, hint));
+  EXPECT_FALSE(project_footprint(projector, {20.0, 1.81, 0.0, 5.0, 1.8}, options, hint));
+  EXPECT_FALSE(project_footprint(projector, {20.0, -1.81, 0.0, 5.0, 1.8}, options, hint));
+  // Centre 3 m off but turned 45 degrees towards the lane: its front corner is inside.
+  const OrientedBox turning{20.0, 3.0, -kPi / 4, 5.0, 1.8};
+  const auto blocked = project_footprint(projector, turning, options, hint);
+  ASSERT_TRUE(blocked);
+  const auto expected = oracle_interval(straight_line(100.0), turning, 0.9);
+  ASSERT_TRUE(expected);
+  EXPECT_NEAR(blocked->s_lo, expected->s_lo, 0.03);
+  EXPECT_NEAR(blocked->s_hi, expected->s_hi, 0.03);
+  EXPECT_GT(blocked->s_lo, 20.0);  // only the front part
+}
+
+TEST(ProjectFootprint, CrossingBoxBlocksItsWidthOnly) {
+  const LineProjector projector(straight_line(100.0));
+  FootprintProjectionOptions options;
+  int hint = -1;
+  const auto across = project_footprint(projector, {30.0, 2.0, kPi / 2, 5.0, 1.8}, options, hint);
+  ASSERT_TRUE(across);  // spans y in [-0.5, 4.5]
+  EXPECT_NEAR(across->s_lo, 29.1, 1e-9);
+  EXPECT_NEAR(across->s_hi, 30.9, 1e-9);
+  EXPECT_FALSE(project_footprint(projector, {30.0, 3.45, kPi / 2, 5.0, 1.8}, options, hint));
+}
+
+TEST(ProjectFootprint, MatchesTheBruteForceOracleOnBends) {
+  const GuideLine arc = circle_arc(15.0, kPi, 8);
+  const LineProjector projector(arc);
+  FootprintProjectionOptions options;
+  options.corridor_half_width_m = 0.9;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> angle(0.4, kPi - 0.4);
+  std::uniform_real_distribution<double> offset(-3.5, 3.5);
+  std::uniform_real_distribution<double> turn(-kPi, kPi);
+  int compared = 0;
+  int blocking = 0;
+  for (int k = 0; k < 60; ++k) {
+    const double phi = angle(rng);
+    const double r = 15.0 - offset(rng);
+    const OrientedBox box{r * std::sin(phi), 15.0 - r * std::cos(phi), phi + turn(rng), 4.5, 1.8};
+    int hint = -1;
+    const auto got = project_footprint(projector, box, options, hint);
+    const auto expected = oracle_interval(arc, box, 0.9);
+    ++compared;
+    ASSERT_EQ(got.has_value(), expected.has_value()) << "box " << k;
+    if (!got) continue;
+    ++blocking;
+    EXPECT_NEAR(got->s_lo, expected->s_lo, 0.05) << "box " << k;
+    EXPECT_NEAR(got->s_hi, expected->s_hi, 0.05) << "box " << k;
+  }
+  EXPECT_GT(blocking, 10);
+  EXPECT_LT(blocking, compared);
+}
+
+TEST(ProjectFootprint, OncomingCarInTheOtherLaneOfATightBendDoesNotBlock) {
+  const GuideLine arc = circle_arc(15.0, kPi, 8);
+  const LineProjector projector(arc);
+  FootprintProjectionOptions options;
+  int hint = -1;
+  for (double phi = 0.2; phi < kPi - 0.2; phi += 0.05) {
+    for (double d : {3.2, -3.2}) {  // inside and outside of the bend
+      const double r = 15.0 - d;
+      const OrientedBox box{r * std::sin(phi), 15.0 - r * std::cos(phi), phi + kPi, 5.0, 2.0};
+      EXPECT_FALSE(project_footprint(projector, box, options, hint)) << "phi " << phi << " d " << d;
+    }
+  }
+}
+
+TEST(ProjectFootprint, BeyondTheLineEndsNothingOrAClampedPart) {
+  const LineProjector projector(straight_line(50.0));
+  FootprintProjectionOptions options;
+  int hint = -1;
+  EXPECT_FALSE(project_footprint(projector, {60.0, 0.0, 0.0, 5.0, 1.8}, options, hint));
+  EXPECT_FALSE(project_footprint(projector, {-10.0, 0.0, 0.0, 5.0, 1.8}, options, hint));
+  const auto straddling = project_footprint(projector, {49.0, 0.0, 0.0, 5.0, 1.8}, options, hint);
+  ASSERT_TRUE(straddling);
+  EXPECT_NEAR(straddling->s_lo, 46.5, 1e-9);
+  EXPECT_NEAR(straddling->s_hi, 50.0, 1e-9);
+}
+
+TEST(LineProjector, RejectsAnEmptyLine) {
+  EXPECT_THROW(LineProjector(GuideLine{}), std::invalid_argument);
+  EXPECT_THROW(LineProjector(std::vector<GuidePoint>{{0, 0, 0, 0, 0, 0}}), std::invalid_argument);
+  EXPECT_THROW(LineProjector(std::vector<GuidePoint>{{1, 0, 0, 0, 0, 0}, {1, 1, 0, 0, 0, 0}}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace inlane
