@@ -27,3 +27,11 @@ trips scurve-traffic scurve-traffic.prefill.rou.xml --begin 0.1 --end 1.1 --peri
 # ...then a steady stream from the fringe (about 5000 vehicles/h).
 trips scurve-traffic scurve-traffic.traffic.rou.xml --begin 1 --end 600 --period 0.7 \
   --fringe-factor 10 --prefix car --vehicle-class passenger --trip-attributes "$scurve_attrs"
+
+# town: heavy traffic of default SUMO cars (speedDev 0.1) on random trips of at least
+# 300 m; a burst of 200 anywhere at t = 0.1-1.1 s, then one every 0.4 s (9000/h).
+town_attrs='departLane="best" departSpeed="max"'
+trips town town.prefill.rou.xml --begin 0.1 --end 1.1 --period 0.005 --random-departpos \
+  --min-distance 300 --prefix pre --trip-attributes "$town_attrs"
+trips town town.traffic.rou.xml --begin 1 --end 900 --period 0.4 --min-distance 300 \
+  --prefix car --trip-attributes "$town_attrs"
