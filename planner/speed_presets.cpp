@@ -29,7 +29,7 @@ SpeedWeights preset_weights(SpeedPreset preset) {
       w.accel = 1.0;
       w.jerk = 1.0;
       w.centripetal = 1.0;
-      w.ref_speed = 0.05;
+      w.ref_speed = 0.01;
       break;
     case SpeedPreset::Sport:
       // Lost speed dominates: uses the acceleration bounds to cover more ground.

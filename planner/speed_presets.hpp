@@ -12,9 +12,9 @@ struct SpeedWeights {
   double jerk = 1.0;          // w_j   * sum jerk_i^2
   double centripetal = 1.0;   // w_c   * sum (v_i^2 kappa(s_i))^2  (the paper's term, squared)
   double ref_speed = 1.0;     // w_v   * sum (v_i - v_ref)^2
-  double end_s = 0.0;         // w_s,task * (s_end - s_task)^2
-  double end_v = 0.0;         // w_v,task * (v_end - v_task)^2
-  double end_a = 0.0;         // w_a,task * (a_end - a_task)^2
+  double end_s = 1000.0;      // w_s,task * (s_end - s_task)^2  (stop task only)
+  double end_v = 1.0;         // w_v,task * (v_end - v_task)^2  (v_ref when cruising)
+  double end_a = 1.0;         // w_a,task * (a_end - a_task)^2
 };
 
 enum class SpeedPreset { Comfort, Sport };

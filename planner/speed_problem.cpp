@@ -56,8 +56,11 @@ SpeedProblem::SpeedProblem(SpeedProblemDefinition definition) : def_(std::move(d
       if (has_finite_side(def_.s_min, def_.s_max, i)) bounded.push_back(i);
     if (!bounded.empty()) {
       std::vector<double> lo(n, -kNlpInfinity), hi(n, kNlpInfinity);
-      if (!def_.s_min.empty()) lo = def_.s_min;
-      if (!def_.s_max.empty()) hi = def_.s_max;
+      for (int i = 0; i < n; ++i) {
+        if (!def_.s_min.empty() && def_.s_min[i] > -kNlpInfinity) lo[i] = def_.s_min[i] + def_.s_margin_m;
+        if (!def_.s_max.empty() && def_.s_max[i] < kNlpInfinity) hi[i] = def_.s_max[i] - def_.s_margin_m;
+        if (lo[i] > hi[i]) lo[i] = hi[i] = 0.5 * (lo[i] + hi[i]);
+      }
       sets_.push_back(std::make_unique<PathTimeConstraints>(layout_, bounded, lo, hi,
                                                             take_slacks(static_cast<int>(bounded.size()))));
     }
@@ -121,11 +124,12 @@ void SpeedProblem::variable_bounds(double* lo, double* hi) const {
     lo[L.s(i)] = -kNlpInfinity;
     hi[L.s(i)] = kNlpInfinity;
     if (!def_.soft) {
-      if (!def_.s_min.empty()) lo[L.s(i)] = def_.s_min[i];
-      if (!def_.s_max.empty()) hi[L.s(i)] = def_.s_max[i];
+      if (!def_.s_min.empty() && def_.s_min[i] > -kNlpInfinity) lo[L.s(i)] = def_.s_min[i] + def_.s_margin_m;
+      if (!def_.s_max.empty() && def_.s_max[i] < kNlpInfinity) hi[L.s(i)] = def_.s_max[i] - def_.s_margin_m;
+      if (lo[L.s(i)] > hi[L.s(i)]) lo[L.s(i)] = hi[L.s(i)] = 0.5 * (lo[L.s(i)] + hi[L.s(i)]);
     }
     lo[L.v(i)] = 0.0;
-    hi[L.v(i)] = lim.v_max_mps;
+    hi[L.v(i)] = std::max(0.0, lim.v_max_mps - def_.v_margin_mps);
     lo[L.a(i)] = lim.a_min_mps2;
     hi[L.a(i)] = lim.a_max_mps2;
   }

@@ -34,7 +34,13 @@ struct SpeedProblemDefinition {
   CurvatureFunction curvature;
   const SpeedEnvelope* end_envelope = nullptr;    // v_end^2 <= E(s_end)
   const SpeedEnvelope* limit_envelope = nullptr;  // v_i^2 <= L(s_i), i >= 1 (speed-limit zones)
-  double ac_margin_mps2 = 0.0;  // centripetal rows use ac_max - margin (between-point bulge)
+  // Margins that keep the constant-jerk motion inside the bounds BETWEEN grid points too:
+  // the centripetal rows use ac_max - ac_margin, v <= v_max - v_margin, and s_free shrinks
+  // by s_margin on each finite side (a quantity with both ends inside a bound bulges past
+  // it by at most max|second derivative| dt^2 / 8).
+  double ac_margin_mps2 = 0.0;
+  double v_margin_mps = 0.0;
+  double s_margin_m = 0.0;
   bool soft = false;            // slacks on centripetal, s_free and envelope rows
   double slack_weight = 1e4;    // L1 penalty per unit of violation
   // States [s.., v.., a..] to start from (3 n values); empty: the start state held.

@@ -1,0 +1,362 @@
+#include "planner/speed_planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <utility>
+
+#include "planner/braking_profile.hpp"
+#include "planner/speed_condensed_problem.hpp"
+#include "planner/speed_problem_guess.hpp"
+
+namespace inlane {
+namespace {
+
+constexpr int kMaxPoints = 20001;
+
+bool finite(double x) { return std::isfinite(x); }
+
+// The previous plan's constant-jerk motion sampled at elapsed + i dt; beyond its end
+// the last speed is held. Point 0 is replaced by the measured state.
+std::vector<TrajectoryPoint> shifted(const std::vector<TrajectoryPoint>& prev, double elapsed_s,
+                                     const MotionState& start, double dt, int n) {
+  std::vector<TrajectoryPoint> out(n);
+  const double prev_dt = prev.size() > 1 ? prev[1].t - prev[0].t : dt;
+  for (int i = 0; i < n; ++i) {
+    const double t = elapsed_s + i * dt;
+    const int m = static_cast<int>(std::floor(t / prev_dt + 1e-9));
+    MotionState x;
+    if (m + 1 < static_cast<int>(prev.size())) {
+      const TrajectoryPoint& p = prev[std::max(0, m)];
+      x = step_constant_jerk({p.s, p.v, p.a}, p.jerk, t - p.t);
+    } else {
+      const TrajectoryPoint& p = prev.back();
+      x = {p.s + p.v * (t - p.t), p.v, 0.0};
+    }
+    out[i] = {i * dt, x.s, std::max(0.0, x.v), x.a, 0.0};
+  }
+  out[0] = {0.0, start.s, start.v, start.a, 0.0};
+  for (int i = 0; i + 1 < n; ++i) out[i].jerk = (out[i + 1].a - out[i].a) / dt;
+  return out;
+}
+
+// Multipliers of a same-shaped earlier solve moved `shift` grid points earlier: each
+// per-interval block moves by its rows per interval, the tail repeats the last block.
+std::vector<double> shift_blocks(const std::vector<double>& values, const std::vector<int>& block_begin,
+                                 const std::vector<int>& block_rows, int intervals, int shift) {
+  std::vector<double> out = values;
+  for (size_t b = 0; b < block_begin.size(); ++b) {
+    const int rows = block_rows[b];
+    if (rows == 0 || rows % intervals != 0) continue;
+    const int per = rows / intervals;
+    for (int r = 0; r < rows; ++r) {
+      const int source = std::min(r + shift * per, rows - per + r % per);
+      out[block_begin[b] + r] = values[block_begin[b] + source];
+    }
+  }
+  return out;
+}
+
+double violation_of_hard_problem(const SpeedProblemDefinition& def, const std::vector<TrajectoryPoint>& traj) {
+  SpeedProblemDefinition hard = def;
+  hard.soft = false;
+  hard.ac_margin_mps2 = hard.v_margin_mps = hard.s_margin_m = 0.0;  // judged against the real limits
+  SpeedProblem problem(std::move(hard));
+  return max_violation(problem, states_of(traj));
+}
+
+std::string describe(const SolveResult& r) {
+  std::ostringstream out;
+  out << to_string(r.solver) << ": " << r.status << " after " << r.iterations << " iterations";
+  return out.str();
+}
+
+double elapsed_ms(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
+}
+
+}  // namespace
+
+const char* to_string(SpeedTask task) {
+  switch (task) {
+    case SpeedTask::Cruise: return "cruise";
+    case SpeedTask::Stop: return "stop";
+  }
+  return "unknown";
+}
+
+int SpeedPlannerInput::num_points() const {
+  if (!(dt_s > 0.0) || !finite(horizon_s) || !finite(dt_s)) return 0;
+  const double count = std::round(horizon_s / dt_s) + 1.0;
+  return count > kMaxPoints ? kMaxPoints + 1 : static_cast<int>(count);
+}
+
+IpoptSettings SpeedPlannerSettings::default_ipopt() {
+  IpoptSettings s;
+  s.max_iterations = 150;
+  s.tolerance = 1e-6;
+  s.acceptable_tolerance = 1e-4;
+  s.max_cpu_s = 1.0;
+  s.string_options = {{"mu_strategy", "adaptive"}};
+  s.numeric_options = {{"constr_viol_tol", 1e-6}};
+  return s;
+}
+
+IpoptSettings SpeedPlannerSettings::default_ipopt_warm() {
+  IpoptSettings s = default_ipopt();
+  s.string_options.push_back({"warm_start_init_point", "yes"});
+  s.numeric_options.push_back({"warm_start_bound_push", 1e-6});
+  s.numeric_options.push_back({"warm_start_mult_bound_push", 1e-6});
+  s.numeric_options.push_back({"mu_init", 1e-4});
+  return s;
+}
+
+SlsqpSettings SpeedPlannerSettings::default_slsqp() {
+  SlsqpSettings s;
+  s.max_evaluations = 400;
+  s.relative_f_tolerance = 1e-10;
+  s.relative_x_tolerance = 1e-8;
+  s.max_time_s = 5.0;
+  s.feasibility_tolerance = 1e-5;
+  return s;
+}
+
+SpeedPlanner::SpeedPlanner(CurvatureFunction curvature, double road_length_m, SpeedPlannerSettings settings,
+                           std::vector<SpeedLimitZone> zones)
+    : curvature_(std::move(curvature)), road_length_m_(road_length_m), settings_(std::move(settings)),
+      zones_(std::move(zones)) {}
+
+SpeedPlanner::SpeedPlanner(const GuideLine& line, SpeedPlannerSettings settings, std::vector<SpeedLimitZone> zones)
+    : SpeedPlanner(curvature_of(line), line.length(), std::move(settings), std::move(zones)) {}
+
+std::string SpeedPlanner::validate_input(const SpeedPlannerInput& in) const {
+  std::ostringstream out;
+  const int n = in.num_points();
+  if (!finite(in.start.s) || !finite(in.start.v) || !finite(in.start.a)) out << "start: s, v and a must be finite";
+  else if (in.start.v < 0.0) out << "start.v must be >= 0, got " << in.start.v;
+  else if (!finite(in.dt_s) || in.dt_s <= 0.0) out << "dt_s must be finite and > 0, got " << in.dt_s;
+  else if (!finite(in.horizon_s) || in.horizon_s < in.dt_s) out << "horizon_s must be finite and >= dt_s, got " << in.horizon_s;
+  else if (n > kMaxPoints) out << "horizon_s / dt_s gives more than " << kMaxPoints << " grid points";
+  else if (!finite(in.v_ref_mps) || in.v_ref_mps < 0.0) out << "v_ref_mps must be finite and >= 0, got " << in.v_ref_mps;
+  else if (const std::string e = validate_limits(in.limits); !e.empty()) out << e;
+  else if (in.start.a < in.limits.a_min_mps2 || in.start.a > in.limits.a_max_mps2)
+    out << "start.a must be within [limits.a_min_mps2, limits.a_max_mps2], got " << in.start.a;
+  else if (const std::string e = validate_weights(in.weights); !e.empty()) out << e;
+  else if (in.task == SpeedTask::Stop && (!finite(in.stop_s) || in.stop_s < in.start.s))
+    out << "stop_s must be finite and >= start.s for the stop task, got " << in.stop_s;
+  else if (!in.s_min.empty() && static_cast<int>(in.s_min.size()) != n)
+    out << "s_min needs one entry per grid point (" << n << "), got " << in.s_min.size();
+  else if (!in.s_max.empty() && static_cast<int>(in.s_max.size()) != n)
+    out << "s_max needs one entry per grid point (" << n << "), got " << in.s_max.size();
+  else {
+    for (int i = 0; i < n && out.tellp() == 0; ++i) {
+      const double lo = in.s_min.empty() ? -kNlpInfinity : in.s_min[i];
+      const double hi = in.s_max.empty() ? kNlpInfinity : in.s_max[i];
+      if (std::isnan(lo) || std::isnan(hi)) out << "s_min/s_max[" << i << "] is NaN";
+      else if (lo > hi) out << "s_min[" << i << "] = " << lo << " exceeds s_max[" << i << "] = " << hi;
+    }
+    if (out.tellp() == 0 && !curvature_) out << "planner has no curvature function";
+    if (out.tellp() == 0 && (!finite(road_length_m_) || road_length_m_ <= 0.0))
+      out << "planner road length must be > 0, got " << road_length_m_;
+    if (out.tellp() == 0) out << validate_zones(zones_);
+  }
+  return out.str();
+}
+
+void SpeedPlanner::ensure_envelopes(const SpeedLimits& limits) {
+  const auto same = [](const SpeedLimits& a, const SpeedLimits& b) {
+    return a.v_max_mps == b.v_max_mps && a.ac_max_mps2 == b.ac_max_mps2 && a.a_min_mps2 == b.a_min_mps2;
+  };
+  if (envelope_limits_ && same(*envelope_limits_, limits)) return;
+  SpeedEnvelopeOptions options = settings_.envelope;
+  options.decel_mps2 = std::min(options.decel_mps2, -limits.a_min_mps2);
+  envelope_ = SpeedEnvelope(curvature_, road_length_m_, limits, zones_, options);
+  if (!zones_.empty()) {
+    SpeedEnvelopeOptions zone_options = options;
+    zone_options.include_curvature = false;
+    limit_envelope_ = SpeedEnvelope(curvature_, road_length_m_, limits, zones_, zone_options);
+  }
+  envelope_limits_ = limits;
+}
+
+const SpeedEnvelope& SpeedPlanner::envelope(const SpeedLimits& limits) {
+  ensure_envelopes(limits);
+  return envelope_;
+}
+
+SpeedProblemDefinition SpeedPlanner::make_definition(const SpeedPlannerInput& in) {
+  ensure_envelopes(in.limits);
+  SpeedProblemDefinition def;
+  def.num_points = in.num_points();
+  def.dt_s = in.dt_s;
+  def.start = in.start;
+  def.v_ref_mps = in.v_ref_mps;
+  def.limits = in.limits;
+  def.weights = in.weights;
+  def.curvature = curvature_;
+  def.end_envelope = &envelope_;
+  def.limit_envelope = zones_.empty() ? nullptr : &limit_envelope_;
+  def.ac_margin_mps2 = settings_.ac_margin_mps2;
+  const double dt2_8 = in.dt_s * in.dt_s / 8.0;
+  def.v_margin_mps = std::max(-in.limits.jerk_min_mps3, in.limits.jerk_max_mps3) * dt2_8;
+  def.s_margin_m = std::max(-in.limits.a_min_mps2, in.limits.a_max_mps2) * dt2_8;
+  def.slack_weight = settings_.slack_weight;
+  def.s_min = in.s_min;
+  def.s_max = in.s_max;
+  def.terminal.w_s = in.weights.end_s;
+  def.terminal.w_v = in.weights.end_v;
+  def.terminal.w_a = in.weights.end_a;
+  if (in.task == SpeedTask::Cruise) {
+    def.terminal.w_s = 0.0;  // no place to reach when cruising
+    def.terminal.v = in.v_ref_mps;
+  } else {
+    def.terminal.s = in.stop_s;
+    if (def.s_max.empty()) def.s_max.assign(def.num_points, kNlpInfinity);
+    for (double& hi : def.s_max) hi = std::min(hi, in.stop_s);
+    // Rest at the end as hard bounds only when braking can get there within the horizon.
+    const auto brake = braking_profile(in.start, in.limits, in.dt_s, def.num_points);
+    def.rest_at_end = brake.back().v == 0.0 && brake.back().a == 0.0;
+  }
+  return def;
+}
+
+PlanResult SpeedPlanner::plan(const SpeedPlannerInput& input) { return solve(input, nullptr, 0.0); }
+
+PlanResult SpeedPlanner::replan(const SpeedPlannerInput& input, double elapsed_s) {
+  if (last_trajectory_.empty() || !(elapsed_s >= 0.0) || !finite(elapsed_s)) return solve(input, nullptr, 0.0);
+  const std::vector<TrajectoryPoint> previous = last_trajectory_;
+  return solve(input, &previous, elapsed_s);
+}
+
+PlanResult SpeedPlanner::solve(const SpeedPlannerInput& input, const std::vector<TrajectoryPoint>* warm,
+                               double elapsed_s) {
+  const auto t_begin = std::chrono::steady_clock::now();
+  PlanResult result;
+  if (std::string error = validate_input(input); !error.empty()) {
+    result.status = PlanStatus::InvalidInput;
+    result.message = error;
+    return result;
+  }
+  SpeedProblemDefinition def = make_definition(input);
+  const int n = def.num_points;
+
+  // Starting point: the previous plan shifted, or the envelope followed.
+  std::vector<TrajectoryPoint> guess;
+  if (warm) {
+    guess = shifted(*warm, elapsed_s, input.start, input.dt_s, n);
+  } else {
+    GuessInput g;
+    g.start = input.start;
+    g.v_ref_mps = input.v_ref_mps;
+    g.limits = input.limits;
+    g.envelope = &envelope_;
+    g.s_max = def.s_max;
+    g.follow_decel_mps2 = settings_.envelope.decel_mps2;
+    g.dt_s = input.dt_s;
+    g.num_points = n;
+    guess = envelope_following_guess(g);
+  }
+  def.initial_states = states_of(guess);
+
+  // Braking is the slowest motion: if even it breaks a constraint, the start is
+  // infeasible and the problem is solved softened (least violation).
+  const auto brake = braking_profile(input.start, input.limits, input.dt_s, n);
+  {
+    SpeedProblemDefinition check = def;
+    check.soft = false;
+    SpeedProblem hard(std::move(check));
+    def.soft = max_violation(hard, states_of(brake)) > 1e-7;
+  }
+
+  std::ostringstream notes;
+  const auto finish = [&](const SpeedProblem& problem, const std::vector<double>& x, Rung rung, int iterations) {
+    result.rung = rung;
+    result.trajectory = problem.trajectory(x.data());
+    result.iterations = iterations;
+    result.objective = problem.objective_without_slack(x.data());
+    result.slack_used = problem.slack_sum(x.data());
+    result.status = result.slack_used > settings_.slack_tolerance ? PlanStatus::LeastViolation : PlanStatus::Optimal;
+    result.max_violation = violation_of_hard_problem(problem.definition(), result.trajectory);
+  };
+
+  bool solved = false;
+  if (settings_.use_ipopt) {
+    for (int attempt = 0; attempt < 2 && !solved; ++attempt) {
+      SpeedProblem problem(def);
+      std::optional<SolveResult> warm_start;
+      const int shift = static_cast<int>(std::lround(elapsed_s / input.dt_s));
+      if (warm && attempt == 0 && last_ipopt_ && last_soft_ == def.soft &&
+          std::abs(elapsed_s - shift * input.dt_s) < 1e-6 &&
+          static_cast<int>(last_ipopt_->x.size()) == problem.num_variables() &&
+          static_cast<int>(last_ipopt_->lambda.size()) == problem.num_constraints()) {
+        SolveResult ws = *last_ipopt_;
+        ws.x.assign(problem.num_variables(), 0.0);
+        problem.initial_point(ws.x.data());
+        std::vector<int> begins, rows;
+        for (size_t k = 0; k < problem.constraint_sets().size(); ++k) {
+          begins.push_back(problem.set_row_offsets()[k]);
+          rows.push_back(problem.constraint_sets()[k]->rows());
+        }
+        ws.lambda = shift_blocks(ws.lambda, begins, rows, n - 1, shift);
+        const std::vector<int> state_blocks{0, n, 2 * n}, state_rows{n, n, n};
+        ws.z_lower = shift_blocks(ws.z_lower, state_blocks, state_rows, n, shift);
+        ws.z_upper = shift_blocks(ws.z_upper, state_blocks, state_rows, n, shift);
+        warm_start = std::move(ws);
+      }
+      const SolveResult r = warm_start ? solve_ipopt(problem, settings_.ipopt_warm, &*warm_start)
+                                       : solve_ipopt(problem, settings_.ipopt);
+      if (r.success) {
+        finish(problem, r.x, Rung::Ipopt, r.iterations);
+        last_ipopt_ = r;
+        last_soft_ = def.soft;
+        solved = true;
+      } else {
+        notes << describe(r) << (def.soft ? "" : " (hard)") << "; ";
+        last_ipopt_.reset();
+        if (def.soft) break;
+        def.soft = true;  // the hard problem failed: try its least-violation form
+      }
+    }
+  } else {
+    notes << "ipopt disabled; ";
+  }
+
+  if (!solved && settings_.use_slsqp) {
+    SpeedProblem problem(def);
+    SpeedCondensedProblem condensed(problem);
+    const SolveResult r = solve_slsqp(condensed, settings_.slsqp);
+    if (r.success) {
+      finish(problem, condensed.full_point(r.x.data()), Rung::Slsqp, r.iterations);
+      solved = true;
+    } else {
+      notes << describe(r) << "; ";
+    }
+  } else if (!solved) {
+    notes << "slsqp disabled; ";
+  }
+
+  if (!solved) {
+    result.rung = Rung::Braking;
+    result.status = PlanStatus::Fallback;
+    result.trajectory = brake;
+    result.iterations = 0;
+    SpeedProblem problem(def);
+    std::vector<double> x(problem.num_variables(), 0.0);
+    const std::vector<double> states = states_of(brake);
+    std::copy(states.begin(), states.end(), x.begin());
+    result.objective = problem.objective_without_slack(x.data());
+    result.max_violation = violation_of_hard_problem(def, brake);
+    notes << "braking profile";
+    last_ipopt_.reset();
+  }
+  result.message = notes.str();
+  if (result.message.size() >= 2 && result.message.compare(result.message.size() - 2, 2, "; ") == 0)
+    result.message.resize(result.message.size() - 2);
+  result.solve_ms = elapsed_ms(t_begin);
+  last_trajectory_ = result.trajectory;
+  last_definition_ = def;
+  return result;
+}
+
+}  // namespace inlane
