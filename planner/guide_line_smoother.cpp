@@ -1,0 +1,177 @@
+#include "planner/guide_line_smoother.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace inlane {
+
+namespace {
+
+// Consecutive knots closer than this are one point (the knot preparation merges them).
+constexpr double kMinKnotSpacingM = 1e-6;
+
+bool finite_solution(const std::vector<double>& x) {
+  for (double v : x)
+    if (!std::isfinite(v)) return false;
+  return !x.empty();
+}
+
+}  // namespace
+
+IpoptSettings SmootherSettings::default_ipopt() {
+  IpoptSettings settings;
+  settings.max_iterations = 200;
+  settings.tolerance = 1e-6;
+  settings.acceptable_tolerance = 1e-4;
+  settings.max_cpu_s = 5.0;
+  settings.numeric_options = {{"constr_viol_tol", 1e-8}};
+  return settings;
+}
+
+SlsqpSettings SmootherSettings::default_slsqp() {
+  SlsqpSettings settings;
+  settings.max_evaluations = 2000;
+  settings.max_time_s = 10.0;
+  settings.constraint_tolerance = 1e-9;
+  settings.feasibility_tolerance = 1e-6;
+  return settings;
+}
+
+const char* to_string(SmoothStatus status) {
+  switch (status) {
+    case SmoothStatus::Solved: return "solved";
+    case SmoothStatus::SolvedByFallback: return "solved_by_fallback";
+    case SmoothStatus::NotConverged: return "not_converged";
+    case SmoothStatus::ErrorInvalidInput: return "error_invalid_input";
+  }
+  return "unknown";
+}
+
+std::string validate_smoother_input(const std::vector<Point2>& knots, const SmootherSettings& settings,
+                                    const std::optional<SmootherStartPose>& start) {
+  std::ostringstream why;
+  if (!(settings.max_deviation_m > 0.0) || !std::isfinite(settings.max_deviation_m)) {
+    why << "max_deviation_m must be finite and > 0, got " << settings.max_deviation_m;
+    return why.str();
+  }
+  const SmootherWeights& w = settings.weights;
+  for (const auto& [name, value] : {std::pair<const char*, double>{"weights.length", w.length},
+                                    {"weights.kappa", w.kappa},
+                                    {"weights.dkappa", w.dkappa},
+                                    {"weights.d2kappa", w.d2kappa},
+                                    {"weights.anchor", w.anchor}}) {
+    if (!(value >= 0.0) || !std::isfinite(value)) {
+      why << name << " must be finite and >= 0, got " << value;
+      return why.str();
+    }
+  }
+  if (w.internal_points < 1) {
+    why << "weights.internal_points must be >= 1, got " << w.internal_points;
+    return why.str();
+  }
+  if (knots.size() < 2) {
+    why << "knots: need at least 2 points, got " << knots.size();
+    return why.str();
+  }
+  for (std::size_t i = 0; i < knots.size(); ++i) {
+    if (!std::isfinite(knots[i].x) || !std::isfinite(knots[i].y)) {
+      why << "knots[" << i << "]: x and y must be finite, got (" << knots[i].x << ", " << knots[i].y << ")";
+      return why.str();
+    }
+    if (i > 0 && std::hypot(knots[i].x - knots[i - 1].x, knots[i].y - knots[i - 1].y) < kMinKnotSpacingM) {
+      why << "knots[" << i << "] coincides with knots[" << i - 1 << "] (prepare knots to merge duplicates)";
+      return why.str();
+    }
+  }
+  if (start) {
+    if (!std::isfinite(start->x) || !std::isfinite(start->y) || !std::isfinite(start->theta) ||
+        (start->kappa && !std::isfinite(*start->kappa))) {
+      why << "start pose: x, y, theta and kappa must be finite";
+      return why.str();
+    }
+    if (std::hypot(start->x - knots[1].x, start->y - knots[1].y) < kMinKnotSpacingM) {
+      why << "start pose coincides with knots[1]";
+      return why.str();
+    }
+  }
+  return {};
+}
+
+SmoothResult smooth_guide_line(const std::vector<Point2>& knots, const SmootherSettings& settings,
+                               const std::optional<SmootherStartPose>& start) {
+  SmoothResult result;
+  result.message = validate_smoother_input(knots, settings, start);
+  if (!result.message.empty()) return result;
+
+  // Solve near the origin: map coordinates can be kilometres away, which would spoil
+  // the scaling of the position variables.
+  const Point2 origin = knots.front();
+  std::vector<Point2> local;
+  local.reserve(knots.size());
+  for (const Point2& p : knots) local.push_back({p.x - origin.x, p.y - origin.y});
+  std::optional<SmootherStartPose> local_start = start;
+  if (local_start) {
+    local_start->x -= origin.x;
+    local_start->y -= origin.y;
+  }
+  const SmootherProblem problem(local, settings.max_deviation_m, settings.weights, local_start);
+
+  std::vector<SolveResult> runs;
+  if (settings.solver == SmootherSolver::Ipopt) {
+    runs.push_back(solve_ipopt(problem, settings.ipopt));
+    if (!runs.back().success && settings.fallback_to_slsqp) runs.push_back(solve_slsqp(problem, settings.slsqp));
+  } else {
+    runs.push_back(solve_slsqp(problem, settings.slsqp));
+  }
+
+  const SolveResult* chosen = nullptr;
+  for (const SolveResult& run : runs) {
+    result.attempts.push_back({run.solver, run.success, run.status, run.iterations, run.solve_ms});
+    result.solve_ms += run.solve_ms;
+    if (!finite_solution(run.x) || static_cast<int>(run.x.size()) != problem.num_variables()) continue;
+    if (run.success) {
+      chosen = &run;
+      break;
+    }
+    if (!chosen || run.max_violation < chosen->max_violation) chosen = &run;
+  }
+
+  std::vector<double> x;
+  if (chosen) {
+    x = chosen->x;
+    result.solver = chosen->solver;
+    result.solver_status = chosen->status;
+    result.iterations = chosen->iterations;
+    result.max_violation = chosen->max_violation;
+  } else {
+    // No solver returned a finite point: fall back to the initial guess, flagged.
+    x.resize(problem.num_variables());
+    problem.initial_point(x.data());
+    result.solver = runs.back().solver;
+    result.solver_status = runs.back().status;
+    result.iterations = runs.back().iterations;
+    result.max_violation = max_violation(problem, x);
+  }
+  if (chosen && chosen->success) {
+    result.status = chosen == &runs.front() ? SmoothStatus::Solved : SmoothStatus::SolvedByFallback;
+  } else {
+    result.status = SmoothStatus::NotConverged;
+    std::ostringstream why;
+    why << "no solver converged (";
+    for (std::size_t k = 0; k < runs.size(); ++k) why << (k ? ", " : "") << to_string(runs[k].solver) << ": " << runs[k].status;
+    why << "); the line is the least-violating point (violation " << result.max_violation << ")";
+    result.message = why.str();
+  }
+  result.max_deviation_m = problem.max_deviation(x);
+
+  SmootherGuess solution = problem.unpack(x);
+  for (GuideKnot& knot : solution.knots) {
+    knot.x += origin.x;
+    knot.y += origin.y;
+  }
+  for (double& ds : solution.segment_lengths) ds = std::max(ds, 1e-9);  // a positive length, even unconverged
+  result.line = GuideLine(std::move(solution.knots), std::move(solution.segment_lengths));
+  return result;
+}
+
+}  // namespace inlane

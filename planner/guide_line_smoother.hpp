@@ -1,0 +1,80 @@
+#pragma once
+// Phase I: knots -> a guide line of quintic spirals, C2 in heading, every knot within
+// max_deviation_m of its input. Ipopt first; NLopt SLSQP when Ipopt fails (or alone,
+// for comparison). The result says which solver produced the line and how it went.
+//
+//   SmootherSettings settings;                    // defaults pass the paper's U-turn
+//   SmoothResult r = smooth_guide_line(knots, settings);
+//   if (r.status == SmoothStatus::ErrorInvalidInput) ... r.message names the problem
+//   r.line.evaluate(s), r.line.project(x, y, hint_s)
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planner/guide_line.hpp"
+#include "planner/ipopt_solver.hpp"
+#include "planner/point2.hpp"
+#include "planner/slsqp_solver.hpp"
+#include "planner/smoother_objective.hpp"
+#include "planner/smoother_problem.hpp"
+#include "planner/solve_result.hpp"
+
+namespace inlane {
+
+enum class SmootherSolver {
+  Ipopt,  // Ipopt, SLSQP as the fallback when fallback_to_slsqp
+  Slsqp,  // SLSQP only
+};
+
+struct SmootherSettings {
+  double max_deviation_m = 0.1;
+  SmootherWeights weights;
+  SmootherSolver solver = SmootherSolver::Ipopt;
+  bool fallback_to_slsqp = true;
+  IpoptSettings ipopt = default_ipopt();
+  SlsqpSettings slsqp = default_slsqp();
+
+  // Tuned for this problem: few iterations from the good initial guess.
+  static IpoptSettings default_ipopt();
+  static SlsqpSettings default_slsqp();
+};
+
+enum class SmoothStatus {
+  Solved,              // the first solver converged
+  SolvedByFallback,    // Ipopt failed, SLSQP converged
+  NotConverged,        // no solver converged; line is the least-violating point, flagged
+  ErrorInvalidInput,   // nothing solved; message names the problem
+};
+const char* to_string(SmoothStatus status);
+
+struct SolveAttempt {
+  SolverKind solver = SolverKind::Ipopt;
+  bool success = false;
+  std::string status;  // the solver's own status name
+  int iterations = 0;
+  double solve_ms = 0.0;
+};
+
+struct SmoothResult {
+  SmoothStatus status = SmoothStatus::ErrorInvalidInput;
+  std::string message;                // why, for ErrorInvalidInput and NotConverged
+  GuideLine line;                     // empty for ErrorInvalidInput
+  SolverKind solver = SolverKind::Ipopt;  // the solver whose point is in line
+  std::string solver_status;
+  int iterations = 0;                 // of that solver
+  double solve_ms = 0.0;              // all attempts together
+  double max_deviation_m = 0.0;       // largest knot distance from its input
+  double max_violation = 0.0;         // of the NLP's bounds and constraints at the point
+  std::vector<SolveAttempt> attempts; // in the order they ran
+
+  bool ok() const { return status == SmoothStatus::Solved || status == SmoothStatus::SolvedByFallback; }
+};
+
+// Empty when the input can be smoothed; otherwise one line naming the field.
+std::string validate_smoother_input(const std::vector<Point2>& knots, const SmootherSettings& settings,
+                                    const std::optional<SmootherStartPose>& start = std::nullopt);
+
+SmoothResult smooth_guide_line(const std::vector<Point2>& knots, const SmootherSettings& settings = {},
+                               const std::optional<SmootherStartPose>& start = std::nullopt);
+
+}  // namespace inlane

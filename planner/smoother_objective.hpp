@@ -1,0 +1,43 @@
+#pragma once
+// Phase I objective (paper, Phase I):
+//   w_length * sum ds + sum over m equally spaced internal points of every segment of
+//   w_kappa kappa^2 + w_dkappa dkappa^2 + w_d2kappa d2kappa^2.
+#include <array>
+#include <vector>
+
+#include "planner/smoother_layout.hpp"
+#include "planner/smoother_sparsity.hpp"
+
+namespace inlane {
+
+// Defaults chosen on the paper's U-turn and 108 deg bend (tests/unit/smoother_test.cpp):
+// curvature within 10% of the arc's and Ipopt in about 12 iterations.
+struct SmootherWeights {
+  double length = 1.0;
+  double kappa = 1.0;
+  double dkappa = 3000.0;
+  double d2kappa = 1e4;
+  double anchor = 1.0;      // per m^2 of knot displacement (smoother_anchor.hpp)
+  int internal_points = 5;  // m per segment
+};
+
+class SmootherObjective {
+ public:
+  SmootherObjective(const SmootherLayout& layout, const SmootherWeights& weights, HessianPatternBuilder& hessian);
+
+  double value(const double* x) const;
+  void gradient(const double* x, double* gradient) const;  // overwrites all entries
+  void add_hessian(const double* x, double sigma, double* values) const;
+
+ private:
+  static constexpr int kParams = SmootherLayout::kSegmentParams;
+  static constexpr int kLowerTriangle = kParams * (kParams + 1) / 2;
+
+  SmootherLayout layout_;
+  SmootherWeights weights_;
+  std::vector<double> points_xi_;
+  std::array<double, 4> order_weight_{};  // by derivative order of theta: 1 kappa, 2 dkappa, 3 d2kappa
+  std::vector<std::array<int, kLowerTriangle>> hessian_index_;
+};
+
+}  // namespace inlane
