@@ -2,6 +2,7 @@
 """Checks one `inlane sim` run folder (summary.json, steps.csv) against smoke criteria.
 
     check_summary.py [CHECKS] DIR [-- COMMAND ...]
+    check_summary.py --self-test
 
 With a COMMAND after `--` (e.g. `inlane sim ... --out DIR -- --seed 42`), DIR's outputs
 are removed, the command is run first, and its exit status is part of the verdict; so one
@@ -194,7 +195,54 @@ def check(args, exit_status):
     return failures
 
 
+def self_test():
+    """Checks the checker on fabricated runs: a good one passes, each defect is caught."""
+    import tempfile
+    good_summary = {key: 1.0 for key in SUMMARY_KEYS}
+    good_summary.update(complete=False, reason="end time reached", max_abs_ac=1.9,
+                        collisions=0, rung_counts={"ipopt": 200}, min_gap_m=None)
+    rows = [f"{i / 10:.1f},{i:.1f},0,0,10,0,0,0.01,{1.9 if i == 7 else 1.0},30,20,,,ipopt,2.5"
+            for i in range(201)]
+    cases = [  # name, summary text edit, rows edit, extra args, should pass
+        ("good", None, None, ["--max-abs-ac", "2.05", "--no-collisions"], True),
+        ("end not reached", None, lambda r: r[:150], [], False),
+        ("complete though short", lambda s: s.replace('"complete": false', '"complete": true'),
+         lambda r: r[:150], [], True),
+        ("ac over the bound", None, None, ["--max-abs-ac", "1.5"], False),
+        ("baseline not over", None, None, ["--exceeds-ac", "2.0"], False),
+        ("collision", lambda s: s.replace('"collisions": 0', '"collisions": 2'), None,
+         ["--no-collisions"], False),
+        ("NaN in summary", lambda s: s.replace('"rms_a": 1.0', '"rms_a": NaN'), None, [], False),
+        ("nan in steps", None, lambda r: [r[0].replace(",0.01,", ",nan,")] + r[1:], [], False),
+        ("key missing", lambda s: s.replace('"solve_ms_p99"', '"solve_p99"'), None, [], False),
+        ("summary disagrees with steps", lambda s: s.replace('"max_abs_ac": 1.9',
+                                                             '"max_abs_ac": 1.2'), None, [],
+         False),
+    ]
+    header = ",".join(STEP_COLUMNS)
+    wrong = []
+    with tempfile.TemporaryDirectory() as root:
+        for name, edit_summary, edit_rows, extra, should_pass in cases:
+            run_dir = os.path.join(root, name.replace(" ", "_"))
+            os.mkdir(run_dir)
+            text = json.dumps(good_summary)
+            with open(os.path.join(run_dir, "summary.json"), "w", encoding="utf-8") as f:
+                f.write(edit_summary(text) if edit_summary else text)
+            with open(os.path.join(run_dir, "steps.csv"), "w", encoding="utf-8") as f:
+                f.write("\n".join([header] + (edit_rows(rows) if edit_rows else rows)) + "\n")
+            failures = check(parse_args([run_dir, "--end", "20"] + extra), None)
+            if (not failures) != should_pass:
+                wrong.append(f"{name}: expected {'pass' if should_pass else 'failure'}, "
+                             f"got {failures or 'pass'}")
+    for line in wrong:
+        print(f"check_summary.py --self-test: {line}", file=sys.stderr)
+    print(f"check_summary.py --self-test: {len(cases) - len(wrong)}/{len(cases)} cases right")
+    return 1 if wrong else 0
+
+
 def main(argv):
+    if argv == ["--self-test"]:
+        return self_test()
     command = None
     if "--" in argv:
         split = argv.index("--")

@@ -24,6 +24,11 @@ option(INLANE_SIM_READY "Enable the smoke simulations (needs a working inlane si
 
 find_program(INLANE_SUMO_BINARY sumo PATHS /usr/bin)
 
+# The checker itself: fabricated runs, a good one passes and every defect is caught.
+add_test(NAME check_summary_self_test
+         COMMAND ${INLANE_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_summary.py --self-test)
+set_tests_properties(check_summary_self_test PROPERTIES LABELS unit TIMEOUT 60)
+
 # name and smoke end time in seconds (long enough for the scenario's key event).
 set(INLANE_SCENARIOS
     uturn:20
