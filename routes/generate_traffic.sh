@@ -1,8 +1,14 @@
 #!/usr/bin/env bash
 # Regenerates the random traffic of the scenarios with SUMO's own randomTrips.py (fixed
 # seeds, so the same files come out). Run after nets/build.sh changed a net.
-#   routes/generate_traffic.sh
+#   routes/generate_traffic.sh           regenerate (files that only differ in their
+#                                        header comments are left alone)
+#   routes/generate_traffic.sh --check   fail if a committed traffic file is not what
+#                                        this script produces (ctest traffic_matches_nets)
 set -euo pipefail
+check_only=false
+[ "${1:-}" = "--check" ] && check_only=true
+status=0
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 export SUMO_HOME=${SUMO_HOME:-/usr/share/sumo}
 random_trips=$SUMO_HOME/tools/randomTrips.py
@@ -10,11 +16,24 @@ scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 cd "$here"
 
-trips() {  # trips NET ROUTE_FILE randomTrips-options...
+strip_header() { sed '/<!-- generated on/,/-->/d' "$1"; }
+
+# trips NET ROUTE_FILE randomTrips-options...: generates aside and replaces ROUTE_FILE only
+# when more than its header comments (dates, temporary paths) changed.
+trips() {
   local net=$1 out=$2
   shift 2
-  /usr/bin/python3 "$random_trips" --net-file "../nets/$net.net.xml" \
-    --route-file "$out" --output-trip-file "$scratch/$out.trips.xml" --seed 42 "$@" >/dev/null
+  (cd "$scratch" && /usr/bin/python3 "$random_trips" --net-file "$here/../nets/$net.net.xml" \
+    --route-file "$out" --output-trip-file "$out.trips.xml" --seed 42 "$@" >/dev/null)
+  if [ ! -e "$out" ] || ! cmp -s <(strip_header "$scratch/$out") <(strip_header "$out"); then
+    if $check_only; then
+      echo "routes/generate_traffic.sh --check: routes/$out differs from what the script produces (run routes/generate_traffic.sh)" >&2
+      status=1
+      return
+    fi
+    cp "$scratch/$out" "$out"
+    echo "$out: regenerated"
+  fi
   echo "$out: $(grep -c '<vehicle ' "$out") vehicles"
 }
 
@@ -35,3 +54,4 @@ trips town town.prefill.rou.xml --begin 0.1 --end 1.1 --period 0.005 --random-de
   --min-distance 300 --prefix pre --trip-attributes "$town_attrs"
 trips town town.traffic.rou.xml --begin 1 --end 900 --period 0.4 --min-distance 300 \
   --prefix car --trip-attributes "$town_attrs"
+exit $status

@@ -24,6 +24,10 @@ option(INLANE_SIM_READY "Enable the smoke simulations (needs a working inlane si
 
 find_program(INLANE_SUMO_BINARY sumo PATHS /usr/bin)
 
+# The committed random traffic is what routes/generate_traffic.sh makes on the current nets.
+add_test(NAME traffic_matches_nets COMMAND ${PROJECT_SOURCE_DIR}/routes/generate_traffic.sh --check)
+set_tests_properties(traffic_matches_nets PROPERTIES LABELS unit TIMEOUT 300)
+
 # The checker itself: fabricated runs, a good one passes and every defect is caught.
 add_test(NAME check_summary_self_test
          COMMAND ${INLANE_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_summary.py --self-test)
