@@ -24,7 +24,8 @@ struct ControlInput {
 struct ControlOutput {
   std::optional<double> speed_mps;  // speed at the end of the next step; none: SUMO drives
   std::string rung = "sumo";
-  double solve_ms = 0.0;
+  double solve_ms = 0.0;   // the whole planning step: predictions, path-time graph, Phase II
+  double solver_ms = 0.0;  // Phase II's solver calls alone (PlanResult::solve_ms)
 };
 
 class Controller {

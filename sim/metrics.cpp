@@ -79,6 +79,8 @@ RunMetrics MetricsAccumulator::summary() const {
   m.solve_ms_p50 = percentile(solve_ms_, 50.0);
   m.solve_ms_p99 = percentile(solve_ms_, 99.0);
   m.solve_ms_max = solve_ms_.empty() ? 0.0 : *std::max_element(solve_ms_.begin(), solve_ms_.end());
+  m.solver_ms_p50 = percentile(solver_ms_, 50.0);
+  m.solver_ms_p99 = percentile(solver_ms_, 99.0);
   return m;
 }
 

@@ -29,6 +29,8 @@ struct RunMetrics {
   double solve_ms_p50 = 0.0;
   double solve_ms_p99 = 0.0;
   double solve_ms_max = 0.0;
+  double solver_ms_p50 = 0.0;  // Phase II solver calls alone
+  double solver_ms_p99 = 0.0;
 };
 
 class MetricsAccumulator {
@@ -39,6 +41,7 @@ class MetricsAccumulator {
   // Fills row.jerk (from the previous row's a) and row.ac (v^2 kappa), records the row
   // and returns the completed row.
   StepRow add(StepRow row);
+  void add_solver_ms(double ms) { solver_ms_.push_back(ms); }
   void add_distance(double metres) { distance_m_ += metres; }
 
   RunMetrics summary() const;
@@ -48,10 +51,9 @@ class MetricsAccumulator {
   double ac_limit_mps2_;
   double step_s_;
   double distance_m_ = 0.0;
-  std::vector<double> a_, jerk_, ac_, solve_ms_;
+  std::vector<double> a_, jerk_, ac_, solve_ms_, solver_ms_;
   std::optional<double> min_gap_, min_ttc_;
   std::map<std::string, int> rung_counts_;
-  int planned_steps_ = 0;
   double first_t_ = 0.0;
   double last_t_ = 0.0;
 };

@@ -160,6 +160,7 @@ ControlOutput PlannerController::control(const ControlInput& input) {
 
   ControlOutput out;
   out.rung = to_string(plan.rung);
+  out.solver_ms = plan.solve_ms;
   out.speed_mps = std::max(0.0, plan_at(plan.trajectory, input.step_s).v);
   out.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 

@@ -50,6 +50,8 @@ nlohmann::json to_json(const RunSummary& s) {
   j["solve_ms_p50"] = finite(m.solve_ms_p50);
   j["solve_ms_p99"] = finite(m.solve_ms_p99);
   j["solve_ms_max"] = finite(m.solve_ms_max);
+  j["solver_ms_p50"] = finite(m.solver_ms_p50);
+  j["solver_ms_p99"] = finite(m.solver_ms_p99);
   j["steps"] = m.steps;
   j["wall_s"] = finite(s.wall_s);
   j["sim_time_s"] = finite(s.sim_time_s);

@@ -1,13 +1,140 @@
-// `inlane sim`: placeholder until its issue lands; says so and fails.
-#include <iostream>
+// `inlane sim`: one closed-loop SUMO run of a scenario's ego, with the planner or with
+// SUMO's own driver, writing DIR/steps.csv and DIR/summary.json (sim/closed_loop.hpp).
+#include <boost/program_options.hpp>
 
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "planner/speed_presets.hpp"
 #include "sim/cli/commands.hpp"
+#include "sim/closed_loop.hpp"
+#include "sim/planner_controller.hpp"
 
 namespace inlane::cli {
+namespace po = boost::program_options;
 
-int sim_command(int /*argc*/, char** /*argv*/) {
-  std::cerr << "inlane sim: not implemented yet\n";
-  return 2;
+namespace {
+
+constexpr int kExitIncomplete = 1;
+constexpr int kExitUsage = 2;
+
+const char* kUsage =
+    "usage: inlane sim --config SCENARIO.sumocfg [--ego ego] [--controller planner|sumo]\n"
+    "                  [--preset comfort|sport] [--horizon 8] [--end SECONDS] --out DIR\n"
+    "                  [-- SUMO_ARGS...]\n\n"
+    "Drives the ego of a SUMO scenario with the two-phase planner (or leaves it to SUMO's\n"
+    "own car-following model) and writes DIR/steps.csv, DIR/summary.json, and\n"
+    "DIR/guide_line.csv, knots.csv, plans.csv, path_time.csv for the report. Everything\n"
+    "after -- goes to SUMO unchanged (e.g. --fcd-output f.xml --collision-output c.xml).\n"
+    "Exit 0 when the run completed, 1 when it did not (summary.json says why), 2 on bad\n"
+    "options.\n\noptions";
+
+bool finite_positive(double value) { return std::isfinite(value) && value > 0.0; }
+
+}  // namespace
+
+int sim_command(int argc, char** argv) {
+  // Everything after the first `--` belongs to SUMO.
+  std::vector<std::string> own_args;
+  sim::ClosedLoopOptions options;
+  bool after_separator = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (!after_separator && arg == "--") {
+      after_separator = true;
+      continue;
+    }
+    (after_separator ? options.sumo.sumo_args : own_args).push_back(arg);
+  }
+
+  std::string controller = "planner";
+  std::string preset = "comfort";
+  std::string prediction = "constant-speed";
+  double end_s = -1.0;
+  po::options_description desc(kUsage);
+  desc.add_options()
+      ("help", "this text")
+      ("config", po::value<std::string>(&options.sumo.config_path), "the scenario's .sumocfg (required)")
+      ("ego", po::value<std::string>(&options.ego_id)->default_value("ego"), "id of the vehicle to drive")
+      ("controller", po::value<std::string>(&controller)->default_value("planner"),
+       "planner (the two-phase planner commands the speed) or sumo (SUMO's own model)")
+      ("preset", po::value<std::string>(&preset)->default_value("comfort"), "planner weights: comfort or sport")
+      ("horizon", po::value<double>(&options.horizon_s)->default_value(8.0), "planning horizon, s")
+      ("end", po::value<double>(&end_s), "stop at this SUMO time, s (default: the config's end)")
+      ("out", po::value<std::string>(&options.out_dir), "output folder (required; created)")
+      ("prediction", po::value<std::string>(&prediction)->default_value("constant-speed"),
+       "neighbour prediction: constant-speed or constant-acceleration (to standstill)")
+      ("neighbour-radius", po::value<double>(&options.reader.neighbour_radius_m)->default_value(150.0),
+       "radius of the SUMO context subscription for neighbours, m")
+      ("depart-timeout", po::value<double>(&options.depart_timeout_s)->default_value(300.0),
+       "SUMO seconds to wait for the ego to depart")
+      ("progress", po::value<bool>(&options.progress)->default_value(true),
+       "progress line on stderr (only when stderr is a terminal)");
+
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(own_args).options(desc).run(), vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    std::cerr << "inlane sim: " << e.what() << " (see inlane sim --help)\n";
+    return kExitUsage;
+  }
+  if (vm.count("help")) {
+    std::cout << desc << '\n';
+    return 0;
+  }
+  const auto usage_error = [](const std::string& message) {
+    std::cerr << "inlane sim: " << message << '\n';
+    return kExitUsage;
+  };
+  if (options.sumo.config_path.empty()) return usage_error("--config: a .sumocfg file is required");
+  if (options.out_dir.empty()) return usage_error("--out: an output folder is required");
+  if (options.ego_id.empty()) return usage_error("--ego: expected a vehicle id");
+  if (controller != "planner" && controller != "sumo")
+    return usage_error("--controller: expected planner or sumo, got '" + controller + "'");
+  const auto parsed_preset = parse_speed_preset(preset);
+  if (!parsed_preset) return usage_error("--preset: expected comfort or sport, got '" + preset + "'");
+  if (!finite_positive(options.horizon_s) || options.horizon_s > 60.0)
+    return usage_error("--horizon: expected seconds in (0, 60], got " + std::to_string(options.horizon_s));
+  if (vm.count("end") && !(std::isfinite(end_s) && end_s >= 0.0))
+    return usage_error("--end: expected SUMO seconds >= 0, got " + std::to_string(end_s));
+  if (!finite_positive(options.reader.neighbour_radius_m))
+    return usage_error("--neighbour-radius: expected metres > 0");
+  if (!finite_positive(options.depart_timeout_s)) return usage_error("--depart-timeout: expected seconds > 0");
+  sim::PlannerControllerOptions planner_options;
+  try {
+    planner_options.predictor.model = sim::parse_prediction_model(prediction);
+    (void)sim::sumo_command_line(options.sumo);  // the config must be readable
+  } catch (const std::invalid_argument& e) {
+    return usage_error(e.what());
+  }
+
+  options.end_s = end_s;
+  options.controller_name = controller;
+  options.preset_name = preset;
+  planner_options.preset = *parsed_preset;
+  planner_options.horizon_s = options.horizon_s;
+  planner_options.limits = options.limits;
+  planner_options.predictor.horizon_s = options.horizon_s;
+  // The line must cover the horizon at top speed plus a stop from it.
+  const double v_top = options.limits.v_max_mps;
+  options.guide.lookahead_m = v_top * options.horizon_s + v_top * v_top / (2.0 * options.envelope_decel_mps2) + 20.0;
+
+  std::unique_ptr<sim::Controller> driver;
+  if (controller == "planner")
+    driver = std::make_unique<sim::PlannerController>(planner_options);
+  else
+    driver = std::make_unique<sim::SumoController>();
+
+  const sim::RunSummary summary = sim::run_closed_loop(options, *driver);
+  if (!summary.complete) {
+    std::cerr << "inlane sim: run incomplete: " << summary.reason << " (" << options.out_dir << "/summary.json)\n";
+    return kExitIncomplete;
+  }
+  return 0;
 }
 
 }  // namespace inlane::cli
