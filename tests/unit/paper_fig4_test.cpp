@@ -27,6 +27,9 @@ constexpr double kLeadGap0 = 40.0;   // rear of the lead ahead of the ego's fron
 constexpr double kLeadSpeed = 3.0;
 constexpr double kLeadUntil = 10.0;
 constexpr double kBuffer = 5.0;
+constexpr double kFastV0 = 25.0;            // handed over too fast for the bend ...
+constexpr double kFastBeforeArcM = 20.0;    // ... this far before the arc
+constexpr double kSlsqpObjectiveTol = 0.01; // SLSQP within 1 % of Ipopt's objective
 // Tolerances: solver feasibility (Ipopt's constr_viol_tol is 1e-6).
 constexpr double kBoundTol = 1e-5;
 
@@ -137,6 +140,63 @@ TEST(PaperFig4, SlowLeadVehicleKeepsTheBuffer) {
   std::printf("[ report ] lead 3 m/s for 10 s: smallest gap %.3f m (buffer %.1f)\n", min_gap, kBuffer);
   EXPECT_GE(min_gap, kBuffer - kBoundTol);
   EXPECT_LE(testing::worst_gap_excess(plan.trajectory, in.s_max), kBoundTol);
+}
+
+TEST(PaperFig4, InfeasibleStartGivesAFlaggedLeastViolationPlan) {
+  SpeedPlanner planner(uturn());
+  auto in = paper_input(SpeedPreset::Comfort, kComfortHorizon);
+  in.start = {fixtures::uturn_line().arc_start_s() - kFastBeforeArcM, kFastV0, 0.0};
+  PlanResult plan;
+  ASSERT_NO_THROW(plan = planner.plan(in));
+  EXPECT_EQ(plan.rung, Rung::Ipopt) << plan.message;
+  EXPECT_EQ(plan.status, PlanStatus::LeastViolation) << plan.message;
+  EXPECT_GT(plan.slack_used, 0.0);
+  EXPECT_GT(plan.max_violation, 0.1);  // ac cannot be kept: the violation is reported
+  ASSERT_EQ(plan.trajectory.size(), static_cast<size_t>(in.num_points()));
+  // Everything but the centripetal limit still holds, and it brakes as hard as allowed.
+  auto relaxed = in.limits;
+  relaxed.ac_max_mps2 = 1e9;
+  const auto w = testing::check_plan(plan.trajectory, relaxed, curvature_of(uturn()));
+  EXPECT_LE(w.a_outside, kBoundTol) << w.describe();
+  EXPECT_LE(w.jerk_outside, kBoundTol) << w.describe();
+  EXPECT_LE(w.continuity, kBoundTol) << w.describe();
+  double a_min = 0.0;
+  for (const auto& p : plan.trajectory) a_min = std::min(a_min, p.a);
+  EXPECT_LT(a_min, 0.99 * in.limits.a_min_mps2);
+  std::printf("[ report ] infeasible start: max violation %.3f, slack %.3f, worst |ac| %.2f m/s^2\n",
+              plan.max_violation, plan.slack_used, w.max_abs_ac);
+}
+
+TEST(PaperFig4, BothSolversDisabledGivesTheBrakingProfile) {
+  SpeedPlannerSettings settings;
+  settings.use_ipopt = false;
+  settings.use_slsqp = false;
+  SpeedPlanner planner(uturn(), settings);
+  const auto in = paper_input(SpeedPreset::Comfort, kComfortHorizon);
+  const PlanResult plan = planner.plan(in);
+  EXPECT_EQ(plan.rung, Rung::Braking);
+  EXPECT_EQ(plan.status, PlanStatus::Fallback);
+  EXPECT_NE(plan.message.find("ipopt disabled"), std::string::npos) << plan.message;
+  expect_within_bounds(plan, in.limits);
+  EXPECT_EQ(plan.trajectory.back().v, 0.0);
+  EXPECT_LE(plan.max_violation, kBoundTol);
+}
+
+TEST(PaperFig4, SlsqpReachesIpoptsObjectiveOnComfortCruise) {
+  const auto in = paper_input(SpeedPreset::Comfort, kComfortHorizon);
+  SpeedPlanner ipopt_planner(uturn());
+  const PlanResult by_ipopt = ipopt_planner.plan(in);
+  ASSERT_EQ(by_ipopt.rung, Rung::Ipopt) << by_ipopt.message;
+  SpeedPlannerSettings settings;
+  settings.use_ipopt = false;
+  SpeedPlanner slsqp_planner(uturn(), settings);
+  const PlanResult by_slsqp = slsqp_planner.plan(in);
+  ASSERT_EQ(by_slsqp.rung, Rung::Slsqp) << by_slsqp.message;
+  EXPECT_EQ(by_slsqp.status, PlanStatus::Optimal) << by_slsqp.message;
+  std::printf("[ report ] comfort cruise objective: ipopt %.6f (%d it), slsqp %.6f (%d it)\n", by_ipopt.objective,
+              by_ipopt.iterations, by_slsqp.objective, by_slsqp.iterations);
+  EXPECT_LE(std::abs(by_slsqp.objective - by_ipopt.objective), kSlsqpObjectiveTol * std::abs(by_ipopt.objective));
+  expect_within_bounds(by_slsqp, in.limits);
 }
 
 }  // namespace
