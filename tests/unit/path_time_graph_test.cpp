@@ -1,0 +1,424 @@
+// The path-time obstacle graph on the scenarios of issue 5: a lead at constant speed, a
+// braking lead, a cut-in at t = 2 s, a vehicle crossing at a junction, an oncoming car
+// in the other lane of a curvy road, a vehicle behind the ego; plus contradictions,
+// invariants over a randomised batch, and input validation.
+#include "planner/path_time_graph.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <random>
+
+namespace inlane {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDt = 0.1;
+constexpr int kPoints = 81;  // 8 s horizon, the closed loop's grid
+constexpr double kEgoLength = 5.0;
+constexpr double kBuffer = 5.0;
+
+GuideLine straight_line(double length_m) { return GuideLine({{0, 0, 0, 0, 0}, {length_m, 0, 0, 0, 0}}, {length_m}); }
+
+GuideLine circle_arc(double radius_m, double angle_rad, int pieces) {
+  std::vector<GuideKnot> knots;
+  std::vector<double> lengths(pieces, radius_m * angle_rad / pieces);
+  for (int i = 0; i <= pieces; ++i) {
+    const double phi = angle_rad * i / pieces;
+    knots.push_back({radius_m * std::sin(phi), radius_m * (1.0 - std::cos(phi)), phi, 1.0 / radius_m, 0.0});
+  }
+  return GuideLine(knots, lengths);
+}
+
+TimeGrid grid81() { return TimeGrid{0.0, kDt, kPoints}; }
+
+// A vehicle whose centre follows the line at arc length centre_s(t) and lateral offset
+// d(t), heading along the line (reversed when oncoming), sampled every kDt over 8 s.
+PredictedVehicle along_line(const GuideLine& line, const std::string& id, const std::function<double(double)>& centre_s,
+                            const std::function<double(double)>& d, bool oncoming = false, double t_end = 8.0) {
+  PredictedVehicle v{id, 5.0, 1.8, {}};
+  for (int i = 0; static_cast<double>(i) * kDt <= t_end + 1e-9; ++i) {
+    const double t = i * kDt;
+    const GuidePoint p = line.evaluate(centre_s(t));
+    const double h = 1e-4;
+    const double d_rate = (d(t + h) - d(t - h)) / (2 * h);
+    const double s_rate = (centre_s(t + h) - centre_s(t - h)) / (2 * h);
+    const double heading = p.theta + (oncoming ? kPi : 0.0) + std::atan2(d_rate, std::abs(s_rate) > 1e-9 ? std::abs(s_rate) : 1.0) * (oncoming ? -1.0 : 1.0);
+    v.poses.push_back({t, p.x - d(t) * std::sin(p.theta), p.y + d(t) * std::cos(p.theta), heading});
+  }
+  return v;
+}
+
+double constant(double value, double) { return value; }
+
+bool free_above(double s_max) { return s_max >= kNlpInfinity; }
+bool free_below(double s_min) { return s_min <= -kNlpInfinity; }
+
+void expect_consistent(const PathTimeGraph& g) {
+  ASSERT_EQ(static_cast<int>(g.s_min.size()), g.grid.num_points);
+  ASSERT_EQ(static_cast<int>(g.s_max.size()), g.grid.num_points);
+  for (int i = 0; i < g.grid.num_points; ++i) {
+    EXPECT_FALSE(std::isnan(g.s_min[i]));
+    EXPECT_FALSE(std::isnan(g.s_max[i]));
+    EXPECT_LE(g.s_min[i], g.s_max[i]) << "at t " << g.grid.time(i);
+  }
+}
+
+TEST(PathTimeGraph, LeadAtConstantSpeedIsFollowedWithTheBuffer) {
+  const GuideLine line = straight_line(300.0);
+  const double s0 = 10.0;  // ego front bumper
+  const double gap0 = 30.0;
+  const double lead_speed = 10.0;
+  auto lead = along_line(line, "lead", [&](double t) { return s0 + gap0 + 2.5 + lead_speed * t; },
+                         [](double t) { return constant(0.0, t); });
+  const PathTimeGraph g = build_path_time_graph(line, {}, s0, 15.0, {lead}, grid81());
+  expect_consistent(g);
+  ASSERT_EQ(g.decisions.size(), 1u);
+  EXPECT_EQ(g.decisions[0].id, "lead");
+  EXPECT_EQ(g.decisions[0].decision, ObstacleDecision::Follow);
+  EXPECT_EQ(g.decisions[0].reason, DecisionReason::AheadInLane);
+  EXPECT_EQ(g.decisions[0].first_blocked_index, 0);
+  EXPECT_EQ(g.decisions[0].last_blocked_index, kPoints - 1);
+  EXPECT_EQ(static_cast<int>(g.blocked.size()), kPoints);
+  for (int i = 0; i < kPoints; ++i) {
+    const double rear = s0 + gap0 + lead_speed * g.grid.time(i);
+    EXPECT_NEAR(g.s_max[i], rear - kBuffer, 1e-6) << i;
+    EXPECT_EQ(g.s_max_obstacle[i], 0);
+    EXPECT_TRUE(free_below(g.s_min[i]));
+    EXPECT_NEAR(g.blocked[i].s_lo, rear, 1e-6);
+    EXPECT_NEAR(g.blocked[i].s_hi, rear + 5.0, 1e-6);
+  }
+
+  // With a time gap the buffer grows with the lead's speed: d0 + T_gap * v.
+  PathTimeOptions options;
+  options.time_gap_s = 1.5;
+  const PathTimeGraph gapped = build_path_time_graph(line, {}, s0, 15.0, {lead}, grid81(), options);
+  for (int i = 0; i < kPoints; ++i)
+    EXPECT_NEAR(gapped.s_max[i], s0 + gap0 + lead_speed * g.grid.time(i) - (kBuffer + 1.5 * lead_speed), 1e-6);
+}
+
+TEST(PathTimeGraph, LeadOnABendIsFollowedAlongTheArc) {
+  const GuideLine line = circle_arc(40.0, kPi, 8);
+  auto lead = along_line(line, "lead", [](double t) { return 32.5 + 8.0 * t; }, [](double t) { return constant(0.0, t); });
+  const PathTimeGraph g = build_path_time_graph(line, {}, 0.0, 12.0, {lead}, grid81());
+  expect_consistent(g);
+  EXPECT_EQ(g.decisions[0].decision, ObstacleDecision::Follow);
+  for (int i = 0; i < kPoints; ++i) {
+    const double rear = 30.0 + 8.0 * g.grid.time(i);
+    // The rear corners sit 0.9 m off the line; on a 40 m radius their arc length differs
+    // from the centre line's by 0.9 / 40 * 2.5 m at most.
+    EXPECT_NEAR(g.s_max[i], rear - kBuffer, 0.06) << i;
+  }
+}
+
+TEST(PathTimeGraph, BrakingLeadPullsTheUpperBoundToItsStop) {
+  const GuideLine line = straight_line(300.0);
+  const double v_lead = 15.0;
+  const double decel = 3.0;
+  const double t_brake = 1.0;
+  const double rear0 = 25.0;
+  auto rear = [&](double t) {
+    if (t <= t_brake) return rear0 + v_lead * t;
+    const double tb = std::min(t - t_brake, v_lead / decel);
+    return rear0 + v_lead * t_brake + v_lead * tb - 0.5 * decel * tb * tb;
+  };
+  auto lead = along_line(line, "braking", [&](double t) { return rear(t) + 2.5; }, [](double t) { return constant(0.0, t); });
+  const PathTimeGraph g = build_path_time_graph(line, {}, 0.0, 15.0, {lead}, grid81());
+  expect_consistent(g);
+  EXPECT_EQ(g.decisions[0].decision, ObstacleDecision::Follow);
+  const double stop_rear = rear0 + v_lead * t_brake + v_lead * v_lead / (2 * decel);
+  for (int i = 0; i < kPoints; ++i) {
+    EXPECT_NEAR(g.s_max[i], rear(g.grid.time(i)) - kBuffer, 1e-6);
+    if (i > 0) {
+      EXPECT_GE(g.s_max[i], g.s_max[i - 1] - 1e-9);
+    }
+  }
+  EXPECT_NEAR(g.s_max.back(), stop_rear - kBuffer, 1e-6);
+}
+
+TEST(PathTimeGraph, CutInFromTheAdjacentLaneBlocksFromTheMomentItsCornerEntersTheCorridor) {
+  const GuideLine line = straight_line(300.0);
+  // Left lane (d = 3.5), 20 m ahead, 12 m/s; moves to d = 0 over 3 s from t = 0.7 s,
+  // so that its front-right corner crosses d = 0.9 at 1.95 s (its centre at 2.9 s).
+  const double lane = 3.5;
+  auto d = [&](double t) { return lane * (1.0 - std::clamp((t - 0.7) / 3.0, 0.0, 1.0)); };
+  const PredictedVehicle cutter = along_line(line, "cutter", [](double t) { return 25.0 + 12.0 * t; }, d);
+  const PathTimeGraph g = build_path_time_graph(line, {}, 0.0, 15.0, {cutter}, grid81());
+  expect_consistent(g);
+
+  // Independent expectations from the poses: first grid time at which a corner is inside
+  // |y| < 0.9, and the (later) time at which the centre alone would say so.
+  int first_corner = -1;
+  int first_centre = -1;
+  for (int i = 0; i < kPoints; ++i) {
+    const PredictedPose& p = cutter.poses[i];
+    const OrientedBox box{p.x, p.y, p.heading, cutter.length, cutter.width};
+    double min_y = 1e9;
+    for (const auto& c : box.corners()) min_y = std::min(min_y, std::abs(c[1]));
+    if (first_corner < 0 && min_y < 0.9) first_corner = i;
+    if (first_centre < 0 && std::abs(p.y) < 0.9 + 0.9) first_centre = i;
+  }
+  ASSERT_GT(first_corner, 0);
+  EXPECT_NEAR(g.grid.time(first_corner), 2.0, 0.05);
+  EXPECT_GT(first_centre, first_corner + 1);
+
+  EXPECT_EQ(g.decisions[0].decision, ObstacleDecision::Follow);
+  EXPECT_EQ(g.decisions[0].reason, DecisionReason::EntersAhead);
+  EXPECT_EQ(g.decisions[0].first_blocked_index, first_corner);
+  for (int i = 0; i < kPoints; ++i) {
+    if (i < first_corner) {
+      EXPECT_TRUE(free_above(g.s_max[i])) << i;
+      continue;
+    }
+    ASSERT_FALSE(free_above(g.s_max[i])) << i;
+    // The lowest s it blocks lies within its length; while only its front is in the
+    // corridor, ahead of its centre.
+    const double centre_x = cutter.poses[i].x;
+    EXPECT_GE(g.s_max[i] + kBuffer, centre_x - 2.5 - 0.2) << i;
+    EXPECT_LE(g.s_max[i] + kBuffer, centre_x + 2.5) << i;
+    if (i == first_corner) {
+      EXPECT_GT(g.s_max[i] + kBuffer, centre_x + 1.0);
+    }
+  }
+  // Once in the lane it is an ordinary lead: the bound is its rear minus the buffer.
+  EXPECT_NEAR(g.s_max.back(), cutter.poses.back().x - 2.5 - kBuffer, 1e-6);
+}
+
+// Straight road along +x, a crossing road along +y at x = 60.
+PredictedVehicle crossing_car(const std::string& id, double arrival_s, double speed) {
+  // Its front reaches the ego's corridor (y = -0.9) at arrival_s.
+  PredictedVehicle v{id, 5.0, 1.8, {}};
+  for (int i = 0; i < kPoints; ++i) {
+    const double t = i * kDt;
+    v.poses.push_back({t, 60.0, -0.9 - 2.5 + speed * (t - arrival_s), kPi / 2});
+  }
+  return v;
+}
+
+TEST(PathTimeGraph, CrossingVehicleAtAJunctionIsYieldedToWhenTheEgoCannotPassAheadGently) {
+  const GuideLine line = straight_line(200.0);
+  const PredictedVehicle early = crossing_car("early", 2.95, 10.0);  // ego nominally at 44 m then
+  const PathTimeGraph g = build_path_time_graph(line, {}, 0.0, 15.0, {early}, grid81());
+  expect_consistent(g);
+  EXPECT_EQ(g.decisions[0].decision, ObstacleDecision::Yield);
+  EXPECT_EQ(g.decisions[0].reason, DecisionReason::CannotPassAhead);
+  // It is in the corridor while its 5 m length sweeps 1.8 m: from 2.95 s to 3.63 s.
+  EXPECT_NEAR(g.grid.time(g.decisions[0].first_blocked_index), 3.0, 1e-9);
+  EXPECT_NEAR(g.grid.time(g.decisions[0].last_blocked_index), 3.6, 1e-9);
+  for (int i = 0; i < kPoints; ++i) {
+    const bool crossing = i >= g.decisions[0].first_blocked_index && i <= g.decisions[0].last_blocked_index;
+    if (crossing) {
+      EXPECT_NEAR(g.s_max[i], 60.0 - 0.9 - kBuffer, 1e-6) << i;  // its side at x = 59.1
+    } else {
+      EXPECT_TRUE(free_above(g.s_max[i])) << i;
+    }
+    EXPECT_TRUE(free_below(g.s_min[i]));
+  }
+}
+
+TEST(PathTimeGraph, CrossingVehicleArrivingAfterTheEgoHasPassedGivesALowerBound) {
+  const GuideLine line = straight_line(200.0);
+  const PredictedVehicle late = crossing_car("late", 6.5, 10.0);  // ego nominally at 97.5 m
+  const PathTimeGraph g = build_path_time_graph(line, {}, 0.0, 15.0, {late}, grid81());
+  expect_consistent(g);
+  EXPECT_EQ(g.decisions[0].decision, ObstacleDecision::PassAhead);
+  EXPECT_EQ(g.decisions[0].reason, DecisionReason::CanPassAhead);
+  int bounded = 0;
+  for (int i = 0; i < kPoints; ++i) {
+    EXPECT_TRUE(free_above(g.s_max[i]));
+    if (free_below(g.s_min[i])) continue;
+    ++bounded;
+    EXPECT_NEAR(g.s_min[i], 60.9 + kBuffer + kEgoLength, 1e-6);  // rear past its far side
+    EXPECT_LE(g.s_min[i], 15.0 * g.grid.time(i));                // and the ego's cruise satisfies it
+    EXPECT_EQ(g.s_min_obstacle[i], 0);
+  }
+  EXPECT_GT(bounded, 3);
+}
+
+TEST(PathTimeGraph, CrossingVehicleTheEgoCannotStopForIsPassedAheadIfFullAccelerationClearsIt) {
+  const GuideLine line = straight_line(200.0);
+  // Ego at 20 m/s, 31.6 m before the crossing (it needs 50 m to stop). A car in the
+  // corridor from t = 2.0 s is cleared only with full acceleration: at constant speed the
+  // ego's rear is then 2.5 m short of the 5 m buffer, which 1 m/s^2 does not make up
+  // (+1.8 m) and 2 m/s^2 does (+3.1 m). One entering at 1.0 s 20 m ahead cannot be
+  // cleared at all.
+  const PredictedVehicle tight = crossing_car("tight", 1.95, 10.0);
+  const PathTimeGraph g = build_path_time_graph(line, {}, 28.4, 20.0, {tight}, grid81());
+  expect_consistent(g);
+  EXPECT_EQ(g.decisions[0].decision, ObstacleDecision::PassAhead);
+  EXPECT_EQ(g.decisions[0].reason, DecisionReason::CannotStopBehind);
+
+  const PredictedVehicle hopeless = crossing_car("hopeless", 1.0, 10.0);
+  const PathTimeGraph h = build_path_time_graph(line, {}, 40.0, 20.0, {hopeless}, grid81());
+  expect_consistent(h);
+  EXPECT_EQ(h.decisions[0].decision, ObstacleDecision::Yield);  // safety first
+  EXPECT_EQ(h.decisions[0].reason, DecisionReason::Unavoidable);
+}
+
+TEST(PathTimeGraph, OncomingCarInTheOtherLaneOfACurvyRoadNeverBlocks) {
+  for (const double radius : {15.0, 50.0}) {
+    const GuideLine line = circle_arc(radius, kPi, 8);
+    const double length = line.length();
+    // Oncoming in the left lane (d = 3.5 m): from the far end towards the ego at 15 m/s.
+    auto oncoming = along_line(line, "oncoming", [&](double t) { return length - 2.0 - 15.0 * t; },
+                               [](double t) { return constant(3.5, t); }, true);
+    // Its twin drifting half into the ego's lane does block: the test can fail.
+    auto drifting = along_line(line, "drifting", [&](double t) { return length - 2.0 - 15.0 * t; },
+                               [](double t) { return constant(1.5, t); }, true);
+    const PathTimeGraph g = build_path_time_graph(line, {}, 0.0, 10.0, {oncoming, drifting}, grid81());
+    expect_consistent(g);
+    EXPECT_EQ(g.decisions[0].decision, ObstacleDecision::Ignore) << radius;
+    EXPECT_EQ(g.decisions[0].reason, DecisionReason::NeverInCorridor) << radius;
+    EXPECT_EQ(g.decisions[0].first_blocked_index, -1);
+    for (const BlockedRegion& b : g.blocked) EXPECT_NE(b.obstacle, 0);
+    EXPECT_EQ(g.decisions[1].decision, ObstacleDecision::Yield) << radius;
+    EXPECT_EQ(g.decisions[1].reason, DecisionReason::AheadInLane) << radius;
+    for (int i = 0; i < kPoints; ++i) EXPECT_NE(g.s_max_obstacle[i], 0);
+  }
+}
+
+TEST(PathTimeGraph, VehicleBehindTheEgoIsIgnored) {
+  const GuideLine line = straight_line(300.0);
+  const double s0 = 50.0;
+  // Same lane, its front 8 m behind the ego's rear, faster than the ego.
+  auto follower = along_line(line, "behind", [&](double t) { return s0 - kEgoLength - 8.0 - 2.5 + 17.0 * t; },
+                             [](double t) { return constant(0.0, t); });
+  const PathTimeGraph g = build_path_time_graph(line, {}, s0, 15.0, {follower}, grid81());
+  expect_consistent(g);
+  EXPECT_FALSE(g.blocked.empty());  // it is in the corridor...
+  EXPECT_EQ(g.decisions[0].decision, ObstacleDecision::Ignore);  // ...but not the ego's to avoid
+  EXPECT_EQ(g.decisions[0].reason, DecisionReason::BehindEgo);
+  for (int i = 0; i < kPoints; ++i) {
+    EXPECT_TRUE(free_above(g.s_max[i]));
+    EXPECT_TRUE(free_below(g.s_min[i]));
+  }
+}
+
+TEST(PathTimeGraph, VehicleLeavingTheSceneStopsBounding) {
+  const GuideLine line = straight_line(300.0);
+  auto lead = along_line(line, "leaves", [](double t) { return 32.5 + 3.0 * t; }, [](double t) { return constant(0.0, t); },
+                         false, 4.0);
+  const PathTimeGraph g = build_path_time_graph(line, {}, 0.0, 10.0, {lead}, grid81());
+  for (int i = 0; i < kPoints; ++i) EXPECT_EQ(free_above(g.s_max[i]), g.grid.time(i) > 4.0 + 1e-9) << i;
+}
+
+TEST(PathTimeGraph, PassingAheadThatWouldCrossAFollowBoundGivesWayToSafety) {
+  const GuideLine line = straight_line(200.0);
+  // A stopped car at 40 m (ego must stay <= 35 m) and a crossing car at x = 60 that the
+  // ego alone would pass ahead of.
+  PredictedVehicle stopped{"stopped", 5.0, 1.8, {{0.0, 42.5, 0.0, 0.0}, {8.0, 42.5, 0.0, 0.0}}};
+  const PredictedVehicle late = crossing_car("late", 6.5, 10.0);
+  const PathTimeGraph g = build_path_time_graph(line, {}, 0.0, 15.0, {stopped, late}, grid81());
+  expect_consistent(g);
+  EXPECT_EQ(g.decisions[0].decision, ObstacleDecision::Follow);
+  EXPECT_EQ(g.decisions[1].decision, ObstacleDecision::Yield);
+  EXPECT_EQ(g.decisions[1].reason, DecisionReason::Contradictory);
+  EXPECT_EQ(g.contradictions_resolved, 1);
+  for (int i = 0; i < kPoints; ++i) {
+    EXPECT_TRUE(free_below(g.s_min[i]));
+    EXPECT_NEAR(g.s_max[i], 35.0, 1e-6);
+  }
+}
+
+TEST(PathTimeGraph, RandomTrafficKeepsEveryBoundConsistentWithItsDecisions) {
+  const GuideLine line = circle_arc(30.0, 1.5 * kPi, 12);
+  const LineProjector projector(line);
+  std::mt19937 rng(2019);
+  std::uniform_real_distribution<double> s_start(0.0, line.length());
+  std::uniform_real_distribution<double> lateral(-6.0, 6.0);
+  std::uniform_real_distribution<double> speed(-15.0, 20.0);
+  std::uniform_real_distribution<double> turn(-kPi, kPi);
+  PathTimeOptions options;
+  options.time_gap_s = 1.0;
+  for (int batch = 0; batch < 20; ++batch) {
+    std::vector<PredictedVehicle> traffic;
+    for (int j = 0; j < 30; ++j) {
+      const double s = s_start(rng), d = lateral(rng), v = speed(rng), yaw = turn(rng);
+      const bool aligned = j % 3 != 0;  // two thirds follow the road, the rest go anywhere
+      PredictedVehicle p{"v" + std::to_string(j), 4.0 + j % 4, 1.7 + 0.1 * (j % 3), {}};
+      for (int i = 0; i < kPoints; ++i) {
+        const double t = i * kDt;
+        if (aligned) {
+          const GuidePoint g = line.evaluate(std::clamp(s + v * t, 0.0, line.length()));
+          p.poses.push_back({t, g.x - d * std::sin(g.theta), g.y + d * std::cos(g.theta), g.theta + (v < 0 ? kPi : 0.0)});
+        } else {
+          const GuidePoint g = line.evaluate(s);
+          p.poses.push_back({t, g.x + v * t * std::cos(yaw), g.y + v * t * std::sin(yaw), yaw + (v < 0 ? kPi : 0.0)});
+        }
+      }
+      traffic.push_back(std::move(p));
+    }
+    const EgoGeometry ego{4.5, 1.9};
+    const double s0 = 20.0;
+    const PathTimeGraph g = build_path_time_graph(projector, ego, s0, 12.0, traffic, grid81(), options);
+    expect_consistent(g);
+    ASSERT_EQ(g.decisions.size(), traffic.size());
+    std::vector<int> blocked_count(traffic.size(), 0);
+    for (const BlockedRegion& b : g.blocked) {
+      ASSERT_LE(b.s_lo, b.s_hi);
+      ASSERT_GE(b.s_lo, 0.0);
+      ASSERT_LE(b.s_hi, line.length());
+      ++blocked_count[b.obstacle];
+      const ObstacleDecision d = g.decisions[b.obstacle].decision;
+      // Every upper-bounding obstacle is respected with at least the standstill buffer.
+      if (d == ObstacleDecision::Follow || d == ObstacleDecision::Yield) {
+        EXPECT_LE(g.s_max[b.time_index], b.s_lo - options.standstill_buffer_m + 1e-9);
+      }
+    }
+    for (std::size_t j = 0; j < traffic.size(); ++j) {
+      const auto& r = g.decisions[j];
+      EXPECT_EQ(r.reason == DecisionReason::NeverInCorridor, blocked_count[j] == 0) << j;
+      if (blocked_count[j] > 0) {
+        EXPECT_LE(r.first_blocked_index, r.last_blocked_index);
+      }
+    }
+    for (int i = 0; i < kPoints; ++i) {
+      if (g.s_min_obstacle[i] >= 0) {
+        EXPECT_EQ(g.decisions[g.s_min_obstacle[i]].decision, ObstacleDecision::PassAhead);
+      }
+      if (g.s_max_obstacle[i] >= 0) {
+        EXPECT_NE(g.decisions[g.s_max_obstacle[i]].decision, ObstacleDecision::PassAhead);
+      }
+    }
+  }
+}
+
+TEST(PathTimeGraph, RejectsBadInputNamingTheField) {
+  const GuideLine line = straight_line(100.0);
+  auto message = [&](const EgoGeometry& ego, double v0, const std::vector<PredictedVehicle>& p, const TimeGrid& grid,
+                     const PathTimeOptions& options) {
+    try {
+      build_path_time_graph(line, ego, 0.0, v0, p, grid, options);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const PredictedVehicle ok{"ok", 5.0, 1.8, {{0.0, 20.0, 0.0, 0.0}}};
+  EXPECT_NE(message({5.0, -1.0}, 10.0, {}, grid81(), {}).find("ego.width_m"), std::string::npos);
+  EXPECT_NE(message({}, -1.0, {}, grid81(), {}).find("ego_v0"), std::string::npos);
+  EXPECT_NE(message({}, 10.0, {}, {0.0, 0.0, 81}, {}).find("grid.dt_s"), std::string::npos);
+  EXPECT_NE(message({}, 10.0, {}, {0.0, 0.1, 0}, {}).find("grid.num_points"), std::string::npos);
+  PathTimeOptions bad;
+  bad.standstill_buffer_m = std::nan("");
+  EXPECT_NE(message({}, 10.0, {}, grid81(), bad).find("options.standstill_buffer_m"), std::string::npos);
+  PredictedVehicle unordered{"u7", 5.0, 1.8, {{0.0, 0, 0, 0}, {1.0, 1, 0, 0}, {0.5, 2, 0, 0}}};
+  EXPECT_NE(message({}, 10.0, {ok, unordered}, grid81(), {}).find("predictions[1] ('u7').poses[2].t_s"), std::string::npos);
+  PredictedVehicle thin{"thin", 5.0, 0.0, {{0.0, 0, 0, 0}}};
+  EXPECT_NE(message({}, 10.0, {thin}, grid81(), {}).find("predictions[0] ('thin').width"), std::string::npos);
+  PredictedVehicle empty{"empty", 5.0, 1.8, {}};
+  EXPECT_NE(message({}, 10.0, {empty}, grid81(), {}).find("poses"), std::string::npos);
+  EXPECT_THROW(build_path_time_graph(GuideLine{}, {}, 0.0, 10.0, {}, grid81()), std::invalid_argument);
+  EXPECT_EQ(validate_input({}, 0.0, 10.0, {ok}, grid81(), {}), "");
+}
+
+TEST(PathTimeGraph, DecisionNamesAreStable) {
+  EXPECT_STREQ(to_string(ObstacleDecision::Follow), "follow");
+  EXPECT_STREQ(to_string(ObstacleDecision::PassAhead), "pass_ahead");
+  EXPECT_STREQ(to_string(DecisionReason::BehindEgo), "behind_ego");
+  EXPECT_STREQ(to_string(DecisionReason::Contradictory), "contradictory");
+}
+
+}  // namespace
+}  // namespace inlane
