@@ -17,7 +17,9 @@ struct MotionState {
 };
 
 // num_points grid points t_i = i * dt_s from the initial state (a0 clamped into the
-// acceleration bounds, v0 >= 0 expected).
+// acceleration bounds, v0 >= 0 expected). From a state that no jerk-limited motion can
+// stop without rolling back (v0 < a0^2 / (2 jerk_max), a0 < 0) the car stands still
+// (v = a = 0) at the step where v would turn negative: the brakes hold it.
 std::vector<TrajectoryPoint> braking_profile(const MotionState& start, const SpeedLimits& limits,
                                              double dt_s, int num_points);
 

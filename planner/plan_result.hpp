@@ -49,7 +49,8 @@ struct PlanResult {
   Rung rung = Rung::Braking;
   PlanStatus status = PlanStatus::InvalidInput;
   int iterations = 0;          // of the solver that produced the plan (0 for braking)
-  double solve_ms = 0.0;       // wall time of every attempt, failed ones included
+  double solve_ms = 0.0;       // wall time inside the solvers, failed attempts included
+  double total_ms = 0.0;       // wall time of the whole plan() call (guess, checks, solvers)
   double objective = 0.0;      // Phase II objective without the slack penalty
   double max_violation = 0.0;  // largest constraint violation of the plan (slack included)
   double slack_used = 0.0;     // sum of slack variables (> 0 only for LeastViolation)

@@ -306,6 +306,7 @@ PlanResult SpeedPlanner::solve(const SpeedPlannerInput& input, const std::vector
       }
       const SolveResult r = warm_start ? solve_ipopt(problem, settings_.ipopt_warm, &*warm_start)
                                        : solve_ipopt(problem, settings_.ipopt);
+      result.solve_ms += r.solve_ms;
       if (r.success) {
         finish(problem, r.x, Rung::Ipopt, r.iterations);
         last_ipopt_ = r;
@@ -326,6 +327,7 @@ PlanResult SpeedPlanner::solve(const SpeedPlannerInput& input, const std::vector
     SpeedProblem problem(def);
     SpeedCondensedProblem condensed(problem);
     const SolveResult r = solve_slsqp(condensed, settings_.slsqp);
+    result.solve_ms += r.solve_ms;
     if (r.success) {
       finish(problem, condensed.full_point(r.x.data()), Rung::Slsqp, r.iterations);
       solved = true;
@@ -353,7 +355,7 @@ PlanResult SpeedPlanner::solve(const SpeedPlannerInput& input, const std::vector
   result.message = notes.str();
   if (result.message.size() >= 2 && result.message.compare(result.message.size() - 2, 2, "; ") == 0)
     result.message.resize(result.message.size() - 2);
-  result.solve_ms = elapsed_ms(t_begin);
+  result.total_ms = elapsed_ms(t_begin);
   last_trajectory_ = result.trajectory;
   last_definition_ = def;
   return result;

@@ -1,0 +1,76 @@
+// The speed envelope over the whole road: centripetal limit, zones, braking pass.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "planner/speed_envelope.hpp"
+#include "planner/speed_presets.hpp"
+
+namespace inlane {
+namespace {
+
+constexpr double kArcBegin = 100.0, kArcEnd = 130.0, kArcKappa = 0.1, kRoadLength = 300.0;
+constexpr double kDecel = 2.0;
+
+// A straight, a constant arc (with a 10 m linear ramp in and out), a straight.
+CurvatureJet bend(double s) {
+  const double ramp = 10.0;
+  if (s < kArcBegin - ramp || s > kArcEnd + ramp) return {};
+  if (s < kArcBegin) return {kArcKappa * (s - kArcBegin + ramp) / ramp, kArcKappa / ramp, 0.0};
+  if (s > kArcEnd) return {kArcKappa * (kArcEnd + ramp - s) / ramp, -kArcKappa / ramp, 0.0};
+  return {kArcKappa, 0.0, 0.0};
+}
+
+TEST(SpeedEnvelope, CentripetalLimitBrakingPassAndZones) {
+  SpeedLimits lim;
+  SpeedEnvelopeOptions options;
+  options.decel_mps2 = kDecel;
+  const SpeedEnvelope env(bend, kRoadLength, lim, {{200.0, 250.0, 10.0}}, options);
+  const double v_arc = std::sqrt(lim.ac_max_mps2 / kArcKappa);
+  for (double s = kArcBegin; s <= kArcEnd; s += 0.37) EXPECT_LE(env.speed(s), v_arc + 1e-9) << s;
+  EXPECT_NEAR(env.speed(115.0), v_arc, 1e-9);
+  // Past every bend and zone: the speed limit; before the bend, the braking pass is
+  // already felt 200 m back (30 -> 4.5 m/s at 2 m/s^2 takes 220 m).
+  EXPECT_NEAR(env.speed(kRoadLength - 0.1), lim.v_max_mps, 1e-9);
+  EXPECT_LT(env.speed(2.0), lim.v_max_mps);
+  EXPECT_NEAR(env.speed(kRoadLength + 50.0), lim.v_max_mps, 1e-9);
+  // In the zone, and braking into it at no more than kDecel.
+  EXPECT_LE(env.speed(225.0), 10.0 + 1e-9);
+  for (double s = 0.0; s < kRoadLength; s += 0.5) {
+    double slope = 0.0;
+    env.speed_sq(s + 0.1, &slope);
+    EXPECT_GE(slope, -2.0 * kDecel - 1e-9) << s;
+    const double h = 1e-4;
+    EXPECT_NEAR(slope, (env.speed_sq(s + 0.1 + h) - env.speed_sq(s + 0.1 - h)) / (2 * h), 1e-6) << s;
+  }
+  // Before the bend the braking pass is what limits: v^2 grows by 2 b per metre back.
+  const double s_before = kArcBegin - 30.0;
+  EXPECT_LT(env.speed(s_before), lim.v_max_mps);
+  EXPECT_NEAR(env.speed_sq(s_before) - env.speed_sq(s_before + 1.0), 2.0 * kDecel, 1e-9);
+}
+
+TEST(SpeedEnvelope, SpeedLimitOnlyEnvelopeIgnoresCurvature) {
+  SpeedLimits lim;
+  SpeedEnvelopeOptions options;
+  options.include_curvature = false;
+  const SpeedEnvelope env(bend, kRoadLength, lim, {}, options);
+  EXPECT_NEAR(env.speed(115.0), lim.v_max_mps, 1e-9);
+}
+
+TEST(SpeedPresets, NamesOverridesAndValidation) {
+  ASSERT_TRUE(parse_speed_preset("sport"));
+  EXPECT_FALSE(parse_speed_preset("fast"));
+  SpeedWeights w = preset_weights(SpeedPreset::Comfort);
+  const SpeedWeights sport = preset_weights(SpeedPreset::Sport);
+  EXPECT_GT(w.jerk / w.ref_speed, sport.jerk / sport.ref_speed);
+  EXPECT_EQ(apply_weight_overrides("jerk=3.5,ref_speed=0.2", w), "");
+  EXPECT_DOUBLE_EQ(w.jerk, 3.5);
+  EXPECT_DOUBLE_EQ(w.ref_speed, 0.2);
+  EXPECT_NE(apply_weight_overrides("speed=1", w).find("unknown weight 'speed'"), std::string::npos);
+  EXPECT_NE(apply_weight_overrides("jerk=-1", w).find("jerk"), std::string::npos);
+  w.accel = std::nan("");
+  EXPECT_NE(validate_weights(w).find("weights.accel"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace inlane
