@@ -1,0 +1,91 @@
+// Phase II solve times on the paper's U-turn (v0 15, v_ref 20, comfort, dt 0.1):
+//   cold Ipopt and SLSQP (condensed) plans for 41, 81, 181, 361 points, and the
+//   closed-loop case: an 81-point replan 0.1 s later, warm-started.
+// Run: speed_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// Counters: iterations of the solver, solver_ms (inside the solver), total_ms (plan()).
+#include <benchmark/benchmark.h>
+
+#include <stdexcept>
+
+#include "planner/guide_line_smoother.hpp"
+#include "planner/speed_planner.hpp"
+#include "tests/fixtures/uturn.hpp"
+
+namespace {
+
+using namespace inlane;
+
+const GuideLine& uturn() {
+  static const GuideLine line = [] {
+    SmoothResult r = smooth_guide_line(fixtures::uturn_knots());
+    if (!r.ok()) throw std::runtime_error("U-turn smoothing failed: " + r.message);
+    return r.line;
+  }();
+  return line;
+}
+
+SpeedPlannerInput paper_input(int points) {
+  SpeedPlannerInput in;
+  in.start = {0.0, 15.0, 0.0};
+  in.v_ref_mps = 20.0;
+  in.dt_s = 0.1;
+  in.horizon_s = (points - 1) * in.dt_s;
+  in.weights = preset_weights(SpeedPreset::Comfort);
+  return in;
+}
+
+void report(benchmark::State& state, const PlanResult& r, Rung expected) {
+  if (r.rung != expected || r.status != PlanStatus::Optimal) state.SkipWithError(("plan failed: " + r.message).c_str());
+  state.counters["iterations"] = r.iterations;
+  state.counters["solver_ms"] = r.solve_ms;
+  state.counters["total_ms"] = r.total_ms;
+}
+
+void BM_IpoptCold(benchmark::State& state) {
+  const auto in = paper_input(static_cast<int>(state.range(0)));
+  SpeedPlanner planner(uturn());
+  PlanResult r;
+  for (auto _ : state) {
+    r = planner.plan(in);
+    benchmark::DoNotOptimize(r.objective);
+  }
+  report(state, r, Rung::Ipopt);
+}
+BENCHMARK(BM_IpoptCold)->Arg(41)->Arg(81)->Arg(181)->Arg(361)->Unit(benchmark::kMillisecond);
+
+void BM_SlsqpCold(benchmark::State& state) {
+  const auto in = paper_input(static_cast<int>(state.range(0)));
+  SpeedPlannerSettings settings;
+  settings.use_ipopt = false;
+  settings.slsqp.max_time_s = 60.0;
+  settings.slsqp.max_evaluations = 2000;
+  SpeedPlanner planner(uturn(), settings);
+  PlanResult r;
+  for (auto _ : state) {
+    r = planner.plan(in);
+    benchmark::DoNotOptimize(r.objective);
+  }
+  report(state, r, Rung::Slsqp);
+}
+BENCHMARK(BM_SlsqpCold)->Arg(41)->Arg(81)->Arg(181)->Arg(361)->Unit(benchmark::kMillisecond);
+
+// The closed loop: plan, then replan 0.1 s later from the state the plan reached.
+void BM_IpoptWarmReplan(benchmark::State& state) {
+  const auto in = paper_input(static_cast<int>(state.range(0)));
+  SpeedPlanner planner(uturn());
+  const PlanResult first = planner.plan(in);
+  auto next = in;
+  next.start = {first.trajectory[1].s, first.trajectory[1].v, first.trajectory[1].a};
+  PlanResult r;
+  for (auto _ : state) {
+    state.PauseTiming();
+    planner.plan(in);  // the same previous plan every time
+    state.ResumeTiming();
+    r = planner.replan(next, in.dt_s);
+    benchmark::DoNotOptimize(r.objective);
+  }
+  report(state, r, Rung::Ipopt);
+}
+BENCHMARK(BM_IpoptWarmReplan)->Arg(41)->Arg(81)->Arg(181)->Unit(benchmark::kMillisecond);
+
+}  // namespace

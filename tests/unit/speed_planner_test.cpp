@@ -1,0 +1,149 @@
+// SpeedPlanner's surface: input validation, the fallback chain's rungs, warm-started
+// replans, and recursive feasibility in a receding-horizon loop on the U-turn.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "planner/guide_line_smoother.hpp"
+#include "planner/nlp.hpp"
+#include "planner/speed_planner.hpp"
+#include "tests/fixtures/uturn.hpp"
+#include "tests/unit/speed_plan_checks.hpp"
+
+namespace inlane {
+namespace {
+
+constexpr double kDt = 0.1;
+constexpr double kClosedLoopHorizon = 8.0;
+constexpr double kTol = 1e-5;
+
+const GuideLine& uturn() {
+  static const GuideLine line = [] {
+    SmoothResult r = smooth_guide_line(fixtures::uturn_knots());
+    if (!r.ok()) throw std::runtime_error("U-turn smoothing failed: " + r.message);
+    return r.line;
+  }();
+  return line;
+}
+
+SpeedPlannerInput cruise(double horizon_s, MotionState start = {0.0, 15.0, 0.0}) {
+  SpeedPlannerInput in;
+  in.start = start;
+  in.v_ref_mps = 20.0;
+  in.horizon_s = horizon_s;
+  in.dt_s = kDt;
+  return in;
+}
+
+TEST(SpeedPlanner, ValidateInputNamesTheField) {
+  SpeedPlanner planner(uturn());
+  EXPECT_EQ(planner.validate_input(cruise(8.0)), "");
+  auto in = cruise(8.0);
+  in.dt_s = 0.0;
+  EXPECT_NE(planner.validate_input(in).find("dt_s"), std::string::npos);
+  in = cruise(8.0);
+  in.start.v = std::nan("");
+  EXPECT_NE(planner.validate_input(in).find("start"), std::string::npos);
+  in = cruise(8.0);
+  in.s_max.assign(3, 10.0);
+  EXPECT_NE(planner.validate_input(in).find("s_max needs one entry per grid point (81)"), std::string::npos);
+  in = cruise(8.0);
+  in.task = SpeedTask::Stop;
+  in.stop_s = -1.0;
+  EXPECT_NE(planner.validate_input(in).find("stop_s"), std::string::npos);
+  in = cruise(8.0);
+  in.limits.a_min_mps2 = 1.0;
+  EXPECT_NE(planner.validate_input(in).find("limits.a_min_mps2"), std::string::npos);
+  in = cruise(8.0);
+  in.s_min.assign(81, 50.0);
+  in.s_max.assign(81, 40.0);
+  EXPECT_NE(planner.validate_input(in).find("s_min[0]"), std::string::npos);
+  // plan() reports it rather than throwing.
+  const PlanResult r = planner.plan(in);
+  EXPECT_EQ(r.status, PlanStatus::InvalidInput);
+  EXPECT_FALSE(r.ok());
+  EXPECT_TRUE(r.trajectory.empty());
+  EXPECT_NE(r.message.find("s_min[0]"), std::string::npos);
+}
+
+TEST(SpeedPlanner, SlsqpTakesOverWhenIpoptFails) {
+  SpeedPlannerSettings settings;
+  settings.ipopt.max_iterations = 1;  // Ipopt cannot converge in one iteration
+  SpeedPlanner planner(uturn(), settings);
+  const auto in = cruise(4.0);
+  const PlanResult r = planner.plan(in);
+  EXPECT_EQ(r.rung, Rung::Slsqp) << r.message;
+  EXPECT_EQ(r.status, PlanStatus::Optimal) << r.message;
+  EXPECT_NE(r.message.find("ipopt: Maximum_Iterations_Exceeded"), std::string::npos) << r.message;
+  const auto w = testing::check_plan(r.trajectory, in.limits, curvature_of(uturn()));
+  EXPECT_LE(w.ac_excess, kTol) << w.describe();
+  EXPECT_LE(w.continuity, kTol) << w.describe();
+}
+
+// The plan executed for one step, as the car would (constant jerk).
+MotionState after_one_step(const PlanResult& plan) {
+  const TrajectoryPoint& p = plan.trajectory[1];
+  return {p.s, p.v, p.a};
+}
+
+TEST(SpeedPlanner, WarmReplanAfterOneStepNeedsFewerIterationsAndFindsTheSamePlan) {
+  SpeedPlanner planner(uturn());
+  const PlanResult first = planner.plan(cruise(kClosedLoopHorizon));
+  ASSERT_EQ(first.status, PlanStatus::Optimal) << first.message;
+  const auto next_in = cruise(kClosedLoopHorizon, after_one_step(first));
+  const PlanResult warm = planner.replan(next_in, kDt);
+  ASSERT_EQ(warm.status, PlanStatus::Optimal) << warm.message;
+  SpeedPlanner cold_planner(uturn());
+  const PlanResult cold = cold_planner.plan(next_in);
+  ASSERT_EQ(cold.status, PlanStatus::Optimal) << cold.message;
+  std::printf("[ report ] replan after 0.1 s: warm %d iterations, cold %d\n", warm.iterations, cold.iterations);
+  EXPECT_LE(warm.iterations, cold.iterations);
+  EXPECT_NEAR(warm.objective, cold.objective, 1e-4 * std::abs(cold.objective));
+  // The shifted warm plan agrees with the first plan where they overlap.
+  for (int i = 0; i + 1 < static_cast<int>(warm.trajectory.size()) / 2; ++i)
+    EXPECT_NEAR(warm.trajectory[i].v, first.trajectory[i + 1].v, 0.05) << i;
+}
+
+// Receding horizon over the whole U-turn: every plan is feasible (no slack) and the
+// executed motion keeps |ac| <= ac_max although each horizon sees only part of the road
+// ahead: the end envelope keeps the end of every horizon able to make the bend.
+void drive_closed_loop(double horizon_s, SpeedPreset preset) {
+  SpeedPlanner planner(uturn());
+  auto in = cruise(horizon_s);
+  in.weights = preset_weights(preset);
+  const PlanResult first = planner.plan(in);
+  ASSERT_EQ(first.status, PlanStatus::Optimal) << first.message;
+  PlanResult plan = first;
+  std::vector<TrajectoryPoint> executed;
+  int worst_iterations = 0;
+  for (int step = 0; step < 200 && in.start.s < uturn().length(); ++step) {
+    executed.push_back(plan.trajectory[0]);
+    executed.back().jerk = plan.trajectory[0].jerk;
+    in.start = after_one_step(plan);
+    plan = planner.replan(in, kDt);
+    ASSERT_EQ(plan.status, PlanStatus::Optimal) << "step " << step << ": " << plan.message;
+    ASSERT_EQ(plan.rung, Rung::Ipopt) << "step " << step << ": " << plan.message;
+    worst_iterations = std::max(worst_iterations, plan.iterations);
+  }
+  for (size_t i = 0; i < executed.size(); ++i) executed[i].t = i * kDt;
+  const auto w = testing::check_plan(executed, in.limits, curvature_of(uturn()));
+  std::printf("[ report ] closed loop %s, horizon %.0f s: %zu steps, max |ac| %.3f, worst replan %d iterations\n",
+              to_string(preset), horizon_s, executed.size(), w.max_abs_ac, worst_iterations);
+  EXPECT_LE(w.ac_excess, kTol) << w.describe();
+  EXPECT_LE(w.a_outside, kTol) << w.describe();
+  EXPECT_LE(w.jerk_outside, kTol) << w.describe();
+  EXPECT_GT(executed.back().s, fixtures::uturn_line().arc_end_s());
+}
+
+TEST(SpeedPlanner, ClosedLoopComfortEightSecondHorizonStaysFeasible) {
+  drive_closed_loop(kClosedLoopHorizon, SpeedPreset::Comfort);
+}
+
+TEST(SpeedPlanner, ClosedLoopSportShortHorizonStaysFeasible) {
+  // 2 s at 15 m/s sees 30 m: the arc is out of sight at the start.
+  drive_closed_loop(2.0, SpeedPreset::Sport);
+}
+
+}  // namespace
+}  // namespace inlane
