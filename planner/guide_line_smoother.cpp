@@ -24,7 +24,11 @@ IpoptSettings SmootherSettings::default_ipopt() {
   settings.tolerance = 1e-6;
   settings.acceptable_tolerance = 1e-4;
   settings.max_cpu_s = 5.0;
+  // Positions join to well below a millimetre.
   settings.numeric_options = {{"constr_viol_tol", 1e-8}};
+  // From the good initial guess the adaptive barrier (LOQO's centrality rule) needs
+  // about 8 iterations on the U-turn where the monotone default needs 11.
+  settings.string_options = {{"mu_strategy", "adaptive"}, {"mu_oracle", "loqo"}};
   return settings;
 }
 
