@@ -35,6 +35,21 @@ void GuideLineTracker::rebuild(const EgoState& ego, const LaneChain& chain) {
   LaneSequence lanes = make_lane_sequence(chain.lane_ids, lookup_, start_pos, wanted);
   lanes.complete = chain.complete;
   if (lanes.path.empty()) throw std::runtime_error("lane '" + ego.lane_id + "' has no usable shape");
+  // Where the lanes end (the route's end, where the ego leaves the network) the road is
+  // continued straight: a horizon reaching past the end must not read it as a wall.
+  road_ends_ = lanes.length() + 1.0 < wanted;
+  if (road_ends_) {
+    std::vector<Point2> points = lanes.path.points();
+    const double heading = lanes.path.heading_at(lanes.path.length());
+    const Point2 end = points.back();
+    const double extra = wanted - lanes.length();
+    const int n = std::max(1, static_cast<int>(std::ceil(extra / options_.extension_step_m)));
+    for (int i = 1; i <= n; ++i) {
+      const double d = extra * i / n;
+      points.push_back({end.x + d * std::cos(heading), end.y + d * std::sin(heading)});
+    }
+    lanes.path = Polyline(std::move(points));
+  }
   GuideLine line = builder_(lanes.path.points());
   if (!line_.empty()) {
     // The new line starts behind the ego, on the old line: continue its route distance.
@@ -44,14 +59,14 @@ void GuideLineTracker::rebuild(const EgoState& ego, const LaneChain& chain) {
   lanes_ = std::move(lanes);
   line_ = std::move(line);
   ego_lane_index_ = 0;
-  road_ends_ = lanes_.length() + 1e-6 < wanted;
   ++builds_;
   last_build_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   max_build_ms_ = std::max(max_build_ms_, last_build_ms_);
 }
 
 bool GuideLineTracker::update(const EgoState& ego) {
-  const LaneChain chain = chain_lanes(ego.lane_id, ego.continuation_lanes, lookup_);
+  const double reach = ego.lane_pos_m + options_.lookahead_m + options_.extension_m + lookup_(ego.lane_id).length_m;
+  const LaneChain chain = chain_lanes(ego.lane_id, ego.continuation_lanes, lookup_, ego.route_edges_ahead, reach);
   bool rebuilt = false;
   if (needs_rebuild(ego, chain)) {
     rebuild(ego, chain);

@@ -23,6 +23,8 @@ struct GuideLineTrackerOptions {
   // of start_chunk_m of lane position, so both controllers start their lines alike.
   double behind_m = 15.0;
   double start_chunk_m = 25.0;
+  // Spacing of the straight continuation added where the lanes end.
+  double extension_step_m = 5.0;
 };
 
 // Phase I: a centre-line polyline (dense or sparse) to a smoothed guide line. Throws
@@ -54,7 +56,8 @@ class GuideLineTracker {
   int builds() const { return builds_; }
   double last_build_ms() const { return last_build_ms_; }
   double max_build_ms() const { return max_build_ms_; }
-  // True when the lanes ahead end within the line (route end or dead end).
+  // True when the lanes ahead end within the line (route end or dead end); the line
+  // then goes on straight beyond their end.
   bool road_ends_on_line() const { return road_ends_; }
 
  private:

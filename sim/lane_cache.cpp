@@ -14,6 +14,7 @@ const LaneInfo& LaneCache::get(const std::string& lane_id) {
   try {
     for (const auto& p : libsumo::Lane::getShape(lane_id).value) info.shape.push_back({p.x, p.y});
     info.length_m = libsumo::Lane::getLength(lane_id);
+    info.edge_id = libsumo::Lane::getEdgeID(lane_id);
     info.max_speed_mps = libsumo::Lane::getMaxSpeed(lane_id);
     for (const auto& link : libsumo::Lane::getLinks(lane_id))
       info.links.push_back({link.approachedLane, link.approachedInternal});

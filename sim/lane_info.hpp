@@ -15,6 +15,7 @@ struct LaneLink {
 
 struct LaneInfo {
   std::string id;
+  std::string edge_id;
   std::vector<Point2> shape;
   double length_m = 0.0;  // SUMO's lane length (may differ from the shape's length)
   double max_speed_mps = 0.0;

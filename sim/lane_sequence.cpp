@@ -89,27 +89,59 @@ double LaneSequence::speed_limit_at(double s) const {
 }
 
 LaneChain chain_lanes(const std::string& current_lane, const std::vector<std::string>& continuation,
-                      const LaneLookup& lanes) {
+                      const LaneLookup& lanes, const std::vector<std::string>& route_edges_ahead,
+                      double max_length_m) {
   LaneChain chain;
   chain.lane_ids.push_back(current_lane);
+  double length = lanes(current_lane).length_m;
   size_t next = 0;
   if (!continuation.empty() && continuation.front() == current_lane) next = 1;
-  for (; next < continuation.size(); ++next) {
+  for (; next < continuation.size() && length < max_length_m; ++next) {
     if (continuation[next].empty()) continue;
+    const size_t before = chain.lane_ids.size();
     if (!link_to(chain.lane_ids.back(), continuation[next], lanes, chain.lane_ids)) {
       chain.complete = false;
       break;
     }
+    for (size_t k = before; k < chain.lane_ids.size(); ++k) length += lanes(chain.lane_ids[k]).length_m;
   }
-  // On an internal lane with no continuation given, still reach the next normal lane.
-  if (continuation.empty() || (continuation.size() == 1 && continuation.front() == current_lane)) {
-    for (int hop = 0; hop < kMaxInternalChain && lanes(chain.lane_ids.back()).internal(); ++hop) {
-      const LaneInfo& info = lanes(chain.lane_ids.back());
-      if (info.links.empty()) break;
-      const LaneLink& link = info.links.front();
-      chain.lane_ids.push_back(link.via_lane.empty() ? link.to_lane : link.via_lane);
+  // On an internal lane, reach the next normal lane first.
+  for (int hop = 0; chain.complete && hop < kMaxInternalChain && lanes(chain.lane_ids.back()).internal(); ++hop) {
+    const LaneInfo& info = lanes(chain.lane_ids.back());
+    if (info.links.empty()) break;
+    const LaneLink& link = info.links.front();
+    chain.lane_ids.push_back(link.via_lane.empty() || link.via_lane == info.id ? link.to_lane : link.via_lane);
+    length += lanes(chain.lane_ids.back()).length_m;
+  }
+  // Then the rest of the route, edge by edge.
+  if (chain.complete) {
+    const std::string& last_edge = lanes(chain.lane_ids.back()).edge_id;
+    auto edge = std::find(route_edges_ahead.begin(), route_edges_ahead.end(), last_edge);
+    edge = edge == route_edges_ahead.end() ? route_edges_ahead.begin() : edge + 1;
+    if (!route_edges_ahead.empty() && lanes(chain.lane_ids.back()).edge_id == route_edges_ahead.back())
+      edge = route_edges_ahead.end();
+    for (; edge != route_edges_ahead.end() && length < max_length_m; ++edge) {
+      const LaneInfo& from = lanes(chain.lane_ids.back());
+      const LaneLink* into = nullptr;
+      for (const auto& link : from.links)
+        if (lanes(link.to_lane).edge_id == *edge) {
+          into = &link;
+          break;
+        }
+      if (into == nullptr) {
+        chain.complete = false;
+        break;
+      }
+      const size_t before = chain.lane_ids.size();
+      if (!link_to(from.id, into->to_lane, lanes, chain.lane_ids)) {
+        chain.complete = false;
+        break;
+      }
+      for (size_t k = before; k < chain.lane_ids.size(); ++k) length += lanes(chain.lane_ids[k]).length_m;
     }
   }
+  const std::string& final_edge = lanes(chain.lane_ids.back()).edge_id;
+  chain.reaches_route_end = route_edges_ahead.empty() ? chain.complete : final_edge == route_edges_ahead.back();
   return chain;
 }
 

@@ -37,14 +37,18 @@ struct LaneSequence {
 
 // Lane ids from current_lane along `continuation` (the normal lanes of SUMO's best-lane
 // continuation; a leading copy of current_lane is skipped), with the internal lanes of
-// every junction in between, found from the lanes' links. Stops early (complete=false)
-// when no link leads to the next continuation lane.
+// every junction in between, found from the lanes' links. SUMO's continuation can end
+// early (at a <stop>, or after its look-ahead): the chain then follows the remaining
+// route edges (route_edges_ahead: the edges after the current one), taking the first
+// link into each, until it is max_length_m long. complete=false when no link leads on.
 struct LaneChain {
   std::vector<std::string> lane_ids;
-  bool complete = true;
+  bool complete = true;          // every lane asked for was reached
+  bool reaches_route_end = false;  // the chain's last lane is on the route's last edge
 };
 LaneChain chain_lanes(const std::string& current_lane, const std::vector<std::string>& continuation,
-                      const LaneLookup& lanes);
+                      const LaneLookup& lanes, const std::vector<std::string>& route_edges_ahead = {},
+                      double max_length_m = 1e300);
 
 // The shape of lane_ids from start_lane_pos_m on the first lane, cut once it is at
 // least min_length_m long (whole lanes are kept up to that point, the last one is cut).

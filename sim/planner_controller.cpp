@@ -56,49 +56,68 @@ std::vector<PredictedVehicle> PlannerController::predict_neighbours(const Contro
   std::vector<PredictedVehicle> out;
   out.reserve(input.world.neighbours.size());
   for (const auto& n : input.world.neighbours) {
-    const LaneChain chain = chain_lanes(n.lane_id, n.continuation_lanes, input.lanes);
     const double wanted = predicted_travel_m(n, options_.predictor) + n.length_m + 5.0;
+    const LaneChain chain =
+        chain_lanes(n.lane_id, n.continuation_lanes, input.lanes, n.route_edges_ahead, n.lane_pos_m + wanted);
     const LaneSequence lanes = make_lane_sequence(chain.lane_ids, input.lanes, n.lane_pos_m, wanted);
     // Lanes that end before the prediction does: at the end of its route it leaves the
     // scene; where only our knowledge ends (a lane change it must make) it waits.
-    const PathEnd end = chain.complete ? PathEnd::Leaves : PathEnd::Holds;
-    out.push_back(predict_along_path(n, lanes.path, end, options_.predictor));
+    const PathEnd end = chain.reaches_route_end ? PathEnd::Leaves : PathEnd::Holds;
+    out.push_back(predict_along_path(n, lanes.path, end, options_.predictor, n.red_light_ahead_m));
   }
   return out;
 }
 
-std::optional<double> PlannerController::stop_target(const ControlInput& input) const {
+std::optional<double> PlannerController::stop_target(const ControlInput& input) {
   const auto& ego = input.world.ego;
   const double s0 = input.guide.ego_s();
   std::optional<double> target;
+  std::vector<std::string> still_passing;
   for (const auto& signal : input.world.signals) {
+    const bool committed =
+        std::find(passing_signals_.begin(), passing_signals_.end(), signal.tls_id) != passing_signals_.end();
     const bool yellow = signal.state == 'y' || signal.state == 'Y';
     const double braking_needed = ego.speed_mps * ego.speed_mps / (2.0 * std::max(signal.distance_m, 0.1));
-    // A yellow light too close to stop comfortably is passed.
-    if (yellow && braking_needed > kComfortDecelForYellow_mps2) continue;
+    // A yellow light too close to stop comfortably is passed, and stays passed when it
+    // turns red before we are through.
+    if (committed || (yellow && braking_needed > kComfortDecelForYellow_mps2)) {
+      still_passing.push_back(signal.tls_id);
+      continue;
+    }
     const double s = s0 + signal.distance_m - options_.stop_margin_m;
     target = std::min(target.value_or(s), s);
     break;
   }
+  passing_signals_ = still_passing;
   for (const auto& stop : input.world.stops) {
     const auto s_stop = input.guide.s_of(stop.lane_id, stop.end_pos_m);
     if (!s_stop) continue;  // beyond the line: a later build sees it
-    const double s = *s_stop - options_.stop_margin_m;
-    // A stop we already stand at (SUMO holds us there) keeps us at rest.
-    target = std::min(target.value_or(s), std::max(s, s0));
+    // SUMO serves a stop only with the front at its end position (within a few cm); a
+    // stop we already stand at keeps us at rest until SUMO lets us go.
+    target = std::min(target.value_or(*s_stop), std::max(*s_stop, s0));
     break;
   }
   return target;
 }
 
+void PlannerController::ensure_planner(const ControlInput& input, const std::optional<double>& stop_s) {
+  const bool same_stop = stop_s.has_value() == planner_stop_s_.has_value() &&
+                         (!stop_s || std::abs(*stop_s - *planner_stop_s_) < 0.5);
+  if (planner_ && !input.line_rebuilt && same_stop) return;
+  std::vector<SpeedLimitZone> zones = input.guide.speed_limit_zones();
+  if (stop_s && *stop_s > 0.0)
+    zones.push_back({*stop_s, *stop_s + options_.stop_zone_length_m, options_.stop_zone_speed_mps});
+  planner_ = std::make_unique<SpeedPlanner>(input.guide.line(), SpeedPlannerSettings{}, zones);
+  planner_stop_s_ = stop_s;
+  // A new planner has no plan to warm-start from; s is the same only on the same line.
+  if (input.line_rebuilt) have_plan_ = false;
+}
+
 ControlOutput PlannerController::control(const ControlInput& input) {
   const auto start = std::chrono::steady_clock::now();
   const auto& ego = input.world.ego;
-  if (input.line_rebuilt || !planner_) {
-    SpeedPlannerSettings settings;
-    planner_ = std::make_unique<SpeedPlanner>(input.guide.line(), settings, input.guide.speed_limit_zones());
-    have_plan_ = false;
-  }
+  const std::optional<double> stop_s = stop_target(input);
+  ensure_planner(input, stop_s);
 
   SpeedPlannerInput in;
   in.horizon_s = options_.horizon_s;
@@ -133,16 +152,16 @@ ControlOutput PlannerController::control(const ControlInput& input) {
   in.s_min = graph.s_min;
   in.s_max = graph.s_max;
 
-  if (const auto stop_s = stop_target(input)) {
+  if (stop_s) {
     const double distance = *stop_s - in.start.s;
-    // Resting within the horizon is the Stop task; a stop farther than the distance a
-    // linear slow-down over the horizon covers is only a bound (and caps v_ref) for now.
+    // Resting within the horizon is the Stop task; a farther stop is the envelope's slow
+    // zone (ensure_planner) and a bound on s.
     if (distance <= 0.5 * in.start.v * in.horizon_s + 15.0) {
       in.task = SpeedTask::Stop;
       in.stop_s = std::max(*stop_s, in.start.s);
-    } else {
-      in.v_ref_mps = std::min(in.v_ref_mps, std::sqrt(2.0 * 1.5 * distance));
     }
+    // No speeding up towards a stop: v_ref follows a gentle braking curve to it.
+    in.v_ref_mps = std::min(in.v_ref_mps, std::sqrt(2.0 * options_.stop_approach_decel_mps2 * std::max(distance, 0.0)));
     for (auto& s_max : in.s_max) s_max = std::min(s_max, std::max(*stop_s, in.start.s));
     for (size_t i = 0; i < in.s_max.size(); ++i) in.s_min[i] = std::min(in.s_min[i], in.s_max[i]);
   }

@@ -28,7 +28,12 @@ struct PlannerControllerOptions {
   PredictorOptions predictor;
   PathTimeOptions path_time;
   double default_v_ref_mps = -1.0;     // when the ego has no inlane.vref param: the lane limit
-  double stop_margin_m = 0.5;          // rest this far before a stop line
+  double stop_margin_m = 0.5;          // rest this far before a signal's stop line
+  // A stop ahead becomes a slow zone of the planner's envelope (its braking pass then
+  // slows the car early enough, beyond the horizon); zones must be > 0 m/s.
+  double stop_zone_speed_mps = 0.3;
+  double stop_zone_length_m = 5.0;
+  double stop_approach_decel_mps2 = 1.0;  // v_ref <= sqrt(2 b d) at distance d to a stop
   double snapshot_period_s = 1.0;      // plans.csv / path_time.csv every this many seconds
   int speed_mode = kPlannerSpeedMode;
 };
@@ -43,12 +48,15 @@ class PlannerController final : public Controller {
  private:
   std::vector<PredictedVehicle> predict_neighbours(const ControlInput& input) const;
   // Stop task from signals and <stop>s: the guide-line s where the front must rest.
-  std::optional<double> stop_target(const ControlInput& input) const;
+  std::optional<double> stop_target(const ControlInput& input);
+  void ensure_planner(const ControlInput& input, const std::optional<double>& stop_s);
 
   PlannerControllerOptions options_;
   SpeedLimits limits_;  // options_.limits with v_max capped by the vType's maxSpeed
   double v_ref_mps_ = -1.0;
   std::unique_ptr<SpeedPlanner> planner_;
+  std::optional<double> planner_stop_s_;  // the stop zone planner_ was built with
+  std::vector<std::string> passing_signals_;  // yellow lights we were too close to stop for
   PlanResult last_plan_;
   bool have_plan_ = false;
   double last_plan_time_s_ = 0.0;

@@ -41,7 +41,7 @@ double predicted_travel_m(const VehicleState& vehicle, const PredictorOptions& o
 }
 
 PredictedVehicle predict_along_path(const VehicleState& vehicle, const Polyline& path, PathEnd end,
-                                    const PredictorOptions& options) {
+                                    const PredictorOptions& options, double hold_at_m) {
   PredictedVehicle out;
   out.id = vehicle.id;
   out.length = vehicle.length_m;
@@ -51,7 +51,8 @@ PredictedVehicle predict_along_path(const VehicleState& vehicle, const Polyline&
   const double half = 0.5 * vehicle.length_m;
   for (int i = 0; i <= steps; ++i) {
     const double t = i * options.dt_s;
-    const double front_s = travel(vehicle, t, options);
+    double front_s = travel(vehicle, t, options);
+    if (hold_at_m >= 0.0) front_s = std::min(front_s, hold_at_m);
     if (path.empty()) {
       // No lanes known: keep it where it is, facing where it faces.
       out.poses.push_back({t, vehicle.x - half * std::cos(vehicle.heading_rad),

@@ -30,8 +30,9 @@ double predicted_travel_m(const VehicleState& vehicle, const PredictorOptions& o
 
 // `path` starts at the vehicle's front bumper (s = 0). Poses are of the vehicle's centre
 // (half a length behind the front along the path) at t = 0, dt, ..., horizon; they stop
-// when the front passes a path that ends with PathEnd::Leaves.
+// when the front passes a path that ends with PathEnd::Leaves. With hold_at_m >= 0 the
+// front never passes that distance (a red light ahead of it: it waits there).
 PredictedVehicle predict_along_path(const VehicleState& vehicle, const Polyline& path, PathEnd end,
-                                    const PredictorOptions& options);
+                                    const PredictorOptions& options, double hold_at_m = -1.0);
 
 }  // namespace inlane::sim

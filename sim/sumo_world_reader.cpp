@@ -44,6 +44,18 @@ const std::vector<int> kNeighbourVariables = {ls::VAR_POSITION, ls::VAR_SPEED, l
                                               ls::VAR_ANGLE, ls::VAR_LANE_ID, ls::VAR_LANEPOSITION,
                                               ls::VAR_LENGTH, ls::VAR_WIDTH};
 
+// Red, yellow, red-yellow: a vehicle is expected to stop (SUMO's link state letters).
+bool is_stop_signal(char state) {
+  return state == 'r' || state == 'R' || state == 'y' || state == 'Y' || state == 'u';
+}
+
+std::vector<std::string> route_after(const std::string& vehicle_id, int route_index) {
+  std::vector<std::string> route = ls::Vehicle::getRoute(vehicle_id);
+  const size_t first = static_cast<size_t>(std::max(route_index + 1, 0));
+  if (first >= route.size()) return {};
+  return std::vector<std::string>(route.begin() + static_cast<long>(first), route.end());
+}
+
 }  // namespace
 
 const char* to_string(EgoPresence presence) {
@@ -123,7 +135,8 @@ WorldSnapshot SumoWorldReader::read() {
     e.lane_pos_m = ls::Vehicle::getLanePosition(ego_id_);
     e.edge_id = ls::Vehicle::getRoadID(ego_id_);
     e.route_index = ls::Vehicle::getRouteIndex(ego_id_);
-    e.route_size = static_cast<int>(ls::Vehicle::getRoute(ego_id_).size());
+    e.route_edges_ahead = route_after(ego_id_, e.route_index);
+    e.route_size = e.route_index + 1 + static_cast<int>(e.route_edges_ahead.size());
     e.allowed_speed_mps = ls::Vehicle::getAllowedSpeed(ego_id_);
     e.continuation_lanes = continuation_of(ego_id_, e.lane_id);
     last_route_index_ = e.route_index;
@@ -146,14 +159,17 @@ WorldSnapshot SumoWorldReader::read() {
       // Teleporting vehicles have no lane: they are nowhere on the road.
       if (n.lane_id.empty() || !std::isfinite(n.x) || std::abs(n.x) > 1e12) continue;
       n.continuation_lanes = continuation_of(id, n.lane_id);
+      n.route_edges_ahead = route_after(id, ls::Vehicle::getRouteIndex(id));
+      for (const auto& tls : ls::Vehicle::getNextTLS(id)) {
+        if (is_stop_signal(tls.state)) n.red_light_ahead_m = tls.dist;
+        break;  // only the next light matters within a horizon
+      }
       w.neighbours.push_back(std::move(n));
     }
 
     for (const auto& tls : ls::Vehicle::getNextTLS(ego_id_)) {
       if (tls.dist > options_.signal_range_m) continue;
-      const char s = tls.state;
-      if (s == 'r' || s == 'R' || s == 'y' || s == 'Y' || s == 'u')
-        w.signals.push_back({tls.id, tls.dist, s});
+      if (is_stop_signal(tls.state)) w.signals.push_back({tls.id, tls.dist, tls.state});
     }
     for (const auto& stop : ls::Vehicle::getNextStops(ego_id_)) {
       // Waypoints (speed > 0) are passed, not served.

@@ -22,6 +22,8 @@ struct VehicleState {
   double width_m = 1.8;
   std::string lane_id;
   double lane_pos_m = 0.0;
+  std::vector<std::string> continuation_lanes;  // Vehicle::getBestLanes for the current lane
+  std::vector<std::string> route_edges_ahead;   // route edges after the current one
 };
 
 struct EgoState : VehicleState {
@@ -30,12 +32,13 @@ struct EgoState : VehicleState {
   int route_size = 0;
   double allowed_speed_mps = 0.0;  // lane speed limit x speed factor, as SUMO applies it
   double min_gap_m = 2.5;
-  std::vector<std::string> continuation_lanes;  // Vehicle::getBestLanes for the current lane
 };
 
-// A neighbour with the lanes it will drive (its own best-lane continuation).
+// A neighbour, with the lanes it will drive (its own best-lane continuation and route).
 struct NeighbourState : VehicleState {
-  std::vector<std::string> continuation_lanes;
+  // Distance from its front to the stop line of a red or yellow light ahead of it
+  // (negative: none); it is predicted to wait there.
+  double red_light_ahead_m = -1.0;
 };
 
 // A red or yellow light ahead on the ego's route.
