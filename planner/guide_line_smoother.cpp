@@ -1,5 +1,6 @@
 #include "planner/guide_line_smoother.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -69,6 +70,12 @@ std::string validate_smoother_input(const std::vector<Point2>& knots, const Smoo
       return why.str();
     }
   }
+  if (settings.slsqp_window_knots < 3 || settings.slsqp_window_overlap_knots < 1 ||
+      settings.slsqp_window_overlap_knots > settings.slsqp_window_knots - 2) {
+    why << "slsqp_window_knots must be >= 3 and slsqp_window_overlap_knots in [1, window - 2], got "
+        << settings.slsqp_window_knots << " and " << settings.slsqp_window_overlap_knots;
+    return why.str();
+  }
   if (w.internal_points < 1) {
     why << "weights.internal_points must be >= 1, got " << w.internal_points;
     return why.str();
@@ -89,8 +96,8 @@ std::string validate_smoother_input(const std::vector<Point2>& knots, const Smoo
   }
   if (start) {
     if (!std::isfinite(start->x) || !std::isfinite(start->y) || !std::isfinite(start->theta) ||
-        (start->kappa && !std::isfinite(*start->kappa))) {
-      why << "start pose: x, y, theta and kappa must be finite";
+        (start->kappa && !std::isfinite(*start->kappa)) || (start->dkappa && !std::isfinite(*start->dkappa))) {
+      why << "start pose: x, y, theta, kappa and dkappa must be finite";
       return why.str();
     }
     if (std::hypot(start->x - knots[1].x, start->y - knots[1].y) < kMinKnotSpacingM) {
@@ -100,6 +107,92 @@ std::string validate_smoother_input(const std::vector<Point2>& knots, const Smoo
   }
   return {};
 }
+
+namespace {
+
+// One solver's outcome on (a window of) the knots, in the solver's local frame.
+struct SolveOutcome {
+  SolverKind solver = SolverKind::Ipopt;
+  bool success = false;
+  bool finite = false;      // the solver returned a finite point of the right size
+  std::string status;
+  int iterations = 0;
+  double solve_ms = 0.0;
+  double max_violation = 0.0;
+  double max_deviation_m = 0.0;
+  int windows = 0;
+  SmootherGuess solution;
+};
+
+SolveOutcome solve_once(const std::vector<Point2>& knots, const SmootherSettings& settings,
+                        const std::optional<SmootherStartPose>& start, SolverKind solver) {
+  const SmootherProblem problem(knots, settings.max_deviation_m, settings.weights, start);
+  const SolveResult run =
+      solver == SolverKind::Ipopt ? solve_ipopt(problem, settings.ipopt) : solve_slsqp(problem, settings.slsqp);
+  SolveOutcome outcome;
+  outcome.solver = solver;
+  outcome.status = run.status;
+  outcome.iterations = run.iterations;
+  outcome.solve_ms = run.solve_ms;
+  outcome.windows = 1;
+  outcome.finite = finite_solution(run.x) && static_cast<int>(run.x.size()) == problem.num_variables();
+  std::vector<double> x = run.x;
+  if (!outcome.finite) {
+    // Nothing usable came back: keep the initial guess, flagged as not converged.
+    x.assign(problem.num_variables(), 0.0);
+    problem.initial_point(x.data());
+  }
+  outcome.success = outcome.finite && run.success;
+  outcome.max_violation = outcome.finite ? run.max_violation : max_violation(problem, x);
+  outcome.max_deviation_m = problem.max_deviation(x);
+  outcome.solution = problem.unpack(x);
+  return outcome;
+}
+
+// SLSQP is dense (cubic in the variables), so long inputs are solved in overlapping
+// windows: each window starts pinned to the previous window's theta, kappa, dkappa and
+// position at a knot it kept, so the joined line is C2 there too.
+SolveOutcome solve_slsqp_windowed(const std::vector<Point2>& knots, const SmootherSettings& settings,
+                                  const std::optional<SmootherStartPose>& start) {
+  const int n = static_cast<int>(knots.size());
+  const int window = std::max(3, settings.slsqp_window_knots);
+  if (n <= window) return solve_once(knots, settings, start, SolverKind::Slsqp);
+  const int overlap = std::clamp(settings.slsqp_window_overlap_knots, 1, window - 2);
+  SolveOutcome joined;
+  joined.solver = SolverKind::Slsqp;
+  joined.success = true;
+  joined.finite = true;
+  std::optional<SmootherStartPose> pose = start;
+  int first = 0;
+  while (true) {
+    const int end = std::min(n, first + window);
+    const bool last = end == n;
+    const std::vector<Point2> part(knots.begin() + first, knots.begin() + end);
+    SolveOutcome piece = solve_once(part, settings, pose, SolverKind::Slsqp);
+    joined.iterations += piece.iterations;
+    joined.solve_ms += piece.solve_ms;
+    joined.windows += 1;
+    joined.max_violation = std::max(joined.max_violation, piece.max_violation);
+    joined.max_deviation_m = std::max(joined.max_deviation_m, piece.max_deviation_m);
+    joined.finite = joined.finite && piece.finite;
+    if (!piece.success && joined.success) {
+      joined.success = false;
+      joined.status = piece.status + " in the window of knots " + std::to_string(first) + ".." + std::to_string(end - 1);
+    }
+    const int keep = last ? end - 1 : end - overlap;  // last knot index (global) taken from this window
+    for (int i = first == 0 ? 0 : 1; i <= keep - first; ++i) joined.solution.knots.push_back(piece.solution.knots[i]);
+    for (int i = 0; i < keep - first; ++i) joined.solution.segment_lengths.push_back(piece.solution.segment_lengths[i]);
+    if (last) {
+      if (joined.success) joined.status = piece.status;
+      return joined;
+    }
+    const GuideKnot& joint = piece.solution.knots[keep - first];
+    pose = SmootherStartPose{joint.x, joint.y, joint.theta, joint.kappa, joint.dkappa};
+    first = keep;
+  }
+}
+
+}  // namespace
 
 SmoothResult smooth_guide_line(const std::vector<Point2>& knots, const SmootherSettings& settings,
                                const std::optional<SmootherStartPose>& start) {
@@ -118,45 +211,34 @@ SmoothResult smooth_guide_line(const std::vector<Point2>& knots, const SmootherS
     local_start->x -= origin.x;
     local_start->y -= origin.y;
   }
-  const SmootherProblem problem(local, settings.max_deviation_m, settings.weights, local_start);
 
-  std::vector<SolveResult> runs;
+  std::vector<SolveOutcome> runs;
   if (settings.solver == SmootherSolver::Ipopt) {
-    runs.push_back(solve_ipopt(problem, settings.ipopt));
-    if (!runs.back().success && settings.fallback_to_slsqp) runs.push_back(solve_slsqp(problem, settings.slsqp));
+    runs.push_back(solve_once(local, settings, local_start, SolverKind::Ipopt));
+    if (!runs.back().success && settings.fallback_to_slsqp) runs.push_back(solve_slsqp_windowed(local, settings, local_start));
   } else {
-    runs.push_back(solve_slsqp(problem, settings.slsqp));
+    runs.push_back(solve_slsqp_windowed(local, settings, local_start));
   }
 
-  const SolveResult* chosen = nullptr;
-  for (const SolveResult& run : runs) {
-    result.attempts.push_back({run.solver, run.success, run.status, run.iterations, run.solve_ms});
+  const SolveOutcome* chosen = nullptr;
+  for (const SolveOutcome& run : runs) {
+    result.attempts.push_back({run.solver, run.success, run.status, run.iterations, run.solve_ms, run.windows});
     result.solve_ms += run.solve_ms;
-    if (!finite_solution(run.x) || static_cast<int>(run.x.size()) != problem.num_variables()) continue;
-    if (run.success) {
-      chosen = &run;
-      break;
-    }
-    if (!chosen || run.max_violation < chosen->max_violation) chosen = &run;
+    if (run.success && !chosen) chosen = &run;
   }
-
-  std::vector<double> x;
-  if (chosen) {
-    x = chosen->x;
-    result.solver = chosen->solver;
-    result.solver_status = chosen->status;
-    result.iterations = chosen->iterations;
-    result.max_violation = chosen->max_violation;
-  } else {
-    // No solver returned a finite point: fall back to the initial guess, flagged.
-    x.resize(problem.num_variables());
-    problem.initial_point(x.data());
-    result.solver = runs.back().solver;
-    result.solver_status = runs.back().status;
-    result.iterations = runs.back().iterations;
-    result.max_violation = max_violation(problem, x);
+  if (!chosen) {
+    // The least-violating point, preferring ones a solver actually returned.
+    for (const SolveOutcome& run : runs)
+      if (!chosen || (run.finite && !chosen->finite) ||
+          (run.finite == chosen->finite && run.max_violation < chosen->max_violation))
+        chosen = &run;
   }
-  if (chosen && chosen->success) {
+  result.solver = chosen->solver;
+  result.solver_status = chosen->status;
+  result.iterations = chosen->iterations;
+  result.max_violation = chosen->max_violation;
+  result.max_deviation_m = chosen->max_deviation_m;
+  if (chosen->success) {
     result.status = chosen == &runs.front() ? SmoothStatus::Solved : SmoothStatus::SolvedByFallback;
   } else {
     result.status = SmoothStatus::NotConverged;
@@ -166,9 +248,8 @@ SmoothResult smooth_guide_line(const std::vector<Point2>& knots, const SmootherS
     why << "); the line is the least-violating point (violation " << result.max_violation << ")";
     result.message = why.str();
   }
-  result.max_deviation_m = problem.max_deviation(x);
 
-  SmootherGuess solution = problem.unpack(x);
+  SmootherGuess solution = chosen->solution;
   for (GuideKnot& knot : solution.knots) {
     knot.x += origin.x;
     knot.y += origin.y;

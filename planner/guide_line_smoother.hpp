@@ -33,6 +33,10 @@ struct SmootherSettings {
   bool fallback_to_slsqp = true;
   IpoptSettings ipopt = default_ipopt();
   SlsqpSettings slsqp = default_slsqp();
+  // SLSQP is dense: more knots than this are solved in overlapping windows joined C2
+  // (each window pinned to the previous one's state at a shared knot).
+  int slsqp_window_knots = 25;
+  int slsqp_window_overlap_knots = 8;
 
   // Tuned for this problem: few iterations from the good initial guess.
   static IpoptSettings default_ipopt();
@@ -53,6 +57,7 @@ struct SolveAttempt {
   std::string status;  // the solver's own status name
   int iterations = 0;
   double solve_ms = 0.0;
+  int windows = 1;     // SLSQP on long inputs: overlapping windows solved one after another
 };
 
 struct SmoothResult {

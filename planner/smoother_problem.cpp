@@ -33,6 +33,7 @@ SmootherProblem::SmootherProblem(std::vector<Point2> points, double max_deviatio
     for (GuideKnot& knot : guess_.knots) knot.theta += 2.0 * kPi * turns;
     guess_.knots.front().theta = start_->theta;
     if (start_->kappa) guess_.knots.front().kappa = *start_->kappa;
+    if (start_->dkappa) guess_.knots.front().dkappa = *start_->dkappa;
   }
   // A segment between moved knots is at least their distance and, for any sensible
   // line, at most a half circle over it.
@@ -59,6 +60,7 @@ void SmootherProblem::variable_bounds(double* lower, double* upper) const {
     lower[layout_.y(0)] = upper[layout_.y(0)] = start_->y;
     lower[layout_.theta(0)] = upper[layout_.theta(0)] = start_->theta;
     if (start_->kappa) lower[layout_.kappa(0)] = upper[layout_.kappa(0)] = *start_->kappa;
+    if (start_->dkappa) lower[layout_.dkappa(0)] = upper[layout_.dkappa(0)] = *start_->dkappa;
   }
 }
 

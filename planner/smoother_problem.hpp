@@ -16,12 +16,14 @@
 
 namespace inlane {
 
-// Replanning from the car: the first knot is pinned to this pose (kappa optionally).
+// Replanning from the car: the first knot is pinned to this pose (kappa and dkappa
+// optionally; all three pinned joins a line C2 to the one before it).
 struct SmootherStartPose {
   double x = 0.0;
   double y = 0.0;
   double theta = 0.0;
   std::optional<double> kappa;
+  std::optional<double> dkappa;
 };
 
 class SmootherProblem : public NlpProblem {

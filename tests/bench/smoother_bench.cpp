@@ -60,7 +60,8 @@ BENCHMARK(BM_UturnIpopt)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_UturnSlsqp)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Bend108Ipopt)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RoadIpopt)->Arg(17)->Arg(100)->Arg(500)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_RoadSlsqp)->Arg(17)->Arg(100)->Unit(benchmark::kMillisecond);
+// SLSQP beyond 25 knots runs in overlapping windows (SmootherSettings::slsqp_window_knots).
+BENCHMARK(BM_RoadSlsqp)->Arg(17)->Arg(100)->Arg(500)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace inlane

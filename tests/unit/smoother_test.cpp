@@ -44,7 +44,7 @@ TEST(SmootherProblem, DerivativesMatchFiniteDifferences) {
   weights.d2kappa = 3.0;  // exercise the optional term too
   const SmootherProblem problem(fixtures::uturn_knots(), fixtures::kMaxDeviationM, weights);
   expect_exact_derivatives(problem, 1);
-  const SmootherProblem pinned(fixtures::bend108_knots(), 0.2, weights, SmootherStartPose{0.01, -0.02, 0.03, 0.001});
+  const SmootherProblem pinned(fixtures::bend108_knots(), 0.2, weights, SmootherStartPose{0.01, -0.02, 0.03, 0.001, 0.0002});
   expect_exact_derivatives(pinned, 2);
 }
 
@@ -298,9 +298,48 @@ TEST(Smoother, RoadOfSeveralKilometres) {
   }
 }
 
+// The road of RoadOfSeveralKilometres, first n knots (10 m apart).
+std::vector<Point2> long_road_knots(int n) {
+  std::vector<fixtures::ArcPiece> pieces;
+  const double radii[] = {60.0, 400.0, -120.0, 200.0, -80.0, 300.0, -60.0, 150.0};
+  for (int k = 0; k < 16; ++k) {
+    pieces.push_back({200.0, 0.0});
+    pieces.push_back({112.5, 1.0 / radii[k % 8]});
+  }
+  auto knots = fixtures::perturbed(fixtures::ArcRoad(pieces).knots(501));
+  knots.resize(n);
+  return knots;
+}
+
+TEST(Smoother, SlsqpSolvesLongInputsInWindowsJoinedC2) {
+  const auto knots = long_road_knots(101);  // 1 km: one dense SLSQP solve would take minutes
+  SmootherSettings settings;
+  settings.solver = SmootherSolver::Slsqp;
+  const SmoothResult result = smooth_guide_line(knots, settings);
+  EXPECT_EQ(result.status, SmoothStatus::Solved) << result.message;
+  EXPECT_EQ(result.solver, SolverKind::Slsqp);
+  ASSERT_EQ(result.attempts.size(), 1u);
+  EXPECT_GT(result.attempts[0].windows, 4);
+  expect_valid_line(result, knots, 0.1);  // includes kappa, dkappa continuity at every knot
+  // Close to Ipopt's single solve (the windows see a shorter road ahead).
+  const SmoothResult ipopt = smooth_guide_line(knots);
+  ASSERT_TRUE(ipopt.ok());
+  for (double s = 0.0; s < result.line.length(); s += 5.0)
+    EXPECT_NEAR(result.line.kappa(s), ipopt.line.kappa(s), 2e-3) << "s=" << s;
+}
+
+TEST(Smoother, StartPoseWithDkappaJoinsC2) {
+  const SmootherStartPose pose{0.0, 0.0, 0.02, 0.001, -0.0002};
+  const SmoothResult result = smooth_guide_line(fixtures::uturn_knots(), {}, pose);
+  ASSERT_TRUE(result.ok()) << result.message;
+  const CurvatureJet jet = result.line.curvature(0.0);
+  EXPECT_NEAR(jet.kappa, 0.001, 1e-12);
+  EXPECT_NEAR(jet.dkappa, -0.0002, 1e-12);
+}
+
 TEST(Smoother, StartPosePinsTheFirstKnot) {
   auto knots = fixtures::uturn_knots();
-  const SmootherStartPose pose{0.3, -0.2, 0.05, 0.0};
+  const SmootherStartPose pose{0.3, -0.2, 0.05, 0.0, std::nullopt};
   const SmoothResult result = smooth_guide_line(knots, {}, pose);
   ASSERT_TRUE(result.ok()) << result.message;
   const GuidePoint start = result.line.evaluate(0.0);
@@ -312,7 +351,7 @@ TEST(Smoother, StartPosePinsTheFirstKnot) {
   for (std::size_t i = 1; i < knots.size(); ++i)
     EXPECT_LE(std::hypot(result.line.knots()[i].x - knots[i].x, result.line.knots()[i].y - knots[i].y), 0.1 + 1e-6);
   // A pose heading given on another branch of the angle keeps it (no 2 pi jump).
-  const SmoothResult wrapped = smooth_guide_line(knots, {}, SmootherStartPose{0.3, -0.2, 0.05 + 2 * kPi, 0.0});
+  const SmoothResult wrapped = smooth_guide_line(knots, {}, SmootherStartPose{0.3, -0.2, 0.05 + 2 * kPi, 0.0, std::nullopt});
   ASSERT_TRUE(wrapped.ok()) << wrapped.message;
   EXPECT_NEAR(wrapped.line.evaluate(wrapped.line.length()).theta, 3 * kPi, 0.05);
 }
