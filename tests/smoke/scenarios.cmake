@@ -1,6 +1,6 @@
 # Scenario checks (included by tests/CMakeLists.txt).
-#  - scenario_<name>_loads (label unit): plain SUMO runs routes/<name>.sumocfg briefly
-#    without errors and the ego departs.
+#  - scenario_<name>_ego_arrives (label unit): plain SUMO runs routes/<name>.sumocfg
+#    without errors; the ego departs by t = 1 s and arrives.
 #  - smoke_<name>_<controller> (label smoke): one `inlane sim` run plus
 #    tests/smoke/check_summary.py on its summary.json / steps.csv. Planner runs must be
 #    collision-free with |ac| <= a_c,max + 0.05; the SUMO baseline on uturn must exceed
@@ -54,16 +54,17 @@ foreach(entry ${INLANE_SCENARIOS})
   endif()
 
   if(INLANE_SUMO_BINARY)
-    # SUMO alone: the scenario loads and runs, and the ego departs by t = 1 s (its
-    # tripinfo, written unfinished at the end, shows the departure time).
-    add_test(NAME scenario_${scenario}_loads
+    # SUMO alone, to the config's end: the scenario runs without error, the ego departs by
+    # t = 1 s and arrives at the end of its route (its tripinfo; unfinished trips would be
+    # written with arrival="-1.00").
+    add_test(NAME scenario_${scenario}_ego_arrives
              COMMAND ${INLANE_SUMO_BINARY} -c ${config} --seed ${INLANE_SUMO_SEED}
-                     --end 10 --no-step-log --tripinfo-output /dev/stdout
+                     --no-step-log --no-warnings --tripinfo-output /dev/stdout
                      --tripinfo-output.write-unfinished true)
-    set_tests_properties(scenario_${scenario}_loads PROPERTIES
+    set_tests_properties(scenario_${scenario}_ego_arrives PROPERTIES
         LABELS "unit;scenario" TIMEOUT 120
         ENVIRONMENT SUMO_HOME=/usr/share/sumo
-        PASS_REGULAR_EXPRESSION "<tripinfo id=\"ego\" depart=\"(0\\.[0-9]+|1\\.00)\""
+        PASS_REGULAR_EXPRESSION "<tripinfo id=\"ego\" depart=\"(0\\.[0-9]+|1\\.00)\"[^>]* arrival=\"[0-9]"
         FAIL_REGULAR_EXPRESSION "Error:")
   endif()
 
