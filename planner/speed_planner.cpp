@@ -100,6 +100,9 @@ IpoptSettings SpeedPlannerSettings::default_ipopt() {
   s.max_cpu_s = 1.0;
   s.string_options = {{"mu_strategy", "adaptive"}};
   s.numeric_options = {{"constr_viol_tol", 1e-6}};
+  // MUMPS: AMD ordering suits the banded KKT system, and a smaller workspace margin
+  // (default 1000 %) saves the page faults of a large allocation on every solve.
+  s.integer_options = {{"mumps_pivot_order", 0}, {"mumps_mem_percent", 50}};
   return s;
 }
 

@@ -12,15 +12,16 @@ std::vector<TrajectoryPoint> envelope_following_guess(const GuessInput& in) {
   const double dt = in.dt_s;
   // Time to swing from full throttle to full braking: look that far ahead.
   const double look_s = (lim.a_max_mps2 - lim.a_min_mps2) / lim.jerk_max_mps3;
-  const double tracking_s = 1.0;  // time constant of the speed tracking
+  const double tracking_s = in.tracking_s;  // time constant of the speed tracking
   std::vector<TrajectoryPoint> out;
   MotionState x{in.start.s, std::max(0.0, in.start.v), std::clamp(in.start.a, lim.a_min_mps2, lim.a_max_mps2)};
   out.push_back({0.0, x.s, x.v, x.a, 0.0});
   for (int i = 1; i < in.num_points; ++i) {
     double target = std::min(in.v_ref_mps, lim.v_max_mps);
     if (in.envelope) {
-      target = std::min(target, in.envelope->speed(x.s + x.v * look_s));
-      target = std::min(target, in.envelope->speed(x.s));
+      // A little under the envelope: the tracking lags, and the guess should be feasible.
+      target = std::min(target, in.envelope_fraction * std::min(in.envelope->speed(x.s + x.v * look_s),
+                                                               in.envelope->speed(x.s)));
     }
     if (!in.s_max.empty() && in.s_max[i] < kNlpInfinity) {
       const bool next_finite = i + 1 < in.num_points && in.s_max[i + 1] < kNlpInfinity;

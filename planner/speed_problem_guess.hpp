@@ -18,6 +18,8 @@ struct GuessInput {
   const SpeedEnvelope* envelope = nullptr;  // may be null
   std::vector<double> s_max;                // empty or one per grid point
   double follow_decel_mps2 = 2.0;           // planned braking towards s_max
+  double envelope_fraction = 0.95;          // aim this far under the envelope
+  double tracking_s = 0.5;                  // time constant of the speed tracking
   double dt_s = 0.1;
   int num_points = 81;
 };
