@@ -90,7 +90,7 @@ RunSummary run_closed_loop(const ClosedLoopOptions& options, Controller& control
 
     LaneCache lanes;
     SumoWorldReader reader(options.ego_id, options.reader, lanes);
-    GuideLineTracker guide(options.guide, phase_one_builder(), lanes.lookup());
+    GuideLineTracker guide(options.guide, phase_one_builder(options.phase_one), lanes.lookup());
     SpeedEnvelope envelope;
     bool departed = false;
     std::optional<double> last_command;

@@ -13,6 +13,11 @@
 
 namespace inlane::sim {
 
+struct PhaseOneOptions {
+  double knot_spacing_m = 8.0;    // knots along the lanes (corners stay knots)
+  double max_deviation_m = 0.1;   // each knot moves at most this far
+};
+
 struct ClosedLoopOptions {
   SumoSessionOptions sumo;
   std::string ego_id = "ego";
@@ -24,13 +29,14 @@ struct ClosedLoopOptions {
   std::string out_dir;
   WorldReaderOptions reader;
   GuideLineTrackerOptions guide;
+  PhaseOneOptions phase_one;
   SpeedLimits limits;                // envelope and metrics (a_c,max) for both controllers
   double envelope_decel_mps2 = 2.0;
   bool progress = false;             // a progress line on stderr
 };
 
 // The guide-line builder both controllers share (Phase I on the lanes ahead).
-GuideLineBuilder phase_one_builder();
+GuideLineBuilder phase_one_builder(const PhaseOneOptions& options = {});
 
 // Runs to the end and writes DIR/steps.csv (as it goes), DIR/summary.json and the
 // report files (run_artifacts.hpp). Never throws for SUMO or planner trouble: the

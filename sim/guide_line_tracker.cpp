@@ -6,6 +6,11 @@
 #include <stdexcept>
 
 namespace inlane::sim {
+namespace {
+// The old line passes this close to the new line's first point when both follow the
+// same lanes.
+constexpr double kContinuationTolerance_m = 0.5;
+}  // namespace
 
 GuideLineTracker::GuideLineTracker(const GuideLineTrackerOptions& options, GuideLineBuilder builder,
                                    LaneLookup lanes)
@@ -50,7 +55,18 @@ void GuideLineTracker::rebuild(const EgoState& ego, const LaneChain& chain) {
     }
     lanes.path = Polyline(std::move(points));
   }
-  GuideLine line = builder_(lanes.path.points());
+  // Continuing on the same lanes: start the new line where and as the old one is there,
+  // so that curvature does not jump under the car (not after a lane change).
+  std::optional<SmootherStartPose> start_pose;
+  if (!line_.empty() && lanes_.index_of(ego.lane_id) >= 0) {
+    const Point2 p0 = lanes.path.points().front();
+    const FrenetPoint f = line_.project(p0.x, p0.y, std::max(0.0, ego_s_ - options_.behind_m));
+    if (std::abs(f.d) < kContinuationTolerance_m && f.s > 0.0 && f.s < line_.length()) {
+      const GuidePoint g = line_.evaluate(f.s);
+      start_pose = SmootherStartPose{g.x, g.y, g.theta, g.kappa, g.dkappa};
+    }
+  }
+  GuideLine line = builder_(lanes.path.points(), start_pose);
   if (!line_.empty()) {
     // The new line starts behind the ego, on the old line: continue its route distance.
     const GuidePoint p = line.evaluate(0.0);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "planner/guide_line.hpp"
+#include "planner/smoother_problem.hpp"
 #include "planner/speed_limits.hpp"
 #include "sim/lane_sequence.hpp"
 #include "sim/world_snapshot.hpp"
@@ -21,15 +22,18 @@ struct GuideLineTrackerOptions {
   double extension_m = 400.0;
   // Road kept behind the ego's front bumper; the start is rounded down to a multiple
   // of start_chunk_m of lane position, so both controllers start their lines alike.
-  double behind_m = 15.0;
+  // (Far enough that the new line's free start is not where the ego drives.)
+  double behind_m = 40.0;
   double start_chunk_m = 25.0;
   // Spacing of the straight continuation added where the lanes end.
   double extension_step_m = 5.0;
 };
 
-// Phase I: a centre-line polyline (dense or sparse) to a smoothed guide line. Throws
+// Phase I: a centre-line polyline (dense or sparse) to a smoothed guide line, its first
+// knot pinned to `start` when given (a rebuild continuing the previous line C2). Throws
 // on failure.
-using GuideLineBuilder = std::function<GuideLine(const std::vector<Point2>& polyline)>;
+using GuideLineBuilder =
+    std::function<GuideLine(const std::vector<Point2>& polyline, const std::optional<SmootherStartPose>& start)>;
 
 class GuideLineTracker {
  public:

@@ -1,32 +1,20 @@
-// Phase I for the loop: lane polyline -> knots -> smoothed guide line.
+// Phase I for the loop: lane polyline -> knots (planner/knots.hpp) -> smoothed guide line.
 #include <stdexcept>
 
-#include <cmath>
-#include <cstdlib>
-
 #include "planner/guide_line_smoother.hpp"
+#include "planner/knots.hpp"
 #include "sim/closed_loop.hpp"
-#include "sim/polyline.hpp"
 
 namespace inlane::sim {
-namespace {
 
-// Bridge until planner/knots.hpp lands: knots evenly spaced in arc length.
-std::vector<Point2> even_knots(const std::vector<Point2>& polyline, double spacing_m) {
-  const Polyline line(polyline);
-  std::vector<Point2> knots;
-  const int n = std::max(1, static_cast<int>(std::ceil(line.length() / spacing_m)));
-  for (int i = 0; i <= n; ++i) knots.push_back(line.point_at(line.length() * i / n));
-  return knots;
-}
-
-}  // namespace
-
-GuideLineBuilder phase_one_builder() {
-  return [](const std::vector<Point2>& polyline) {
-    const char* spacing = std::getenv("INLANE_KNOT_SPACING");
-    const std::vector<Point2> knots = even_knots(polyline, spacing ? std::atof(spacing) : 4.0);
-    const SmoothResult result = smooth_guide_line(knots);
+GuideLineBuilder phase_one_builder(const PhaseOneOptions& options) {
+  return [options](const std::vector<Point2>& polyline, const std::optional<SmootherStartPose>& start) {
+    KnotSettings knot_settings;
+    knot_settings.spacing_m = options.knot_spacing_m;
+    const std::vector<Point2> knots = prepare_knots(polyline, knot_settings);
+    SmootherSettings settings;
+    settings.max_deviation_m = options.max_deviation_m;
+    const SmoothResult result = smooth_guide_line(knots, settings, start);
     // NotConverged still gives the least-violating line (flagged by the smoother); only
     // an input the smoother refuses leaves us without a line.
     if (result.status == SmoothStatus::ErrorInvalidInput || result.line.empty())

@@ -71,6 +71,10 @@ int sim_command(int argc, char** argv) {
        "radius of the SUMO context subscription for neighbours, m")
       ("depart-timeout", po::value<double>(&options.depart_timeout_s)->default_value(300.0),
        "SUMO seconds to wait for the ego to depart")
+      ("knot-spacing", po::value<double>(&options.phase_one.knot_spacing_m)->default_value(8.0),
+       "Phase I knot spacing along the lanes, m")
+      ("max-deviation", po::value<double>(&options.phase_one.max_deviation_m)->default_value(0.1),
+       "Phase I: how far a knot may move, m")
       ("progress", po::value<bool>(&options.progress)->default_value(true),
        "progress line on stderr (only when stderr is a terminal)");
 
@@ -104,6 +108,8 @@ int sim_command(int argc, char** argv) {
   if (!finite_positive(options.reader.neighbour_radius_m))
     return usage_error("--neighbour-radius: expected metres > 0");
   if (!finite_positive(options.depart_timeout_s)) return usage_error("--depart-timeout: expected seconds > 0");
+  if (!finite_positive(options.phase_one.knot_spacing_m)) return usage_error("--knot-spacing: expected metres > 0");
+  if (!finite_positive(options.phase_one.max_deviation_m)) return usage_error("--max-deviation: expected metres > 0");
   sim::PlannerControllerOptions planner_options;
   try {
     planner_options.predictor.model = sim::parse_prediction_model(prediction);
