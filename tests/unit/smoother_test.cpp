@@ -148,22 +148,23 @@ double centre_s(const Line& line, double length_m, double x, double y) {
 // on the straights, both at least kTransitionMarginM from an arc end (a C2 line cannot
 // jump from 0 to 1/R; within 0.1 m of the knots it ramps over a few metres).
 constexpr double kTransitionMarginM = 5.0;
-void expect_bend_curvature(const GuideLine& line, const fixtures::BendCentreLine& centre) {
+void expect_bend_curvature(const GuideLine& line, const fixtures::BendCentreLine& centre,
+                           double arc_tolerance = 0.1, double sample_step_m = 0.25) {
   const double arc_kappa = 1.0 / centre.radius_m;
   int arc_samples = 0;
   int straight_samples = 0;
-  for (const GuidePoint& p : line.sample(0.25)) {
+  for (const GuidePoint& p : line.sample(sample_step_m)) {
     const double s = centre_s(centre, centre.total_length_m, p.x, p.y);
     if (s > centre.arc_start_s() + kTransitionMarginM && s < centre.arc_end_s() - kTransitionMarginM) {
-      EXPECT_NEAR(p.kappa, arc_kappa, 0.1 * arc_kappa) << "arc at s=" << p.s;
+      EXPECT_NEAR(p.kappa, arc_kappa, arc_tolerance * arc_kappa) << "arc at s=" << p.s;
       ++arc_samples;
     } else if (s < centre.arc_start_s() - kTransitionMarginM || s > centre.arc_end_s() + kTransitionMarginM) {
       EXPECT_LT(std::abs(p.kappa), 0.02) << "straight at s=" << p.s;
       ++straight_samples;
     }
   }
-  EXPECT_GT(arc_samples, 20);
-  EXPECT_GT(straight_samples, 100);
+  EXPECT_GT(arc_samples * sample_step_m, 5.0);
+  EXPECT_GT(straight_samples * sample_step_m, 25.0);
 }
 
 TEST(Smoother, PaperUturnWithIpopt) {
@@ -204,6 +205,21 @@ TEST(Smoother, Paper108DegreeBend) {
   expect_valid_line(result, knots, fixtures::kMaxDeviationM);
   expect_bend_curvature(result.line, fixtures::bend108_line());
   EXPECT_NEAR(result.line.evaluate(result.line.length()).theta, fixtures::kBend108TurnRad, 0.05);
+}
+
+// The fixed seed is the paper's case; other seeds must solve too. Over 50 seeds the
+// worst arc curvature error was 11.5% (U-turn) and 10.2% (108 deg), hence 15% here.
+TEST(Smoother, RandomisedBendsAllSolve) {
+  for (std::uint32_t seed = 100; seed < 110; ++seed) {
+    for (const auto& centre : {fixtures::uturn_line(), fixtures::bend108_line()}) {
+      const auto knots = fixtures::perturbed(fixtures::exact_knots(centre), fixtures::kKnotNoiseM, seed);
+      const SmoothResult result = smooth_guide_line(knots);
+      EXPECT_EQ(result.status, SmoothStatus::Solved) << "seed " << seed;
+      EXPECT_LE(result.iterations, 20) << "seed " << seed;
+      expect_valid_line(result, knots, fixtures::kMaxDeviationM);
+      expect_bend_curvature(result.line, centre, 0.15, 1.0);
+    }
+  }
 }
 
 TEST(Smoother, FallsBackToSlsqpWhenIpoptFails) {
