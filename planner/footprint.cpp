@@ -14,12 +14,13 @@ constexpr double kPi = 3.14159265358979323846;
 // its Frenet image stays close to a polygon on bends of a few metres' radius.
 constexpr double kMaxEdgeStepM = 1.0;
 constexpr int kMaxPiecesPerEdge = 16;
-constexpr int kMaxBoundaryPoints = 4 * kMaxPiecesPerEdge;
+constexpr double kCoarseStrideM = LineProjector::kCoarseSearchStrideM;
 
-double wrap_angle(double a) {
+double wrap_angle(double a) {  // to (-pi, pi]
+  if (a > -kPi && a <= kPi) return a;  // the usual case, without fmod
   a = std::fmod(a + kPi, 2.0 * kPi);
   if (a <= 0.0) a += 2.0 * kPi;
-  return a - kPi;  // (-pi, pi]
+  return a - kPi;
 }
 
 }  // namespace
@@ -93,6 +94,7 @@ LineProjector::LineProjector(std::vector<GuidePoint> samples) {
   }
   start_s_ = samples_.front().s;
   length_ = samples_.back().s - start_s_;
+
 }
 
 LineFoot LineProjector::project(double x, double y, int& hint_index) const {
@@ -100,8 +102,11 @@ LineFoot LineProjector::project(double x, double y, int& hint_index) const {
   int k = hint_index;
   auto along = [&](int i) { return (x - samples_[i].x) * samples_[i].cos_theta + (y - samples_[i].y) * samples_[i].sin_theta; };
   if (k < 0 || k >= n) {
+    // Global start: nearest of the samples kCoarseStrideM apart (and the last), then the
+    // walk below refines it.
+    const int stride = std::max(1, static_cast<int>(kCoarseStrideM / spacing_m_));
     double best = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0;; i = std::min(i + stride, n - 1)) {
       const double dx = x - samples_[i].x;
       const double dy = y - samples_[i].y;
       const double d2 = dx * dx + dy * dy;
@@ -109,6 +114,7 @@ LineFoot LineProjector::project(double x, double y, int& hint_index) const {
         best = d2;
         k = i;
       }
+      if (i == n - 1) break;
     }
   }
   // Walk towards the sample whose half-gaps contain the foot, in one direction only.
@@ -129,16 +135,37 @@ LineFoot LineProjector::project(double x, double y, int& hint_index) const {
     foot.s = p.s - start_s_ + a;
     foot.d = b;
     foot.theta = p.theta;
+    foot.cos_theta = p.cos_theta;
+    foot.sin_theta = p.sin_theta;
     return foot;
   }
   // Osculating circle of radius R, centre on the inside of the bend.
   const double sign = p.kappa > 0.0 ? 1.0 : -1.0;
   const double radius = 1.0 / std::abs(p.kappa);
   const double b_inside = sign * b;
-  const double phi = std::atan2(a, radius - b_inside);
+  const double q = radius - b_inside;  // distance from the centre along the normal
+  const double dist = std::sqrt(a * a + q * q);
+  double phi = 0.0;
+  double cos_phi = 0.0;
+  double sin_phi = 0.0;
+  if (q > 0.0 && std::abs(a) < 0.2 * q) {
+    // atan series (error below x^7 / 7 < 2e-6 rad): atan2 dominated the hot path.
+    const double x = a / q;
+    const double x2 = x * x;
+    phi = x * (1.0 - x2 * (1.0 / 3.0 - x2 * 0.2));
+    cos_phi = q / dist;
+    sin_phi = a / dist;
+  } else {
+    phi = std::atan2(a, q);
+    cos_phi = std::cos(phi);
+    sin_phi = std::sin(phi);
+  }
   foot.s = p.s - start_s_ + radius * phi;
-  foot.d = sign * (radius - std::hypot(a, radius - b_inside));
+  foot.d = sign * (radius - dist);
   foot.theta = p.theta + sign * phi;
+  // Tangent at the foot: the sample's tangent turned by sign * phi.
+  foot.cos_theta = p.cos_theta * cos_phi - sign * p.sin_theta * sin_phi;
+  foot.sin_theta = p.sin_theta * cos_phi + sign * p.cos_theta * sin_phi;
   return foot;
 }
 
@@ -147,12 +174,16 @@ std::optional<BlockedInterval> project_footprint(const LineProjector& projector,
                                                  const FootprintProjectionOptions& options,
                                                  int& hint_index, BoxFoot* foot) {
   const LineFoot centre = projector.project(box.cx, box.cy, hint_index);
-  const double relative = wrap_angle(box.heading - centre.theta);
-  if (foot != nullptr) *foot = {centre, relative};
+  const double ch = std::cos(box.heading);
+  const double sh = std::sin(box.heading);
+  // Relative heading (box minus line) by the angle-difference identities.
+  const double cos_rel = ch * centre.cos_theta + sh * centre.sin_theta;
+  const double sin_rel = sh * centre.cos_theta - ch * centre.sin_theta;
+  if (foot != nullptr) *foot = {centre, cos_rel, sin_rel};
 
   const double half_w = options.corridor_half_width_m;
-  const double cr = std::abs(std::cos(relative));
-  const double sr = std::abs(std::sin(relative));
+  const double cr = std::abs(cos_rel);
+  const double sr = std::abs(sin_rel);
   const double extent_s = 0.5 * box.length * cr + 0.5 * box.width * sr;
   const double extent_d = 0.5 * box.length * sr + 0.5 * box.width * cr;
   // Early rejection from the centre alone: on a bend the line leaves its tangent by at
@@ -163,52 +194,84 @@ std::optional<BlockedInterval> project_footprint(const LineProjector& projector,
   if (kappa * extent_s < 0.5 && std::abs(centre.d) - extent_d - bend - margin > half_w) return std::nullopt;
   if (centre.s + extent_s + margin < 0.0 || centre.s - extent_s - margin > projector.length()) return std::nullopt;
 
-  // Boundary points, counter-clockwise, each projected from the centre's sample.
-  const auto corners = box.corners();
-  const int pieces_long = std::clamp(static_cast<int>(std::ceil(box.length / kMaxEdgeStepM)), 1, kMaxPiecesPerEdge);
-  const int pieces_wide = std::clamp(static_cast<int>(std::ceil(box.width / kMaxEdgeStepM)), 1, kMaxPiecesPerEdge);
-  std::array<double, kMaxBoundaryPoints> ps{};
-  std::array<double, kMaxBoundaryPoints> pd{};
-  int count = 0;
+  const double hl = 0.5 * box.length;
+  const double hw = 0.5 * box.width;
+  const std::array<std::array<double, 2>, 4> corners{{{box.cx + hl * ch - hw * sh, box.cy + hl * sh + hw * ch},
+                                                      {box.cx - hl * ch - hw * sh, box.cy - hl * sh + hw * ch},
+                                                      {box.cx - hl * ch + hw * sh, box.cy - hl * sh - hw * ch},
+                                                      {box.cx + hl * ch + hw * sh, box.cy + hl * sh - hw * ch}}};
   const int centre_index = hint_index;
+  std::array<LineFoot, 4> corner_feet;
   for (int e = 0; e < 4; ++e) {
-    const auto& from = corners[e];
-    const auto& to = corners[(e + 1) % 4];
-    const int pieces = (e % 2 == 0) ? pieces_long : pieces_wide;  // FL->RL is a long side
-    for (int j = 0; j < pieces; ++j) {
-      const double u = static_cast<double>(j) / pieces;
-      int hint = centre_index;
-      const LineFoot f = projector.project(from[0] + u * (to[0] - from[0]), from[1] + u * (to[1] - from[1]), hint);
-      ps[count] = f.s;
-      pd[count] = std::clamp(f.d, -options.max_lateral_m, options.max_lateral_m);
-      ++count;
-    }
+    int hint = centre_index;
+    corner_feet[e] = projector.project(corners[e][0], corners[e][1], hint);
+    corner_feet[e].d = std::clamp(corner_feet[e].d, -options.max_lateral_m, options.max_lateral_m);
   }
 
-  // s range of (Frenet polygon) ∩ (|d| < half_w): each edge, linear in (s, d), is
-  // clipped to the open strip; the clipped pieces' ends are the candidates. An edge that
-  // only touches a border does not block; one from border to border crosses the strip.
+  // s range of (Frenet image) ∩ (|d| < half_w), edge by edge: each edge, taken as linear
+  // in (s, d), is clipped to the open strip and its clipped ends are the candidates (an
+  // edge only touching a border does not block; one from border to border crosses it).
   double s_lo = std::numeric_limits<double>::infinity();
   double s_hi = -std::numeric_limits<double>::infinity();
-  for (int j = 0; j < count; ++j) {
-    const int k = (j + 1) % count;
-    const double slope = pd[k] - pd[j];
+  auto clip = [&](double sj, double dj, double sk, double dk) {
+    const double slope = dk - dj;
     double u_lo = 0.0;
     double u_hi = 1.0;
     if (slope == 0.0) {
-      if (!(std::abs(pd[j]) < half_w)) continue;
+      if (!(std::abs(dj) < half_w)) return;
     } else {
-      double u1 = (-half_w - pd[j]) / slope;
-      double u2 = (half_w - pd[j]) / slope;
+      double u1 = (-half_w - dj) / slope;
+      double u2 = (half_w - dj) / slope;
       if (u1 > u2) std::swap(u1, u2);
       u_lo = std::max(u_lo, u1);
       u_hi = std::min(u_hi, u2);
-      if (!(u_lo < u_hi)) continue;
+      if (!(u_lo < u_hi)) return;
     }
-    const double a = ps[j] + u_lo * (ps[k] - ps[j]);
-    const double b = ps[j] + u_hi * (ps[k] - ps[j]);
+    const double a = sj + u_lo * (sk - sj);
+    const double b = sj + u_hi * (sk - sj);
     s_lo = std::min(s_lo, std::min(a, b));
     s_hi = std::max(s_hi, std::max(a, b));
+  };
+  // A straight edge of length l maps to a curve bowing about kappa l^2 / 8 off its
+  // chord. Short edges, and long ones that cannot reach the strip or whose s span lies
+  // within what the others already block, are taken as chords; only the rest are
+  // subdivided (mainly edges crossing a border at a slant: cut-ins and crossings).
+  const std::array<double, 4> edge_length{box.length, box.width, box.length, box.width};
+  std::array<bool, 4> refine{};
+  for (int e = 0; e < 4; ++e) {
+    const double bow = 0.125 * kappa * edge_length[e] * edge_length[e];
+    refine[e] = bow > 0.02 || kappa * edge_length[e] > 0.5;
+    if (!refine[e]) clip(corner_feet[e].s, corner_feet[e].d, corner_feet[(e + 1) % 4].s, corner_feet[(e + 1) % 4].d);
+  }
+  for (int e = 0; e < 4; ++e) {
+    if (!refine[e]) continue;
+    const LineFoot& from_foot = corner_feet[e];
+    const LineFoot& to_foot = corner_feet[(e + 1) % 4];
+    const double bow = 0.125 * kappa * edge_length[e] * edge_length[e] + 0.01;
+    if (std::min(from_foot.d, to_foot.d) - bow >= half_w || std::max(from_foot.d, to_foot.d) + bow <= -half_w) continue;
+    // Within 2 cm of the range already blocked: refining could move it by no more.
+    constexpr double kSpanToleranceM = 0.02;
+    if (std::min(from_foot.s, to_foot.s) >= s_lo - kSpanToleranceM && std::max(from_foot.s, to_foot.s) <= s_hi + kSpanToleranceM)
+      continue;
+    const int pieces = std::clamp(static_cast<int>(std::ceil(edge_length[e] / kMaxEdgeStepM)), 1, kMaxPiecesPerEdge);
+    const auto& from = corners[e];
+    const auto& to = corners[(e + 1) % 4];
+    double prev_s = from_foot.s;
+    double prev_d = from_foot.d;
+    for (int j = 1; j <= pieces; ++j) {
+      double next_s = to_foot.s;
+      double next_d = to_foot.d;
+      if (j < pieces) {
+        const double u = static_cast<double>(j) / pieces;
+        int hint = centre_index;
+        const LineFoot f = projector.project(from[0] + u * (to[0] - from[0]), from[1] + u * (to[1] - from[1]), hint);
+        next_s = f.s;
+        next_d = std::clamp(f.d, -options.max_lateral_m, options.max_lateral_m);
+      }
+      clip(prev_s, prev_d, next_s, next_d);
+      prev_s = next_s;
+      prev_d = next_d;
+    }
   }
   if (!(s_lo <= s_hi)) return std::nullopt;
   if (s_hi < 0.0 || s_lo > projector.length()) return std::nullopt;

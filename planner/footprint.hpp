@@ -43,6 +43,8 @@ struct LineFoot {
   double s = 0.0;
   double d = 0.0;
   double theta = 0.0;
+  double cos_theta = 1.0;  // of theta, without another sincos
+  double sin_theta = 0.0;
 };
 
 // Fast Frenet projection for the path-time hot path: the line sampled once, each query
@@ -60,7 +62,10 @@ class LineProjector {
   double length() const { return length_; }
   double max_abs_kappa() const { return max_abs_kappa_; }
   double spacing_m() const { return spacing_m_; }
-  // hint_index < 0: global nearest sample (first call); it is updated to the sample used.
+  // hint_index < 0: a global start (the nearest of samples kCoarseSearchStrideM apart,
+  // refined locally); it is updated to the sample used. With a hint, the search walks
+  // from it along the line: continuous tracking that never jumps to a U-turn's other leg.
+  static constexpr double kCoarseSearchStrideM = 4.0;
   LineFoot project(double x, double y, int& hint_index) const;
 
  private:
@@ -91,7 +96,9 @@ struct BlockedInterval {
 // Where the box's centre projects (always computed, also for boxes that do not block).
 struct BoxFoot {
   LineFoot centre;
-  double relative_heading = 0.0;  // box heading minus line heading, in (-pi, pi]
+  // cos and sin of the box's heading minus the line's heading at the centre's foot.
+  double cos_relative_heading = 1.0;
+  double sin_relative_heading = 0.0;
 };
 
 // Projects the box's boundary (corners, and edge points at most 1 m apart) onto the

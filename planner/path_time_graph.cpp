@@ -9,22 +9,24 @@ namespace inlane {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kAlongMaxRad = 0.25 * kPi;     // |relative heading| below: moving along
-constexpr double kOncomingMinRad = 0.75 * kPi;  // above: moving against the line
+// |relative heading| <= 45 deg: moving along the line; >= 135 deg: against it; else crossing.
+const double kCos45 = std::sqrt(0.5);
 
-// One obstacle at one grid time, in the ego's frame of the line.
-struct ObstacleSample {
-  bool blocked = false;
-  double s_lo = 0.0;
-  double s_hi = 0.0;
+// What the decisions need beyond a BlockedRegion, stored alongside graph.blocked (only
+// blocked samples are kept: a dense obstacles x times array costs page faults per call).
+struct BlockedExtra {
   double buffer_m = 0.0;
-  double relative_heading = 0.0;
+  double cos_relative_heading = 1.0;
+  bool lower_applies = false;  // a PassAhead decision bounds s from below here
 };
 
-bool is_crossing(double relative_heading) {
-  const double r = std::abs(relative_heading);
-  return r > kAlongMaxRad && r < kOncomingMinRad;
-}
+// graph.blocked[begin, end) are one obstacle's regions, in time order.
+struct BlockedRange {
+  std::size_t begin = 0;
+  std::size_t end = 0;
+};
+
+bool is_crossing(double cos_relative_heading) { return std::abs(cos_relative_heading) < kCos45; }
 
 // Front-bumper positions at the grid times for a start at (s0, v0, a = 0), the
 // acceleration ramping to target_accel at the jerk limit, speed kept in [0, v_max].
@@ -118,10 +120,11 @@ std::string validate_input(const EgoGeometry& ego, double ego_s_front0, double e
     if (v.poses.empty()) return name_of(predictions, j) + ".poses: expected at least one pose";
     for (std::size_t k = 0; k < v.poses.size(); ++k) {
       const PredictedPose& p = v.poses[k];
-      const std::string where = name_of(predictions, j) + ".poses[" + std::to_string(k) + "]";
+      // Messages are built only on failure: this loop runs over every pose of every call.
+      auto where = [&] { return name_of(predictions, j) + ".poses[" + std::to_string(k) + "]"; };
       if (!std::isfinite(p.t_s) || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.heading))
-        return where + ": expected finite t_s, x, y, heading";
-      if (k > 0 && !(p.t_s > v.poses[k - 1].t_s)) return where + ".t_s: expected times in strictly increasing order";
+        return where() + ": expected finite t_s, x, y, heading";
+      if (k > 0 && !(p.t_s > v.poses[k - 1].t_s)) return where() + ".t_s: expected times in strictly increasing order";
     }
   }
   return {};
@@ -152,10 +155,12 @@ PathTimeGraph build_path_time_graph(const LineProjector& projector, const EgoGeo
   graph.s_min_obstacle.assign(n, -1);
   graph.s_max_obstacle.assign(n, -1);
   graph.decisions.resize(m);
+  graph.blocked.reserve(m * static_cast<std::size_t>(n) / 4);
 
   // 1. Footprints onto the line at every grid time.
-  std::vector<ObstacleSample> samples(m * static_cast<std::size_t>(n));
-  auto at = [&](std::size_t j, int i) -> ObstacleSample& { return samples[j * n + i]; };
+  std::vector<BlockedExtra> extra;
+  extra.reserve(graph.blocked.capacity());
+  std::vector<BlockedRange> ranges(m);
   FootprintProjectionOptions footprint_options;
   footprint_options.corridor_half_width_m = 0.5 * ego.width_m + options.lateral_margin_m;
   footprint_options.max_lateral_m = options.max_lateral_m;
@@ -163,26 +168,57 @@ PathTimeGraph build_path_time_graph(const LineProjector& projector, const EgoGeo
     const PredictedVehicle& vehicle = predictions[j];
     ObstacleDecisionRecord& record = graph.decisions[j];
     record.id = vehicle.id;
+    ranges[j].begin = graph.blocked.size();
     std::size_t cursor = 0;
     int hint = -1;
+    // Lateral clearance from the corridor for any heading, at the last projection, and
+    // the distance moved since: the centre's offset d changes no faster than the centre
+    // moves, so while moved < clearance the vehicle cannot reach the corridor and its
+    // projection is skipped (most traffic in other lanes).
+    const double half_diagonal = 0.5 * std::hypot(vehicle.length, vehicle.width);
+    const double kappa = projector.max_abs_kappa();
+    const bool can_skip = kappa * half_diagonal < 0.5;
+    const double bend = 0.75 * kappa * half_diagonal * half_diagonal + 0.05;
+    double clearance = -1.0;
+    double moved = 0.0;
+    double last_x = 0.0;
+    double last_y = 0.0;
     for (int i = 0; i < n; ++i) {
       const auto snapshot = snapshot_at(vehicle, grid.time(i), cursor);
       if (!snapshot) continue;
+      if (clearance > 0.0) {
+        moved += std::hypot(snapshot->box.cx - last_x, snapshot->box.cy - last_y);
+        last_x = snapshot->box.cx;
+        last_y = snapshot->box.cy;
+        if (moved < clearance) continue;
+      }
       BoxFoot foot;
       const auto interval = project_footprint(projector, snapshot->box, footprint_options, hint, &foot);
-      if (!interval) continue;
-      ObstacleSample& sample = at(j, i);
-      sample.blocked = true;
-      sample.s_lo = interval->s_lo;
-      sample.s_hi = interval->s_hi;
-      sample.relative_heading = foot.relative_heading;
-      const double v_along = snapshot->vx * std::cos(foot.centre.theta) + snapshot->vy * std::sin(foot.centre.theta);
-      sample.buffer_m = options.standstill_buffer_m + options.time_gap_s * std::max(0.0, v_along);
+      clearance = -1.0;
+      if (!interval) {
+        // Far from the line where it was tracked: start the next projection globally,
+        // in case another part of the line (a hairpin's other leg) is nearer.
+        const bool far = std::abs(foot.centre.d) > options.max_lateral_m;
+        if (far) hint = -1;
+        if (can_skip) {
+          clearance = std::abs(foot.centre.d) - half_diagonal - bend - footprint_options.corridor_half_width_m -
+                      (far ? 0.5 * LineProjector::kCoarseSearchStrideM : 0.0);
+          moved = 0.0;
+          last_x = snapshot->box.cx;
+          last_y = snapshot->box.cy;
+        }
+        continue;
+      }
+      const double v_along = snapshot->vx * foot.centre.cos_theta + snapshot->vy * foot.centre.sin_theta;
       graph.blocked.push_back({static_cast<int>(j), i, grid.time(i), interval->s_lo, interval->s_hi});
+      extra.push_back({options.standstill_buffer_m + options.time_gap_s * std::max(0.0, v_along),
+                       foot.cos_relative_heading, false});
       if (record.first_blocked_index < 0) record.first_blocked_index = i;
       record.last_blocked_index = i;
     }
+    ranges[j].end = graph.blocked.size();
   }
+  const auto& blocked = graph.blocked;
 
   // 2. Where the ego can be: constant speed (its "position" for ahead/behind), a gentle
   // and a full acceleration (passing ahead), and full braking (stopping behind).
@@ -195,23 +231,21 @@ PathTimeGraph build_path_time_graph(const LineProjector& projector, const EgoGeo
   const auto braking = ramp_profile(ego_s_front0, ego_v0, -options.ego_max_decel_mps2, jerk, v_max, grid);
   const double ego_length = ego.length_m;
 
-  // Grid times at which a PassAhead obstacle bounds s from below: its first blocked time
-  // and the rest of that first blocked run while it is crossing.
-  std::vector<char> lower_applies(m * static_cast<std::size_t>(n), 0);
-  auto lower_at = [&](std::size_t j, int i) -> char& { return lower_applies[j * n + i]; };
-
-  // 3. One decision per obstacle.
+  // 3. One decision per obstacle. A PassAhead obstacle bounds s from below at its first
+  // blocked time and for the rest of that first blocked run while it is crossing.
   for (std::size_t j = 0; j < m; ++j) {
     ObstacleDecisionRecord& record = graph.decisions[j];
-    const int k = record.first_blocked_index;
-    if (k < 0) continue;  // Ignore, NeverInCorridor
-    const ObstacleSample& first = at(j, k);
-    lower_at(j, k) = 1;
-    for (int i = k + 1; i < n && at(j, i).blocked; ++i)
-      if (is_crossing(at(j, i).relative_heading)) lower_at(j, i) = 1;
+    const BlockedRange r = ranges[j];
+    if (r.begin == r.end) continue;  // Ignore, NeverInCorridor
+    const BlockedRegion& first = blocked[r.begin];
+    const BlockedExtra& first_extra = extra[r.begin];
+    const int k = first.time_index;
+    extra[r.begin].lower_applies = true;
+    for (std::size_t b = r.begin + 1; b < r.end && blocked[b].time_index == blocked[b - 1].time_index + 1; ++b)
+      extra[b].lower_applies = is_crossing(extra[b].cos_relative_heading);
 
-    if (!is_crossing(first.relative_heading)) {
-      const bool oncoming = std::abs(first.relative_heading) >= kOncomingMinRad;
+    if (!is_crossing(first_extra.cos_relative_heading)) {
+      const bool oncoming = first_extra.cos_relative_heading < 0.0;
       if (first.s_hi <= nominal[k] - ego_length) {
         record.decision = ObstacleDecision::Ignore;
         record.reason = DecisionReason::BehindEgo;
@@ -226,13 +260,14 @@ PathTimeGraph build_path_time_graph(const LineProjector& projector, const EgoGeo
     // Crossing, or running along the lane but overlapping the ego's position: which side
     // can the ego take within its limits?
     auto clears = [&](const std::vector<double>& front) {
-      for (int i = k; i < n; ++i)
-        if (lower_at(j, i) && front[i] - ego_length < at(j, i).s_hi + at(j, i).buffer_m) return false;
+      for (std::size_t b = r.begin; b < r.end; ++b)
+        if (extra[b].lower_applies && front[blocked[b].time_index] - ego_length < blocked[b].s_hi + extra[b].buffer_m)
+          return false;
       return true;
     };
     auto stays_behind = [&](const std::vector<double>& front) {
-      for (int i = k; i < n; ++i)
-        if (at(j, i).blocked && front[i] > at(j, i).s_lo - at(j, i).buffer_m) return false;
+      for (std::size_t b = r.begin; b < r.end; ++b)
+        if (front[blocked[b].time_index] > blocked[b].s_lo - extra[b].buffer_m) return false;
       return true;
     };
     if (clears(gentle)) {
@@ -256,24 +291,21 @@ PathTimeGraph build_path_time_graph(const LineProjector& projector, const EgoGeo
   for (;;) {
     std::fill(graph.s_max.begin(), graph.s_max.end(), kNlpInfinity);
     std::fill(graph.s_max_obstacle.begin(), graph.s_max_obstacle.end(), -1);
-    for (std::size_t j = 0; j < m; ++j) {
-      if (!is_upper(graph.decisions[j].decision)) continue;
-      for (int i = std::max(0, graph.decisions[j].first_blocked_index); i < n; ++i) {
-        const ObstacleSample& sample = at(j, i);
-        if (!sample.blocked) continue;
-        const double bound = sample.s_lo - sample.buffer_m;
-        if (bound < graph.s_max[i]) {
-          graph.s_max[i] = bound;
-          graph.s_max_obstacle[i] = static_cast<int>(j);
-        }
+    for (std::size_t b = 0; b < blocked.size(); ++b) {
+      if (!is_upper(graph.decisions[blocked[b].obstacle].decision)) continue;
+      const double bound = blocked[b].s_lo - extra[b].buffer_m;
+      const int i = blocked[b].time_index;
+      if (bound < graph.s_max[i]) {
+        graph.s_max[i] = bound;
+        graph.s_max_obstacle[i] = blocked[b].obstacle;
       }
     }
     bool flipped = false;
     for (std::size_t j = 0; j < m; ++j) {
       ObstacleDecisionRecord& record = graph.decisions[j];
       if (record.decision != ObstacleDecision::PassAhead) continue;
-      for (int i = record.first_blocked_index; i < n; ++i) {
-        if (lower_at(j, i) && at(j, i).s_hi + at(j, i).buffer_m + ego_length > graph.s_max[i]) {
+      for (std::size_t b = ranges[j].begin; b < ranges[j].end; ++b) {
+        if (extra[b].lower_applies && blocked[b].s_hi + extra[b].buffer_m + ego_length > graph.s_max[blocked[b].time_index]) {
           record.decision = ObstacleDecision::Yield;
           record.reason = DecisionReason::Contradictory;
           ++graph.contradictions_resolved;
@@ -284,15 +316,13 @@ PathTimeGraph build_path_time_graph(const LineProjector& projector, const EgoGeo
     }
     if (!flipped) break;
   }
-  for (std::size_t j = 0; j < m; ++j) {
-    if (graph.decisions[j].decision != ObstacleDecision::PassAhead) continue;
-    for (int i = graph.decisions[j].first_blocked_index; i < n; ++i) {
-      if (!lower_at(j, i)) continue;
-      const double bound = at(j, i).s_hi + at(j, i).buffer_m + ego_length;
-      if (bound > graph.s_min[i]) {
-        graph.s_min[i] = bound;
-        graph.s_min_obstacle[i] = static_cast<int>(j);
-      }
+  for (std::size_t b = 0; b < blocked.size(); ++b) {
+    if (!extra[b].lower_applies || graph.decisions[blocked[b].obstacle].decision != ObstacleDecision::PassAhead) continue;
+    const double bound = blocked[b].s_hi + extra[b].buffer_m + ego_length;
+    const int i = blocked[b].time_index;
+    if (bound > graph.s_min[i]) {
+      graph.s_min[i] = bound;
+      graph.s_min_obstacle[i] = blocked[b].obstacle;
     }
   }
   return graph;

@@ -133,29 +133,34 @@ TEST(LineProjector, MatchesTheCircleAndGuideLineProjectOnBends) {
 }
 
 TEST(LineProjector, FollowsAHintAlongAUTurnWithoutJumpingLegs) {
-  // Straight 30 m, a 180-degree arc of radius 4 m, straight 30 m back: the legs are 8 m
-  // apart. A point 3 m right of the outbound leg is 5 m from the return leg: the hint
-  // must keep it on the outbound leg.
-  const double r = 4.0;
-  std::vector<GuideKnot> knots{{0, 0, 0, 0, 0}, {30, 0, 0, 0, 0}};
-  std::vector<double> lengths{30.0};
-  for (int i = 1; i <= 4; ++i) {
-    const double phi = kPi * i / 4;
-    knots.push_back({30 + r * std::sin(phi), r * (1 - std::cos(phi)), phi, 1 / r, 0});
-    lengths.push_back(r * kPi / 4);
+  // Straight 30 m, a 180-degree turn over 20 m (kappa 0 at both ends), straight 30 m
+  // back: the legs are 8.15 m apart. A point 5.5 m left of the outbound leg is 2.65 m
+  // from the return leg: tracked from the outbound leg, it must stay there.
+  std::vector<GuideKnot> knots{{0, 0, 0, 0, 0}, {30, 0, 0, 0, 0}, {0, 0, kPi, 0, 0}, {0, 0, kPi, 0, 0}};
+  const std::vector<double> lengths{30.0, 20.0, 30.0};
+  for (std::size_t i = 1; i + 1 < knots.size(); ++i) {
+    const QuinticSpiral spiral({knots[i].theta, knots[i].kappa, knots[i].dkappa},
+                               {knots[i + 1].theta, knots[i + 1].kappa, knots[i + 1].dkappa}, lengths[i]);
+    const auto [dx, dy] = spiral.displacement(lengths[i]);
+    knots[i + 1].x = knots[i].x + dx;
+    knots[i + 1].y = knots[i].y + dy;
   }
-  knots.push_back({0, 2 * r, kPi, 0, 0});
-  lengths.push_back(30.0);
-  // Curvature jumps at the arc's ends: a test line, not a smoothed one.
   const GuideLine line(knots, lengths);
+  const double gap = knots[2].y;
+  ASSERT_NEAR(gap, 8.15, 0.01);
   const LineProjector projector(line);
   int hint = -1;
   projector.project(5.0, 0.0, hint);  // start on the outbound leg
   for (double x = 5.0; x < 25.0; x += 0.5) {
-    const LineFoot f = projector.project(x, 5.0, hint);  // left of outbound, right of return
+    const LineFoot f = projector.project(x, 5.5, hint);
     EXPECT_NEAR(f.s, x, 1e-6);
-    EXPECT_NEAR(f.d, 5.0, 1e-6);
+    EXPECT_NEAR(f.d, 5.5, 1e-6);
   }
+  // A global start finds the nearer return leg: s runs backwards along it.
+  int fresh = -1;
+  const LineFoot global = projector.project(10.0, 5.5, fresh);
+  EXPECT_NEAR(global.s, 30.0 + 20.0 + 20.0, 1e-3);
+  EXPECT_NEAR(global.d, gap - 5.5, 1e-3);  // left of the return leg (heading -x)
 }
 
 TEST(ProjectFootprint, AlignedBoxInTheLaneBlocksItsLength) {

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <functional>
+#include <map>
 #include <random>
 
 namespace inlane {
@@ -278,6 +279,43 @@ TEST(PathTimeGraph, OncomingCarInTheOtherLaneOfACurvyRoadNeverBlocks) {
   }
 }
 
+TEST(PathTimeGraph, VehicleCrossingBothLegsOfAHairpinBlocksBoth) {
+  // Straight 40 m, a 180-degree turn over 30 m (kappa 0 at both ends), straight 40 m
+  // back. A car crossing both legs at x = 20 must block each in turn, although its
+  // projection is tracked from the first leg.
+  std::vector<GuideKnot> knots{{0, 0, 0, 0, 0}, {0, 0, 0, 0, 0}, {0, 0, kPi, 0, 0}, {0, 0, kPi, 0, 0}};
+  const std::vector<double> lengths{40.0, 30.0, 40.0};
+  for (std::size_t i = 0; i + 1 < knots.size(); ++i) {
+    const QuinticSpiral spiral({knots[i].theta, knots[i].kappa, knots[i].dkappa},
+                               {knots[i + 1].theta, knots[i + 1].kappa, knots[i + 1].dkappa}, lengths[i]);
+    const auto [dx, dy] = spiral.displacement(lengths[i]);
+    knots[i + 1].x = knots[i].x + dx;
+    knots[i + 1].y = knots[i].y + dy;
+  }
+  const GuideLine line(knots, lengths);
+  const double gap = knots[3].y;  // between the legs
+  ASSERT_GT(gap, 10.0);
+  PredictedVehicle car{"across", 4.0, 1.8, {}};
+  for (int i = 0; i < kPoints; ++i) car.poses.push_back({i * kDt, 20.0, -6.0 + 4.0 * i * kDt, kPi / 2});
+  const PathTimeGraph g = build_path_time_graph(line, {}, 0.0, 5.0, {car}, grid81());
+  expect_consistent(g);
+  const double s_first = 20.0;
+  const double s_second = line.project(20.0, gap, 100.0).s;  // on the return leg
+  ASSERT_NEAR(s_second, 40.0 + 30.0 + (knots[2].x - 20.0), 1e-6);
+  int first_leg = 0;
+  int second_leg = 0;
+  for (const BlockedRegion& b : g.blocked) {
+    const double centre = 0.5 * (b.s_lo + b.s_hi);
+    if (std::abs(centre - s_first) < 0.05) ++first_leg;
+    if (std::abs(centre - s_second) < 0.05) ++second_leg;
+    EXPECT_NEAR(b.s_hi - b.s_lo, 1.8, 1e-6);
+  }
+  // In the corridor while its 4 m length sweeps 1.8 m at 4 m/s: 1.45 s, 14 or 15 grid times.
+  EXPECT_GE(first_leg, 14);
+  EXPECT_GE(second_leg, 14);
+  EXPECT_EQ(first_leg + second_leg, static_cast<int>(g.blocked.size()));
+}
+
 TEST(PathTimeGraph, VehicleBehindTheEgoIsIgnored) {
   const GuideLine line = straight_line(300.0);
   const double s0 = 50.0;
@@ -331,6 +369,8 @@ TEST(PathTimeGraph, RandomTrafficKeepsEveryBoundConsistentWithItsDecisions) {
   std::uniform_real_distribution<double> turn(-kPi, kPi);
   PathTimeOptions options;
   options.time_gap_s = 1.0;
+  int compared = 0;
+  int oracle_blocked = 0;
   for (int batch = 0; batch < 20; ++batch) {
     std::vector<PredictedVehicle> traffic;
     for (int j = 0; j < 30; ++j) {
@@ -354,6 +394,60 @@ TEST(PathTimeGraph, RandomTrafficKeepsEveryBoundConsistentWithItsDecisions) {
     const PathTimeGraph g = build_path_time_graph(projector, ego, s0, 12.0, traffic, grid81(), options);
     expect_consistent(g);
     ASSERT_EQ(g.decisions.size(), traffic.size());
+    // Against an exact oracle: interior points of every footprint projected with
+    // GuideLine::project (global nearest, no hints); the graph's tracking, its global
+    // re-anchoring and its skipping of distant vehicles must find the same regions.
+    if (batch < 2) {
+      std::map<std::pair<int, int>, const BlockedRegion*> found;
+      for (const BlockedRegion& b : g.blocked) found[{b.obstacle, b.time_index}] = &b;
+      const double h = 0.5 * ego.width_m;
+      for (std::size_t j = 0; j < traffic.size(); ++j) {
+        for (int i = 0; i < kPoints; ++i) {
+          const auto snapshot = snapshot_at(traffic[j], i * kDt);
+          if (!snapshot) continue;
+          const OrientedBox& box = snapshot->box;
+          const auto it = found.find({static_cast<int>(j), i});
+          const FrenetPoint c = line.project(box.cx, box.cy);
+          if (std::abs(c.d) > h + 0.5 * std::hypot(box.length, box.width) + 0.5) {
+            EXPECT_TRUE(it == found.end()) << "vehicle " << j << " at " << i << " is " << c.d << " m off";
+            continue;
+          }
+          double min_abs_d = 1e9;
+          double lo = 1e9;
+          double hi = -1e9;
+          const int nl = 16;
+          const int nw = 6;
+          for (int a = 0; a <= nl; ++a) {
+            for (int w = 0; w <= nw; ++w) {
+              const double u = box.length * (static_cast<double>(a) / nl - 0.5);
+              const double v = box.width * (static_cast<double>(w) / nw - 0.5);
+              const FrenetPoint f = line.project(box.cx + u * std::cos(box.heading) - v * std::sin(box.heading),
+                                                 box.cy + u * std::sin(box.heading) + v * std::cos(box.heading));
+              if (f.s <= 0.0 || f.s >= line.length()) continue;
+              min_abs_d = std::min(min_abs_d, std::abs(f.d));
+              if (std::abs(f.d) < h) {
+                lo = std::min(lo, f.s);
+                hi = std::max(hi, f.s);
+              }
+            }
+          }
+          if (std::abs(min_abs_d - h) < 0.05) continue;  // grazing: either answer is fine
+          ++compared;
+          if (min_abs_d < h) {
+            ++oracle_blocked;
+            ASSERT_TRUE(it != found.end()) << "missed vehicle " << j << " at " << i;
+            // The region covers every interior point the oracle sees in the corridor, and
+            // not much more (the oracle's grid underestimates slanted edges' crossings).
+            EXPECT_LE(it->second->s_lo, lo + 0.05) << "vehicle " << j << " at " << i;
+            EXPECT_GE(it->second->s_hi, hi - 0.05) << "vehicle " << j << " at " << i;
+            EXPECT_GE(it->second->s_lo, lo - 0.5) << "vehicle " << j << " at " << i;
+            EXPECT_LE(it->second->s_hi, hi + 0.5) << "vehicle " << j << " at " << i;
+          } else {
+            EXPECT_TRUE(it == found.end()) << "spurious vehicle " << j << " at " << i;
+          }
+        }
+      }
+    }
     std::vector<int> blocked_count(traffic.size(), 0);
     for (const BlockedRegion& b : g.blocked) {
       ASSERT_LE(b.s_lo, b.s_hi);
@@ -382,6 +476,8 @@ TEST(PathTimeGraph, RandomTrafficKeepsEveryBoundConsistentWithItsDecisions) {
       }
     }
   }
+  EXPECT_GT(oracle_blocked, 100);            // the batch does exercise blocking...
+  EXPECT_GT(compared - oracle_blocked, 100);  // ...and footprints near the line that do not
 }
 
 TEST(PathTimeGraph, RejectsBadInputNamingTheField) {
