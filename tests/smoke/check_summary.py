@@ -34,6 +34,9 @@ NULLABLE_KEYS = {"min_gap_m", "min_ttc_s"}
 OPTIONAL_COLUMNS = {"gap", "ttc", "rung", "solve_ms", "v_envelope"}
 # Printed values are rounded; a recomputed maximum may differ by this much.
 CSV_TOLERANCE = 0.01
+# "At rest at the stop": slower than this, this close to the stop point.
+STOP_SPEED = 0.1
+STOP_RADIUS_M = 1.0
 
 
 def parse_args(argv):
@@ -50,7 +53,22 @@ def parse_args(argv):
                         help="fail unless summary max_abs_ac > this (m/s^2)")
     parser.add_argument("--no-collisions", action="store_true",
                         help="fail if SUMO reported a collision of the ego")
-    return parser.parse_args(argv)
+    parser.add_argument("--min-distance", type=float,
+                        help="fail unless summary distance_m >= this (m): the ego got past "
+                             "the scenario's obstacle (e.g. a red light that turned green)")
+    parser.add_argument("--stops-near", type=point_arg, metavar="X,Y",
+                        help="fail unless some step has v <= %g m/s within %g m of X,Y "
+                             "(the ego came to rest at a stop)" % (STOP_SPEED, STOP_RADIUS_M))
+    args = parser.parse_args(argv)
+    return args
+
+
+def point_arg(text):
+    try:
+        x, y = (float(part) for part in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected X,Y in metres, got '{text}'") from None
+    return x, y
 
 
 def reject_constant(name):
@@ -94,8 +112,9 @@ def collision_count(value):
     return None
 
 
-def read_steps(path, failures):
-    """Returns (last t, max |ac|, rows) from steps.csv, or None when unreadable."""
+def read_steps(path, failures, stop_point=None):
+    """Returns (last t, max |ac|, rows, closest distance to stop_point while at rest) from
+    steps.csv, or None when unreadable."""
     try:
         with open(path, newline="", encoding="utf-8") as f:
             reader = csv.reader(f)
@@ -108,13 +127,14 @@ def read_steps(path, failures):
                 failures.append(f"{path}: header {','.join(header)} does not start with "
                                 f"{','.join(STEP_COLUMNS)}")
                 return None
-            last_t, max_ac, rows = None, 0.0, 0
+            last_t, max_ac, rows, rest_m = None, 0.0, 0, math.inf
             for line_number, row in enumerate(reader, start=2):
                 if len(row) != len(header):
                     failures.append(f"{path}:{line_number}: {len(row)} fields, "
                                     f"header has {len(header)}")
                     return None
                 rows += 1
+                values = {}
                 for name, text in zip(header, row):
                     if name in OPTIONAL_COLUMNS or name not in STEP_COLUMNS:
                         continue
@@ -126,11 +146,14 @@ def read_steps(path, failures):
                         failures.append(f"{path}:{line_number}: column '{name}' is "
                                         f"'{text}', expected a finite number")
                         return None
+                    values[name] = value
                     if name == "t":
                         last_t = value
                     elif name == "ac":
                         max_ac = max(max_ac, abs(value))
-            return last_t, max_ac, rows
+                if stop_point is not None and values["v"] <= STOP_SPEED:
+                    rest_m = min(rest_m, math.dist(stop_point, (values["x"], values["y"])))
+            return last_t, max_ac, rows, rest_m
     except FileNotFoundError:
         failures.append(f"{path}: missing")
     except UnicodeDecodeError as error:
@@ -161,7 +184,7 @@ def check(args, exit_status):
     summary = load_summary(summary_path, failures)
     if summary is not None:
         check_summary_fields(summary_path, summary, failures)
-    steps = read_steps(steps_path, failures)
+    steps = read_steps(steps_path, failures, args.stops_near)
     if not isinstance(summary, dict):
         return failures
 
@@ -185,6 +208,17 @@ def check(args, exit_status):
         if args.exceeds_ac is not None and not max_ac > args.exceeds_ac:
             failures.append(f"max_abs_ac = {max_ac:g} m/s^2 does not exceed "
                             f"{args.exceeds_ac:g} (the comparison shows nothing)")
+    if args.min_distance is not None:
+        distance = summary.get("distance_m")
+        if not isinstance(distance, (int, float)) or not distance >= args.min_distance:
+            failures.append(f"distance_m = {distance!r}, expected >= {args.min_distance:g} m")
+    if args.stops_near is not None and steps is not None and \
+            not steps[3] <= STOP_RADIUS_M:
+        x, y = args.stops_near
+        closest = "never at rest" if math.isinf(steps[3]) else \
+            f"closest rest {steps[3]:.2f} m away"
+        failures.append(f"the ego never came to rest within {STOP_RADIUS_M:g} m of "
+                        f"({x:g}, {y:g}) ({closest})")
     if args.no_collisions and "collisions" in summary:
         count = collision_count(summary["collisions"])
         if count is None:
@@ -201,8 +235,14 @@ def self_test():
     good_summary = {key: 1.0 for key in SUMMARY_KEYS}
     good_summary.update(complete=False, reason="end time reached", max_abs_ac=1.9,
                         collisions=0, rung_counts={"ipopt": 200}, min_gap_m=None)
-    rows = [f"{i / 10:.1f},{i:.1f},0,0,10,0,0,0.01,{1.9 if i == 7 else 1.0},30,20,,,ipopt,2.5"
-            for i in range(201)]
+    good_summary.update(distance_m=200.0)
+    # 10 m/s for 20 s along the x axis, s = x; one row to edit at t = 10 s (x = 100 m).
+    rows = [f"{i / 10:.1f},{i:.1f},{i:.1f},0,10,0,0,0.01,{1.9 if i == 7 else 1.0},30,20,,,"
+            f"ipopt,2.5" for i in range(201)]
+
+    def rest_at_100(r):
+        return r[:100] + [r[100].replace(",0,10,0,0,", ",0,0.05,0,0,")] + r[101:]
+
     cases = [  # name, summary text edit, rows edit, extra args, should pass
         ("good", None, None, ["--max-abs-ac", "2.05", "--no-collisions"], True),
         ("end not reached", None, lambda r: r[:150], [], False),
@@ -215,6 +255,11 @@ def self_test():
         ("NaN in summary", lambda s: s.replace('"rms_a": 1.0', '"rms_a": NaN'), None, [], False),
         ("nan in steps", None, lambda r: [r[0].replace(",0.01,", ",nan,")] + r[1:], [], False),
         ("key missing", lambda s: s.replace('"solve_ms_p99"', '"solve_p99"'), None, [], False),
+        ("far enough", None, None, ["--min-distance", "150"], True),
+        ("not far enough", None, None, ["--min-distance", "250"], False),
+        ("stops at the point", None, rest_at_100, ["--stops-near", "100.5,0"], True),
+        ("never stops", None, None, ["--stops-near", "100,0"], False),
+        ("stops elsewhere", None, rest_at_100, ["--stops-near", "105,0"], False),
         ("summary disagrees with steps", lambda s: s.replace('"max_abs_ac": 1.9',
                                                              '"max_abs_ac": 1.2'), None, [],
          False),

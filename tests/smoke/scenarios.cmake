@@ -4,7 +4,8 @@
 #  - smoke_<name>_<controller> (label smoke): one `inlane sim` run plus
 #    tests/smoke/check_summary.py on its summary.json / steps.csv. Planner runs must be
 #    collision-free with |ac| <= a_c,max + 0.05; the SUMO baseline on uturn must exceed
-#    a_c,max. End times are short so that the whole smoke suite takes a few minutes.
+#    a_c,max; uturn-stop must stop at s = 130 m and signal must get past the light once it
+#    is green. End times are short so that the whole smoke suite takes a few minutes.
 set(INLANE_PYTHON /usr/bin/python3)
 set(INLANE_SUMO_SEED 42)
 # a_c,max of the planner presets, and the smoke bound a_c,max + 0.05 (cmake has no float math).
@@ -37,12 +38,18 @@ set_tests_properties(check_summary_self_test PROPERTIES LABELS unit TIMEOUT 60)
 # name and smoke end time in seconds (long enough for the scenario's key event).
 set(INLANE_SCENARIOS
     uturn:20
-    uturn-stop:30
+    uturn-stop:35
     uturn-lead:25
-    signal:45
+    signal:60
     mountain:60
     scurve-traffic:40
     town:60)
+# What the scenario's task means, checked for both controllers:
+# uturn-stop: at rest at lane uturn_0 pos 130 m, i.e. (20, 20): the return straight begins
+# at s = 59.29 + 10 pi = 90.71 m at x = 59.29 m and runs west at y = 20 m.
+set(INLANE_TASK_CHECKS_uturn-stop --stops-near 20,20)
+# signal: past the stop line (s = 291 m) by the end: it waited for red, then went on green.
+set(INLANE_TASK_CHECKS_signal --min-distance 300)
 
 foreach(entry ${INLANE_SCENARIOS})
   string(REPLACE ":" ";" entry ${entry})
@@ -71,7 +78,7 @@ foreach(entry ${INLANE_SCENARIOS})
   foreach(controller planner sumo)
     set(test_name smoke_${scenario}_${controller})
     set(out_dir ${CMAKE_BINARY_DIR}/smoke/${scenario}-${controller})
-    set(checks --end ${end_s})
+    set(checks --end ${end_s} ${INLANE_TASK_CHECKS_${scenario}})
     if(controller STREQUAL "planner")
       list(APPEND checks --no-collisions --max-abs-ac ${INLANE_AC_MAX_CHECK})
     elseif(scenario STREQUAL "uturn")
