@@ -62,8 +62,9 @@ std::vector<Point2> read_knots_csv(const std::string& path) {
   int x_column = -1;
   int y_column = -1;
   for (std::size_t c = 0; c < header.size(); ++c) {
-    if (header[c] == "x" && x_column < 0) x_column = static_cast<int>(c);
-    if (header[c] == "y" && y_column < 0) y_column = static_cast<int>(c);
+    const std::string name = header[c] == "X" ? "x" : header[c] == "Y" ? "y" : header[c];
+    if (name == "x" && x_column < 0) x_column = static_cast<int>(c);
+    if (name == "y" && y_column < 0) y_column = static_cast<int>(c);
   }
   if (x_column < 0 || y_column < 0)
     fail(path, line_number, std::string("header has no '") + (x_column < 0 ? "x" : "y") +

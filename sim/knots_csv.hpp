@@ -1,6 +1,7 @@
 #pragma once
 // Knot input for `inlane smooth`: a CSV whose header row contains the columns x and y
-// (metres, map frame; any order; other columns are ignored). Blank lines are skipped.
+// (or X and Y; metres, map frame; any order; other columns are ignored; fields may be
+// double-quoted). Blank lines are skipped; every other row has as many fields as the header.
 #include <string>
 #include <vector>
 
