@@ -27,20 +27,21 @@ GuideLine circle_arc(double radius_m, double angle_rad, int pieces) {
   return GuideLine(knots, lengths);
 }
 
-// Brute force: s range of interior points of the box whose exact |d| < half_width.
+// Brute force: s range of the box's part with exact |d| < half_width. The strip is
+// unbounded along s, so that part's s extremes lie on the box's boundary: sample the
+// boundary every few millimetres and project each point exactly.
 std::optional<BlockedInterval> oracle_interval(const GuideLine& line, const OrientedBox& box, double half_width) {
   double lo = std::numeric_limits<double>::infinity();
   double hi = -lo;
-  const int nl = 150;
-  const int nw = 60;
-  const double c = std::cos(box.heading);
-  const double s = std::sin(box.heading);
   const FrenetPoint centre = line.project(box.cx, box.cy);
-  for (int i = 0; i <= nl; ++i) {
-    for (int j = 0; j <= nw; ++j) {
-      const double a = box.length * (static_cast<double>(i) / nl - 0.5);
-      const double b = box.width * (static_cast<double>(j) / nw - 0.5);
-      const FrenetPoint f = line.project(box.cx + a * c - b * s, box.cy + a * s + b * c, centre.s);
+  const auto corners = box.corners();
+  const int per_edge = 400;
+  for (int e = 0; e < 4; ++e) {
+    const auto& a = corners[e];
+    const auto& b = corners[(e + 1) % 4];
+    for (int k = 0; k < per_edge; ++k) {
+      const double u = static_cast<double>(k) / per_edge;
+      const FrenetPoint f = line.project(a[0] + u * (b[0] - a[0]), a[1] + u * (b[1] - a[1]), centre.s);
       if (std::abs(f.d) < half_width && f.s > 0.0 && f.s < line.length()) {
         lo = std::min(lo, f.s);
         hi = std::max(hi, f.s);
