@@ -32,7 +32,8 @@ SpeedEnvelope::SpeedEnvelope(const CurvatureFunction& curvature, double road_len
     for (const SpeedLimitZone& z : zones)
       // A zone limits every sample whose neighbouring interval touches it, so that the
       // linear interpolation between samples never exceeds the zone's limit.
-      if (s + ds_ > z.s_begin_m && s - ds_ < z.s_end_m) v_sq = std::min(v_sq, z.v_max_mps * z.v_max_mps);
+      if (s + ds_ > z.s_begin_m - options.zone_extension_m && s - ds_ < z.s_end_m + options.zone_extension_m)
+        v_sq = std::min(v_sq, z.v_max_mps * z.v_max_mps);
     if (options.include_curvature) {
       // The largest |kappa| near the sample, so the interpolant stays under the limit.
       double kappa_abs = 0.0;

@@ -26,6 +26,10 @@ struct SpeedEnvelopeOptions {
   // that lets a jerk-limited car (which needs time to build up braking) stay under it.
   double decel_mps2 = 2.0;
   bool include_curvature = true;  // false: speed limits only (the per-point limit rows)
+  // Zones act this much before their start and after their end: a car at a grid point
+  // just outside a zone may be inside it by the next one, so with one step's largest
+  // travel here the limit holds at every instant inside the zone, not only at grid points.
+  double zone_extension_m = 0.0;
 };
 
 class SpeedEnvelope {

@@ -167,29 +167,35 @@ std::string SpeedPlanner::validate_input(const SpeedPlannerInput& in) const {
   return out.str();
 }
 
-void SpeedPlanner::ensure_envelopes(const SpeedLimits& limits) {
+void SpeedPlanner::ensure_envelopes(const SpeedLimits& limits, double dt_s) {
   const auto same = [](const SpeedLimits& a, const SpeedLimits& b) {
-    return a.v_max_mps == b.v_max_mps && a.ac_max_mps2 == b.ac_max_mps2 && a.a_min_mps2 == b.a_min_mps2;
+    return a.v_max_mps == b.v_max_mps && a.ac_max_mps2 == b.ac_max_mps2 && a.a_min_mps2 == b.a_min_mps2 &&
+           a.a_max_mps2 == b.a_max_mps2;
   };
-  if (envelope_limits_ && same(*envelope_limits_, limits)) return;
+  if (envelope_limits_ && same(*envelope_limits_, limits) && envelope_dt_s_ == dt_s) return;
   SpeedEnvelopeOptions options = settings_.envelope;
   options.decel_mps2 = std::min(options.decel_mps2, -limits.a_min_mps2);
   envelope_ = SpeedEnvelope(curvature_, road_length_m_, limits, zones_, options);
   if (!zones_.empty()) {
+    // The per-point limit rows brake into a zone at the full braking limit: they exclude
+    // only speeds that could not be shed in time anyway (the end envelope stays prudent).
     SpeedEnvelopeOptions zone_options = options;
     zone_options.include_curvature = false;
+    zone_options.decel_mps2 = -limits.a_min_mps2;
+    zone_options.zone_extension_m = limits.v_max_mps * dt_s + 0.5 * limits.a_max_mps2 * dt_s * dt_s;
     limit_envelope_ = SpeedEnvelope(curvature_, road_length_m_, limits, zones_, zone_options);
   }
   envelope_limits_ = limits;
+  envelope_dt_s_ = dt_s;
 }
 
-const SpeedEnvelope& SpeedPlanner::envelope(const SpeedLimits& limits) {
-  ensure_envelopes(limits);
+const SpeedEnvelope& SpeedPlanner::envelope(const SpeedLimits& limits, double dt_s) {
+  ensure_envelopes(limits, dt_s);
   return envelope_;
 }
 
 SpeedProblemDefinition SpeedPlanner::make_definition(const SpeedPlannerInput& in) {
-  ensure_envelopes(in.limits);
+  ensure_envelopes(in.limits, in.dt_s);
   SpeedProblemDefinition def;
   def.num_points = in.num_points();
   def.dt_s = in.dt_s;

@@ -83,8 +83,8 @@ class SpeedPlanner {
   // Online: warm start from the previous plan shifted by elapsed_s (cold when none).
   PlanResult replan(const SpeedPlannerInput& input, double elapsed_s);
 
-  // The envelope the last input's limits gave (built on first use).
-  const SpeedEnvelope& envelope(const SpeedLimits& limits);
+  // The envelope these limits give (built on first use, kept while they stay).
+  const SpeedEnvelope& envelope(const SpeedLimits& limits, double dt_s = 0.1);
   SpeedPlannerSettings& settings() { return settings_; }
   // The definition of the last plan (for tests and tools).
   const std::optional<SpeedProblemDefinition>& last_definition() const { return last_definition_; }
@@ -93,13 +93,14 @@ class SpeedPlanner {
   PlanResult solve(const SpeedPlannerInput& input, const std::vector<TrajectoryPoint>* warm_trajectory,
                    double elapsed_s);
   SpeedProblemDefinition make_definition(const SpeedPlannerInput& input);
-  void ensure_envelopes(const SpeedLimits& limits);
+  void ensure_envelopes(const SpeedLimits& limits, double dt_s);
 
   CurvatureFunction curvature_;
   double road_length_m_ = 0.0;
   SpeedPlannerSettings settings_;
   std::vector<SpeedLimitZone> zones_;
   std::optional<SpeedLimits> envelope_limits_;
+  double envelope_dt_s_ = 0.0;
   SpeedEnvelope envelope_;        // curvature + limits + braking pass
   SpeedEnvelope limit_envelope_;  // speed-limit zones only (empty without zones)
 

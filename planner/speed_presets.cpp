@@ -29,7 +29,7 @@ SpeedWeights preset_weights(SpeedPreset preset) {
       w.accel = 1.0;
       w.jerk = 1.0;
       w.centripetal = 1.0;
-      w.ref_speed = 0.01;
+      w.ref_speed = 0.007;  // 121.2 m in 18 s on the paper's U-turn (paper: 121.83 m)
       break;
     case SpeedPreset::Sport:
       // Lost speed dominates: uses the acceleration bounds to cover more ground.

@@ -46,7 +46,8 @@ SpeedProblem::SpeedProblem(SpeedProblemDefinition definition) : def_(std::move(d
                                                            take_slacks(static_cast<int>(free_points.size()))));
   if (def_.limit_envelope)
     sets_.push_back(std::make_unique<EnvelopeConstraints>("speed_limit", layout_, *def_.limit_envelope, free_points,
-                                                          take_slacks(static_cast<int>(free_points.size()))));
+                                                          take_slacks(static_cast<int>(free_points.size())),
+                                                          def_.v_margin_mps));
   if (def_.end_envelope)
     sets_.push_back(std::make_unique<EnvelopeConstraints>("end_envelope", layout_, *def_.end_envelope,
                                                           std::vector<int>{n - 1}, take_slacks(1)));

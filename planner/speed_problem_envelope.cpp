@@ -7,8 +7,8 @@
 namespace inlane {
 
 EnvelopeConstraints::EnvelopeConstraints(const char* name, SpeedLayout layout, const SpeedEnvelope& envelope,
-                                         std::vector<int> points, int slack_begin)
-    : name_(name), layout_(layout), envelope_(envelope), points_(std::move(points)) {
+                                         std::vector<int> points, int slack_begin, double v_margin_mps)
+    : name_(name), layout_(layout), envelope_(envelope), points_(std::move(points)), v_margin_(v_margin_mps) {
   build_rows(slack_begin);
 }
 
@@ -19,7 +19,7 @@ void EnvelopeConstraints::logical_bounds(int, double& lower, double& upper) cons
 
 double EnvelopeConstraints::logical_value(const double* x, int k) const {
   const int i = points_[k];
-  const double v = x[layout_.v(i)];
+  const double v = x[layout_.v(i)] + v_margin_;
   return v * v - envelope_.speed_sq(x[layout_.s(i)]);
 }
 
@@ -33,7 +33,7 @@ void EnvelopeConstraints::logical_gradient(const double* x, int k, double* value
   double slope = 0.0;
   envelope_.speed_sq(x[layout_.s(i)], &slope);
   values[0] = -slope;
-  values[1] = 2.0 * x[layout_.v(i)];
+  values[1] = 2.0 * (x[layout_.v(i)] + v_margin_);
 }
 
 void EnvelopeConstraints::logical_hessian_structure(int k, Triplets& out) const {

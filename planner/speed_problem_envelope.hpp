@@ -1,5 +1,6 @@
 #pragma once
-// v_i^2 <= E(s_i) with E a speed envelope's v_max^2 (piecewise linear in s). Used at the
+// (v_i + margin)^2 <= E(s_i) with E a speed envelope's v_max^2 (piecewise linear in s);
+// the margin keeps the constant-jerk motion under it between grid points too. Used at the
 // last grid point with the full envelope (recursive feasibility: the end of the horizon
 // can still make the bends beyond it) and at every free point with the speed-limit-only
 // envelope (the road's speed-limit zones, made continuous by their braking pass).
@@ -13,7 +14,7 @@ namespace inlane {
 class EnvelopeConstraints : public SoftenableConstraintSet {
  public:
   EnvelopeConstraints(const char* name, SpeedLayout layout, const SpeedEnvelope& envelope,
-                      std::vector<int> points, int slack_begin = -1);
+                      std::vector<int> points, int slack_begin = -1, double v_margin_mps = 0.0);
   const char* name() const override { return name_; }
 
  protected:
@@ -30,6 +31,7 @@ class EnvelopeConstraints : public SoftenableConstraintSet {
   SpeedLayout layout_;
   const SpeedEnvelope& envelope_;
   std::vector<int> points_;
+  double v_margin_;
 };
 
 }  // namespace inlane

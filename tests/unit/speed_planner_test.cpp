@@ -81,6 +81,29 @@ TEST(SpeedPlanner, SlsqpTakesOverWhenIpoptFails) {
   EXPECT_LE(w.continuity, kTol) << w.describe();
 }
 
+TEST(SpeedPlanner, SpeedLimitZoneHoldsBetweenGridPointsToo) {
+  constexpr double kZoneBegin = 30.0, kZoneEnd = 45.0, kZoneLimit = 12.0;
+  SpeedPlanner planner(uturn(), {}, {{kZoneBegin, kZoneEnd, kZoneLimit}});
+  auto in = cruise(kClosedLoopHorizon);
+  in.weights = preset_weights(SpeedPreset::Sport);
+  const PlanResult r = planner.plan(in);
+  ASSERT_EQ(r.status, PlanStatus::Optimal) << r.message;
+  int inside = 0;
+  double fastest = 0.0;
+  for (size_t i = 0; i + 1 < r.trajectory.size(); ++i) {
+    const TrajectoryPoint& p = r.trajectory[i];
+    for (int k = 0; k <= 20; ++k) {
+      const MotionState x = step_constant_jerk({p.s, p.v, p.a}, p.jerk, kDt * k / 20.0);
+      if (x.s < kZoneBegin || x.s >= kZoneEnd) continue;
+      ++inside;
+      fastest = std::max(fastest, x.v);
+    }
+  }
+  EXPECT_GT(inside, 20);
+  EXPECT_LE(fastest, kZoneLimit + kTol);
+  EXPECT_GT(fastest, kZoneLimit - 0.5);  // it does use the zone's limit
+}
+
 // The plan executed for one step, as the car would (constant jerk).
 MotionState after_one_step(const PlanResult& plan) {
   const TrajectoryPoint& p = plan.trajectory[1];

@@ -162,7 +162,7 @@ TEST(SpeedProblemTest, EveryPieceAloneMatchesFiniteDifferences) {
   sets.emplace_back("progress", std::make_unique<ProgressConstraints>(L));
   sets.emplace_back("centripetal hard", std::make_unique<CentripetalConstraints>(L, wavy, 2.0, pts));
   sets.emplace_back("centripetal soft", std::make_unique<CentripetalConstraints>(L, wavy, 2.0, pts, slack0));
-  sets.emplace_back("envelope soft", std::make_unique<EnvelopeConstraints>("env", L, env, pts, slack0));
+  sets.emplace_back("envelope soft", std::make_unique<EnvelopeConstraints>("env", L, env, pts, slack0, 0.01));
   sets.emplace_back("path-time soft", std::make_unique<PathTimeConstraints>(L, pts, lo, hi, slack0));
   for (auto& [what, set] : sets) {
     const ConstraintPieceProblem p(std::move(set), vars);
