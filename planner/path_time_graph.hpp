@@ -30,7 +30,9 @@ struct PathTimeOptions {
   double standstill_buffer_m = 5.0;  // d0: gap kept at standstill
   double time_gap_s = 0.0;           // buffer = d0 + T_gap * v_obstacle (paper: 0)
   double lateral_margin_m = 0.0;     // widens the ego's corridor on each side
-  double max_lateral_m = 6.0;        // footprint points farther from the line are dropped
+  // Beyond this offset a footprint point counts as outside the corridor whatever its
+  // projection, and a vehicle's next projection starts globally (another leg may be near).
+  double max_lateral_m = 6.0;
   // Ego limits used by the decision heuristics (Phase II's limits). Profiles start at
   // zero acceleration and ramp at ego_max_jerk_mps3 (the ego's a0 is not known here).
   double ego_max_speed_mps = 30.0;
