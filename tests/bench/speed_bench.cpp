@@ -1,6 +1,7 @@
 // Phase II solve times on the paper's U-turn (v0 15, v_ref 20, comfort, dt 0.1):
 //   cold Ipopt and SLSQP (condensed) plans for 41, 81, 181, 361 points, and the
-//   closed-loop case: an 81-point replan 0.1 s later, warm-started.
+//   closed-loop case: replans 0.1 s apart, warm-started from the shifted previous plan
+//   (the first one after a cold plan, and the steady state along the U-turn).
 // Run: speed_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // Counters: iterations of the solver, solver_ms (inside the solver), total_ms (plan()).
 #include <benchmark/benchmark.h>
@@ -69,8 +70,8 @@ void BM_SlsqpCold(benchmark::State& state) {
 }
 BENCHMARK(BM_SlsqpCold)->Arg(41)->Arg(81)->Arg(181)->Arg(361)->Unit(benchmark::kMillisecond);
 
-// The closed loop: plan, then replan 0.1 s later from the state the plan reached.
-void BM_IpoptWarmReplan(benchmark::State& state) {
+// The first replan after a cold plan: 0.1 s later, from the state the plan reached.
+void BM_IpoptWarmReplanAfterCold(benchmark::State& state) {
   const auto in = paper_input(static_cast<int>(state.range(0)));
   SpeedPlanner planner(uturn());
   const PlanResult first = planner.plan(in);
@@ -86,6 +87,32 @@ void BM_IpoptWarmReplan(benchmark::State& state) {
   }
   report(state, r, Rung::Ipopt);
 }
-BENCHMARK(BM_IpoptWarmReplan)->Arg(41)->Arg(81)->Arg(181)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_IpoptWarmReplanAfterCold)->Arg(41)->Arg(81)->Arg(181)->Unit(benchmark::kMillisecond);
+
+// The closed loop: every timed iteration is one replan, 0.1 s after the previous one,
+// from the state it reached (as the car would drive it); back to the start, untimed,
+// once past the U-turn.
+void BM_IpoptClosedLoopReplan(benchmark::State& state) {
+  const auto start = paper_input(static_cast<int>(state.range(0)));
+  SpeedPlanner planner(uturn());
+  PlanResult r = planner.plan(start);
+  auto in = start;
+  int iterations = 0, replans = 0;
+  for (auto _ : state) {
+    if (in.start.s > fixtures::uturn_line().arc_end_s() + 20.0) {
+      state.PauseTiming();
+      in = start;
+      r = planner.plan(in);
+      state.ResumeTiming();
+    }
+    in.start = {r.trajectory[1].s, r.trajectory[1].v, r.trajectory[1].a};
+    r = planner.replan(in, in.dt_s);
+    if (r.rung != Rung::Ipopt || r.status != PlanStatus::Optimal) state.SkipWithError(("replan failed: " + r.message).c_str());
+    iterations += r.iterations;
+    ++replans;
+  }
+  state.counters["mean_iterations"] = replans ? static_cast<double>(iterations) / replans : 0.0;
+}
+BENCHMARK(BM_IpoptClosedLoopReplan)->Arg(81)->Unit(benchmark::kMillisecond);
 
 }  // namespace
