@@ -2,6 +2,8 @@
 
 #include "planner/smoother_spiral_jet.hpp"
 
+#include <utility>
+
 namespace inlane {
 
 namespace {
@@ -18,8 +20,10 @@ std::array<double, SpiralJet::kParams> gather(const SmootherLayout& layout, int 
 }  // namespace
 
 SmootherObjective::SmootherObjective(const SmootherLayout& layout, const SmootherWeights& weights,
-                                     HessianPatternBuilder& hessian)
-    : layout_(layout), weights_(weights), order_weight_{0.0, weights.kappa, weights.dkappa, weights.d2kappa} {
+                                     HessianPatternBuilder& hessian, std::vector<double> segment_scale)
+    : layout_(layout), weights_(weights), segment_scale_(std::move(segment_scale)),
+      order_weight_{0.0, weights.kappa, weights.dkappa, weights.d2kappa} {
+  if (segment_scale_.empty()) segment_scale_.assign(layout.segments(), 1.0);
   for (int j = 1; j <= weights.internal_points; ++j) points_xi_.push_back(static_cast<double>(j) / (weights.internal_points + 1));
   for (int i = 0; i < layout.segments(); ++i) {
     const auto params = layout.segment_params(i);
@@ -39,7 +43,7 @@ double SmootherObjective::value(const double* x) const {
       for (int order = 1; order <= 3; ++order) {
         if (order_weight_[order] == 0.0) continue;
         const double q = spiral_jet(params, xi, order).value;
-        total += order_weight_[order] * q * q;
+        total += segment_scale_[i] * order_weight_[order] * q * q;
       }
   }
   return total;
@@ -55,7 +59,7 @@ void SmootherObjective::gradient(const double* x, double* gradient) const {
       for (int order = 1; order <= 3; ++order) {
         if (order_weight_[order] == 0.0) continue;
         const SpiralJet jet = spiral_jet(params, xi, order);
-        const double scale = 2.0 * order_weight_[order] * jet.value;
+        const double scale = 2.0 * segment_scale_[i] * order_weight_[order] * jet.value;
         for (int a = 0; a < kParams; ++a) gradient[index[a]] += scale * jet.gradient[a];
       }
   }
@@ -71,7 +75,7 @@ void SmootherObjective::add_hessian(const double* x, double sigma, double* value
         if (order_weight_[order] == 0.0) continue;
         // Hess (w q^2) = 2 w (grad q grad q^T + q Hess q); Hess q lives in the ds row.
         const SpiralJet jet = spiral_jet(params, xi, order);
-        const double w = 2.0 * sigma * order_weight_[order];
+        const double w = 2.0 * sigma * segment_scale_[i] * order_weight_[order];
         for (int a = 0; a < kParams; ++a)
           for (int b = 0; b <= a; ++b) local[lower(a, b)] += w * jet.gradient[a] * jet.gradient[b];
         for (int b = 0; b < kParams; ++b) local[lower(SmootherLayout::kDsParam, b)] += w * jet.value * jet.hessian_ds[b];

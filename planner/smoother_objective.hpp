@@ -23,7 +23,9 @@ struct SmootherWeights {
 
 class SmootherObjective {
  public:
-  SmootherObjective(const SmootherLayout& layout, const SmootherWeights& weights, HessianPatternBuilder& hessian);
+  // segment_scale: a constant factor per segment on its curvature terms (empty: all 1).
+  SmootherObjective(const SmootherLayout& layout, const SmootherWeights& weights, HessianPatternBuilder& hessian,
+                    std::vector<double> segment_scale = {});
 
   double value(const double* x) const;
   void gradient(const double* x, double* gradient) const;  // overwrites all entries
@@ -36,6 +38,7 @@ class SmootherObjective {
   SmootherLayout layout_;
   SmootherWeights weights_;
   std::vector<double> points_xi_;
+  std::vector<double> segment_scale_;
   std::array<double, 4> order_weight_{};  // by derivative order of theta: 1 kappa, 2 dkappa, 3 d2kappa
   std::vector<std::array<int, kLowerTriangle>> hessian_index_;
 };

@@ -9,6 +9,21 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+// Curvature terms weighted by chord / mean chord: the sum over internal points then
+// approximates the integral of kappa^2 (and friends) on unevenly spaced knots, while
+// evenly spaced ones (the paper's case) keep weight 1.
+std::vector<double> curvature_scale(const std::vector<Point2>& points) {
+  std::vector<double> chords;
+  double total = 0.0;
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    chords.push_back(std::hypot(points[i + 1].x - points[i].x, points[i + 1].y - points[i].y));
+    total += chords.back();
+  }
+  const double mean = total / static_cast<double>(chords.size());
+  for (double& chord : chords) chord /= mean;
+  return chords;
+}
+
 std::vector<Point2> pinned(std::vector<Point2> points, const std::optional<SmootherStartPose>& start) {
   if (start) points.front() = {start->x, start->y};
   return points;
@@ -23,7 +38,7 @@ SmootherProblem::SmootherProblem(std::vector<Point2> points, double max_deviatio
       max_deviation_m_(max_deviation_m),
       start_(start),
       guess_(smoother_initial_guess(points_)),
-      objective_(layout_, weights, hessian_),
+      objective_(layout_, weights, hessian_, curvature_scale(points_)),
       anchor_(layout_, points_, weights.anchor, hessian_),
       continuity_(layout_, jacobian_, hessian_),
       deviation_(layout_, points_, max_deviation_m, jacobian_, hessian_) {
