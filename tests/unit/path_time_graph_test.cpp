@@ -316,6 +316,25 @@ TEST(PathTimeGraph, VehicleCrossingBothLegsOfAHairpinBlocksBoth) {
   EXPECT_EQ(first_leg + second_leg, static_cast<int>(g.blocked.size()));
 }
 
+TEST(PathTimeGraph, TrafficAlongsideInTheNextLaneNeverBlocksUnlessTheMarginReachesIt) {
+  const GuideLine line = circle_arc(60.0, kPi / 2, 4);
+  // A 2.6 m wide truck in the right lane (3.2 m off), alongside the ego at its speed.
+  auto truck = along_line(line, "truck", [](double t) { return 4.0 + 12.0 * t; }, [](double t) { return constant(-3.2, t); });
+  truck.width = 2.6;
+  truck.length = 12.0;
+  const PathTimeGraph g = build_path_time_graph(line, {}, 5.0, 12.0, {truck}, grid81());
+  EXPECT_EQ(g.decisions[0].decision, ObstacleDecision::Ignore);
+  EXPECT_EQ(g.decisions[0].reason, DecisionReason::NeverInCorridor);
+  EXPECT_TRUE(g.blocked.empty());
+  // Its edge is 1.9 m off the line: a 1.1 m lateral margin (corridor half-width 2.0 m)
+  // reaches it, and then it overlaps the ego: the ego lets it go ahead.
+  PathTimeOptions wide;
+  wide.lateral_margin_m = 1.1;
+  const PathTimeGraph h = build_path_time_graph(line, {}, 5.0, 12.0, {truck}, grid81(), wide);
+  EXPECT_EQ(static_cast<int>(h.blocked.size()), kPoints);
+  EXPECT_EQ(h.decisions[0].decision, ObstacleDecision::Yield);
+}
+
 TEST(PathTimeGraph, VehicleBehindTheEgoIsIgnored) {
   const GuideLine line = straight_line(300.0);
   const double s0 = 50.0;
