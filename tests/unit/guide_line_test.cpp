@@ -8,6 +8,9 @@
 #include <random>
 #include <stdexcept>
 
+#include "planner/guide_line_smoother.hpp"
+#include "tests/fixtures/uturn.hpp"
+
 namespace inlane {
 namespace {
 
@@ -144,6 +147,25 @@ TEST(GuideLine, HintKeepsAUturnOnItsLeg) {
   const FrenetPoint tracked = line.project(x, y, 9.0);
   EXPECT_NEAR(tracked.s, 10.0, 1e-6);
   EXPECT_NEAR(tracked.d, y, 1e-6);
+}
+
+TEST(GuideLine, TrackingOnTheSmoothedPaperUturnNeverJumpsLegs) {
+  const SmoothResult smoothed = smooth_guide_line(fixtures::uturn_knots());
+  ASSERT_TRUE(smoothed.ok());
+  const GuideLine& line = smoothed.line;
+  // Drive the first leg 11 m to the left of it: nearer the return leg (20 m away) than
+  // to the first, so only the hint keeps the projection where the car is.
+  double hint = 0.0;
+  for (double s = 5.0; s < 50.0; s += 0.5) {
+    const GuidePoint p = line.evaluate(s);
+    const double x = p.x - 11.0 * std::sin(p.theta);
+    const double y = p.y + 11.0 * std::cos(p.theta);
+    const FrenetPoint tracked = line.project(x, y, hint);
+    EXPECT_NEAR(tracked.s, s, 1e-6);
+    EXPECT_NEAR(tracked.d, 11.0, 1e-6);
+    hint = tracked.s;
+    EXPECT_GT(line.project(x, y).s, 90.0);  // globally nearest: the other leg
+  }
 }
 
 TEST(GuideLine, RejectsBadInput) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <set>
 
 #include "tests/fixtures/arc_road.hpp"
 #include "tests/fixtures/uturn.hpp"
@@ -46,6 +47,31 @@ TEST(SmootherProblem, DerivativesMatchFiniteDifferences) {
   expect_exact_derivatives(problem, 1);
   const SmootherProblem pinned(fixtures::bend108_knots(), 0.2, weights, SmootherStartPose{0.01, -0.02, 0.03, 0.001, 0.0002});
   expect_exact_derivatives(pinned, 2);
+}
+
+TEST(SmootherProblem, SparsityIsBandedAndGrowsLinearly) {
+  auto pattern_of = [](int knots) {
+    std::vector<Point2> points;
+    for (int i = 0; i < knots; ++i) points.push_back({10.0 * i, 0.5 * std::sin(0.3 * i)});
+    const SmootherProblem problem(points, 0.1, SmootherWeights{});
+    const SparsityPattern& jacobian = problem.jacobian_pattern();
+    const SparsityPattern& hessian = problem.hessian_pattern();
+    int bandwidth = 0;
+    std::set<std::pair<int, int>> seen;
+    for (int k = 0; k < hessian.nonzeros(); ++k) {
+      EXPECT_GE(hessian.rows[k], hessian.cols[k]);  // lower triangle
+      EXPECT_TRUE(seen.insert({hessian.rows[k], hessian.cols[k]}).second) << "duplicate Hessian entry";
+      bandwidth = std::max(bandwidth, hessian.rows[k] - hessian.cols[k]);
+    }
+    EXPECT_EQ(jacobian.nonzeros(), 18 * (knots - 1) + 2 * knots);  // 9 per continuity row, 2 per disc
+    EXPECT_LE(bandwidth, 2 * SmootherLayout::kPerKnot);  // a segment couples neighbouring knots only
+    return hessian.nonzeros();
+  };
+  // A fixed number of Hessian entries per segment: 50 more segments add twice what 25 add.
+  const int h26 = pattern_of(26);
+  const int h51 = pattern_of(51);
+  const int h101 = pattern_of(101);
+  EXPECT_EQ(h101 - h51, 2 * (h51 - h26));
 }
 
 // Ipopt's checker perturbs the start by up to 10 in every variable, which for headings
