@@ -90,11 +90,20 @@ LineProjector::LineProjector(std::vector<GuidePoint> samples) {
       throw std::invalid_argument("LineProjector: sample s must increase strictly (sample " + std::to_string(k) + ")");
     if (k > 0) spacing_m_ = std::max(spacing_m_, p.s - samples[k - 1].s);
     max_abs_kappa_ = std::max(max_abs_kappa_, std::abs(p.kappa));
-    samples_.push_back({p.s, p.x, p.y, std::cos(p.theta), std::sin(p.theta), p.theta, p.kappa});
+    const double radius = std::abs(p.kappa) < 1e-12 ? 0.0 : 1.0 / std::abs(p.kappa);
+    samples_.push_back({p.s, p.x, p.y, std::cos(p.theta), std::sin(p.theta), p.theta, p.kappa, radius});
   }
   start_s_ = samples_.front().s;
   length_ = samples_.back().s - start_s_;
 
+}
+
+int LineProjector::hint_near(int hint_index, double ds_m) const {
+  const int n = static_cast<int>(samples_.size());
+  if (hint_index < 0 || hint_index >= n) return hint_index;
+  const double steps = ds_m / spacing_m_;
+  const int k = hint_index + static_cast<int>(steps + (steps >= 0.0 ? 0.5 : -0.5));  // inline rounding
+  return std::clamp(k, 0, n - 1);
 }
 
 LineFoot LineProjector::project(double x, double y, int& hint_index) const {
@@ -118,19 +127,25 @@ LineFoot LineProjector::project(double x, double y, int& hint_index) const {
     }
   }
   // Walk towards the sample whose half-gaps contain the foot, in one direction only.
-  if (k + 1 < n && along(k) > 0.5 * (samples_[k + 1].s - samples_[k].s)) {
-    while (k + 1 < n && along(k) > 0.5 * (samples_[k + 1].s - samples_[k].s)) ++k;
+  double a = along(k);
+  if (k + 1 < n && a > 0.5 * (samples_[k + 1].s - samples_[k].s)) {
+    do {
+      ++k;
+      a = along(k);
+    } while (k + 1 < n && a > 0.5 * (samples_[k + 1].s - samples_[k].s));
   } else {
-    while (k > 0 && along(k) < -0.5 * (samples_[k].s - samples_[k - 1].s)) --k;
+    while (k > 0 && a < -0.5 * (samples_[k].s - samples_[k - 1].s)) {
+      --k;
+      a = along(k);
+    }
   }
   hint_index = k;
   const Sample& p = samples_[k];
-  const double a = along(k);
   const double b = -(x - p.x) * p.sin_theta + (y - p.y) * p.cos_theta;
   LineFoot foot;
   const bool past_start = (k == 0 && a < 0.0);
   const bool past_end = (k == n - 1 && a > 0.0);
-  if (past_start || past_end || std::abs(p.kappa) < 1e-12) {
+  if (past_start || past_end || p.radius == 0.0) {
     // Straight, or past an end: offset from the tangent line.
     foot.s = p.s - start_s_ + a;
     foot.d = b;
@@ -141,7 +156,7 @@ LineFoot LineProjector::project(double x, double y, int& hint_index) const {
   }
   // Osculating circle of radius R, centre on the inside of the bend.
   const double sign = p.kappa > 0.0 ? 1.0 : -1.0;
-  const double radius = 1.0 / std::abs(p.kappa);
+  const double radius = p.radius;
   const double b_inside = sign * b;
   const double q = radius - b_inside;  // distance from the centre along the normal
   const double dist = std::sqrt(a * a + q * q);
@@ -153,8 +168,9 @@ LineFoot LineProjector::project(double x, double y, int& hint_index) const {
     const double x = a / q;
     const double x2 = x * x;
     phi = x * (1.0 - x2 * (1.0 / 3.0 - x2 * 0.2));
-    cos_phi = q / dist;
-    sin_phi = a / dist;
+    const double inv = 1.0 / dist;
+    cos_phi = q * inv;
+    sin_phi = a * inv;
   } else {
     phi = std::atan2(a, q);
     cos_phi = std::cos(phi);
@@ -202,8 +218,12 @@ std::optional<BlockedInterval> project_footprint(const LineProjector& projector,
                                                       {box.cx + hl * ch + hw * sh, box.cy + hl * sh - hw * ch}}};
   const int centre_index = hint_index;
   std::array<LineFoot, 4> corner_feet;
+  // Each corner's walk starts where its offset along the line puts it.
+  const double along_l = hl * cos_rel;
+  const double along_w = hw * sin_rel;
+  const std::array<double, 4> corner_along{along_l - along_w, -along_l - along_w, -along_l + along_w, along_l + along_w};
   for (int e = 0; e < 4; ++e) {
-    int hint = centre_index;
+    int hint = projector.hint_near(centre_index, corner_along[e]);
     corner_feet[e] = projector.project(corners[e][0], corners[e][1], hint);
     corner_feet[e].d = std::clamp(corner_feet[e].d, -options.max_lateral_m, options.max_lateral_m);
   }

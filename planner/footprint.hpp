@@ -67,10 +67,12 @@ class LineProjector {
   // from it along the line: continuous tracking that never jumps to a U-turn's other leg.
   static constexpr double kCoarseSearchStrideM = 4.0;
   LineFoot project(double x, double y, int& hint_index) const;
+  // A hint ds_m further along the line than hint_index (a shorter walk for a nearby point).
+  int hint_near(int hint_index, double ds_m) const;
 
  private:
   struct Sample {
-    double s, x, y, cos_theta, sin_theta, theta, kappa;
+    double s, x, y, cos_theta, sin_theta, theta, kappa, radius;  // radius 0: straight
   };
   std::vector<Sample> samples_;
   double length_ = 0.0;

@@ -187,7 +187,9 @@ PathTimeGraph build_path_time_graph(const LineProjector& projector, const EgoGeo
       const auto snapshot = snapshot_at(vehicle, grid.time(i), cursor);
       if (!snapshot) continue;
       if (clearance > 0.0) {
-        moved += std::hypot(snapshot->box.cx - last_x, snapshot->box.cy - last_y);
+        const double dx = snapshot->box.cx - last_x;
+        const double dy = snapshot->box.cy - last_y;
+        moved += std::sqrt(dx * dx + dy * dy);
         last_x = snapshot->box.cx;
         last_y = snapshot->box.cy;
         if (moved < clearance) continue;
