@@ -72,6 +72,33 @@ std::string describe(const SolveResult& r) {
   return out.str();
 }
 
+// Lower bound on the time to reach stop_s and rest there (jerk ignored), on an s grid:
+// under the speed and centripetal limits, braking at a_min into the line (backward
+// pass) and accelerating at a_max from the start (forward pass).
+double fastest_arrival_s(const SpeedPlannerInput& in, const CurvatureFunction& curvature) {
+  constexpr double kDs = 0.5;
+  const double distance = in.stop_s - in.start.s;
+  if (distance <= 0.0) return 0.0;
+  const int steps = static_cast<int>(std::ceil(distance / kDs));
+  const double ds = distance / steps;
+  std::vector<double> v(steps + 1);
+  for (int k = 0; k <= steps; ++k) {
+    const double kappa = std::abs(curvature(in.start.s + k * ds).kappa);
+    v[k] = kappa > 0.0 ? std::min(in.limits.v_max_mps, std::sqrt(in.limits.ac_max_mps2 / kappa)) : in.limits.v_max_mps;
+  }
+  v[steps] = 0.0;
+  for (int k = steps - 1; k >= 0; --k) v[k] = std::min(v[k], std::sqrt(v[k + 1] * v[k + 1] - 2.0 * in.limits.a_min_mps2 * ds));
+  v[0] = std::min(v[0], in.start.v);
+  double t = 0.0;
+  for (int k = 1; k <= steps; ++k) {
+    v[k] = std::min(v[k], std::sqrt(v[k - 1] * v[k - 1] + 2.0 * in.limits.a_max_mps2 * ds));
+    const double v_mean = 0.5 * (v[k - 1] + v[k]);
+    if (v_mean <= 0.0) return kNlpInfinity;
+    t += ds / v_mean;
+  }
+  return t;
+}
+
 double elapsed_ms(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
 }
@@ -223,9 +250,14 @@ SpeedProblemDefinition SpeedPlanner::make_definition(const SpeedPlannerInput& in
     def.terminal.s = in.stop_s;
     if (def.s_max.empty()) def.s_max.assign(def.num_points, kNlpInfinity);
     for (double& hi : def.s_max) hi = std::min(hi, in.stop_s);
-    // Rest at the end as hard bounds only when braking can get there within the horizon.
-    const auto brake = braking_profile(in.start, in.limits, in.dt_s, def.num_points);
-    def.rest_at_end = brake.back().v == 0.0 && brake.back().a == 0.0;
+    // At rest at the end (hard) only when the line is within reach: the fastest arrival
+    // (jerk ignored) fits in the horizon. Otherwise the end of the horizon must still be
+    // able to stop before the line.
+    def.rest_at_end = fastest_arrival_s(in, curvature_) <= in.horizon_s;
+    if (!def.rest_at_end) {
+      def.stop_line_s = in.stop_s;
+      def.stop_decel_mps2 = std::min(settings_.envelope.decel_mps2, -in.limits.a_min_mps2);
+    }
   }
   return def;
 }

@@ -51,6 +51,9 @@ SpeedProblem::SpeedProblem(SpeedProblemDefinition definition) : def_(std::move(d
   if (def_.end_envelope)
     sets_.push_back(std::make_unique<EnvelopeConstraints>("end_envelope", layout_, *def_.end_envelope,
                                                           std::vector<int>{n - 1}, take_slacks(1)));
+  if (def_.stop_line_s)
+    sets_.push_back(std::make_unique<StopLineConstraint>(layout_, *def_.stop_line_s - def_.s_margin_m,
+                                                         def_.stop_decel_mps2, take_slacks(1)));
   if (def_.soft) {
     std::vector<int> bounded;
     for (int i = 1; i < n; ++i)

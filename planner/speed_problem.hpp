@@ -5,6 +5,7 @@
 // constraints, and the objective terms. Optionally softened (slacks with an L1 penalty)
 // for infeasible starts. One definition serves Ipopt directly and SLSQP condensed.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,9 @@ struct SpeedProblemDefinition {
   SpeedWeights weights;
   TerminalTarget terminal;      // targets; weights copied from `weights.end_*` by the planner
   bool rest_at_end = false;     // v = a = 0 at the last point (stop task), as bounds
+  // Stop task with the line beyond reach: the end can still brake at stop_decel before it.
+  std::optional<double> stop_line_s;
+  double stop_decel_mps2 = 2.0;
   // s_free(t_i): empty, or num_points entries; +-kNlpInfinity where a side is free.
   std::vector<double> s_min, s_max;
   CurvatureFunction curvature;

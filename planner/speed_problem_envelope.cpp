@@ -45,4 +45,37 @@ void EnvelopeConstraints::logical_hessian_values(const double*, int, double weig
   values[0] = 2.0 * weight;
 }
 
+StopLineConstraint::StopLineConstraint(SpeedLayout layout, double stop_s, double decel_mps2, int slack_begin)
+    : layout_(layout), stop_s_(stop_s), decel_(decel_mps2) {
+  build_rows(slack_begin);
+}
+
+void StopLineConstraint::logical_bounds(int, double& lower, double& upper) const {
+  lower = -kNlpInfinity;
+  upper = 2.0 * decel_ * stop_s_;
+}
+
+double StopLineConstraint::logical_value(const double* x, int) const {
+  const int e = layout_.n - 1;
+  return x[layout_.v(e)] * x[layout_.v(e)] + 2.0 * decel_ * x[layout_.s(e)];
+}
+
+void StopLineConstraint::logical_columns(int, std::vector<int>& cols) const {
+  cols.push_back(layout_.s(layout_.n - 1));
+  cols.push_back(layout_.v(layout_.n - 1));
+}
+
+void StopLineConstraint::logical_gradient(const double* x, int, double* values) const {
+  values[0] = 2.0 * decel_;
+  values[1] = 2.0 * x[layout_.v(layout_.n - 1)];
+}
+
+void StopLineConstraint::logical_hessian_structure(int, Triplets& out) const {
+  out.add(layout_.v(layout_.n - 1), layout_.v(layout_.n - 1));
+}
+
+void StopLineConstraint::logical_hessian_values(const double*, int, double weight, double* values) const {
+  values[0] = 2.0 * weight;
+}
+
 }  // namespace inlane

@@ -34,4 +34,25 @@ class EnvelopeConstraints : public SoftenableConstraintSet {
   double v_margin_;
 };
 
+// Stop task beyond the horizon: v_end^2 + 2 b s_end <= 2 b s_stop, the end of the
+// horizon can still brake (at b, kept below the limit as for the envelope) before the line.
+class StopLineConstraint : public SoftenableConstraintSet {
+ public:
+  StopLineConstraint(SpeedLayout layout, double stop_s, double decel_mps2, int slack_begin = -1);
+  const char* name() const override { return "stop_line"; }
+
+ protected:
+  int logical_count() const override { return 1; }
+  void logical_bounds(int k, double& lower, double& upper) const override;
+  double logical_value(const double* x, int k) const override;
+  void logical_columns(int k, std::vector<int>& cols) const override;
+  void logical_gradient(const double* x, int k, double* values) const override;
+  void logical_hessian_structure(int k, Triplets& out) const override;
+  void logical_hessian_values(const double* x, int k, double weight, double* values) const override;
+
+ private:
+  SpeedLayout layout_;
+  double stop_s_, decel_;
+};
+
 }  // namespace inlane

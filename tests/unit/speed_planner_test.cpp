@@ -159,6 +159,44 @@ void drive_closed_loop(double horizon_s, SpeedPreset preset) {
   EXPECT_GT(executed.back().s, fixtures::uturn_line().arc_end_s());
 }
 
+TEST(SpeedPlanner, StopLineBeyondTheHorizonIsApproachedNotRestedShortOf) {
+  constexpr double kStopS = 130.0, kShortHorizon = 5.0, kDecel = 2.0;
+  SpeedPlanner planner(uturn());
+  auto in = cruise(kShortHorizon);
+  in.task = SpeedTask::Stop;
+  in.stop_s = kStopS;
+  const PlanResult r = planner.plan(in);
+  ASSERT_EQ(r.status, PlanStatus::Optimal) << r.message;
+  ASSERT_TRUE(planner.last_definition());
+  EXPECT_FALSE(planner.last_definition()->rest_at_end);  // 130 m is out of reach in 5 s
+  const auto& end = r.trajectory.back();
+  EXPECT_GT(end.v, 1.0);                                   // still driving towards it
+  EXPECT_LE(end.v * end.v, 2.0 * kDecel * (kStopS - end.s) + 1e-6);  // and able to stop before it
+}
+
+// The stop task in a receding horizon: the car comes to rest at the line, never past it.
+TEST(SpeedPlanner, ClosedLoopStopRestsAtTheLine) {
+  constexpr double kStopS = 130.0;
+  SpeedPlanner planner(uturn());
+  auto in = cruise(kClosedLoopHorizon);
+  in.task = SpeedTask::Stop;
+  in.stop_s = kStopS;
+  PlanResult plan = planner.plan(in);
+  ASSERT_EQ(plan.status, PlanStatus::Optimal) << plan.message;
+  double furthest = 0.0;
+  int step = 0;
+  for (; step < 400 && !(in.start.v < 1e-3 && std::abs(in.start.a) < 1e-3 && step > 0); ++step) {
+    in.start = after_one_step(plan);
+    furthest = std::max(furthest, in.start.s);
+    plan = planner.replan(in, kDt);
+    ASSERT_EQ(plan.status, PlanStatus::Optimal) << "step " << step << ": " << plan.message;
+  }
+  std::printf("[ report ] closed-loop stop: at rest after %.1f s at s = %.3f (line %.0f)\n", step * kDt, in.start.s, kStopS);
+  EXPECT_LT(step, 400);
+  EXPECT_NEAR(in.start.s, kStopS, 0.5);
+  EXPECT_LE(furthest, kStopS + kTol);
+}
+
 TEST(SpeedPlanner, ClosedLoopComfortEightSecondHorizonStaysFeasible) {
   drive_closed_loop(kClosedLoopHorizon, SpeedPreset::Comfort);
 }
