@@ -164,6 +164,7 @@ TEST(SpeedProblemTest, EveryPieceAloneMatchesFiniteDifferences) {
   sets.emplace_back("centripetal soft", std::make_unique<CentripetalConstraints>(L, wavy, 2.0, pts, slack0));
   sets.emplace_back("envelope soft", std::make_unique<EnvelopeConstraints>("env", L, env, pts, slack0, 0.01));
   sets.emplace_back("path-time soft", std::make_unique<PathTimeConstraints>(L, pts, lo, hi, slack0));
+  sets.emplace_back("stop line soft", std::make_unique<StopLineConstraint>(L, 14.0, 2.0, slack0));
   for (auto& [what, set] : sets) {
     const ConstraintPieceProblem p(std::move(set), vars);
     for (int trial = 0; trial < 3; ++trial) expect_exact(p, driving_point(L, slacks, rng), rng, what);
@@ -198,6 +199,7 @@ SpeedProblemDefinition full_definition(bool soft, const SpeedEnvelope& env) {
   def.s_max.assign(kPoints, kNlpInfinity);
   def.s_max[kPoints - 1] = 12.0;
   def.s_min[2] = 3.5;
+  def.stop_line_s = 16.0;
   def.soft = soft;
   def.slack_weight = 50.0;  // small enough for clean finite differences
   return def;
