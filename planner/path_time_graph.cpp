@@ -155,7 +155,10 @@ PathTimeGraph build_path_time_graph(const LineProjector& projector, const EgoGeo
   graph.s_min_obstacle.assign(n, -1);
   graph.s_max_obstacle.assign(n, -1);
   graph.decisions.resize(m);
-  graph.blocked.reserve(m * static_cast<std::size_t>(n) / 4);
+  // Room for half the (obstacle, time) pairs: growing it mid-build doubled the heap's
+  // peak, and glibc then trimmed and regrew the heap on every call (a third of the time
+  // went to page faults in the benchmark).
+  graph.blocked.reserve(m * static_cast<std::size_t>(n) / 2);
 
   // 1. Footprints onto the line at every grid time.
   std::vector<BlockedExtra> extra;
