@@ -75,27 +75,42 @@ std::optional<VehicleSnapshot> snapshot_at(const PredictedVehicle& vehicle, doub
   return snapshot_at(vehicle, t_s, cursor);
 }
 
-LineProjector::LineProjector(const GuideLine& line, double spacing_m)
-    : LineProjector(line.empty() ? std::vector<GuidePoint>{} : line.sample(spacing_m)) {}
+LineProjector::LineProjector(const GuideLine& line, double spacing_m) {
+  if (line.empty()) throw std::invalid_argument("LineProjector: the guide line is empty");
+  if (!(spacing_m > 0.0) || !std::isfinite(spacing_m))
+    throw std::invalid_argument("LineProjector: spacing_m must be finite and > 0");
+  // The same points as GuideLine::sample(spacing_m), straight into samples_.
+  const double total = line.length();
+  const long count = static_cast<long>(std::floor(total / spacing_m + 1e-9));
+  samples_.reserve(static_cast<std::size_t>(count) + 2);
+  for (long k = 0; k <= count; ++k) add_sample(line.evaluate(std::min(total, k * spacing_m)));
+  if (total - samples_.back().s > 1e-9) add_sample(line.evaluate(total));
+  finish();
+}
 
 LineProjector::LineProjector(std::vector<GuidePoint> samples) {
   if (samples.size() < 2) throw std::invalid_argument("LineProjector: the guide line is empty (need >= 2 samples)");
   samples_.reserve(samples.size());
-  for (std::size_t k = 0; k < samples.size(); ++k) {
-    const GuidePoint& p = samples[k];
-    if (!std::isfinite(p.s) || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.theta) ||
-        !std::isfinite(p.kappa))
-      throw std::invalid_argument("LineProjector: sample " + std::to_string(k) + " is not finite");
-    if (k > 0 && !(p.s > samples[k - 1].s))
-      throw std::invalid_argument("LineProjector: sample s must increase strictly (sample " + std::to_string(k) + ")");
-    if (k > 0) spacing_m_ = std::max(spacing_m_, p.s - samples[k - 1].s);
-    max_abs_kappa_ = std::max(max_abs_kappa_, std::abs(p.kappa));
-    const double radius = std::abs(p.kappa) < 1e-12 ? 0.0 : 1.0 / std::abs(p.kappa);
-    samples_.push_back({p.s, p.x, p.y, std::cos(p.theta), std::sin(p.theta), p.theta, p.kappa, radius});
-  }
+  for (const GuidePoint& p : samples) add_sample(p);
+  finish();
+}
+
+void LineProjector::add_sample(const GuidePoint& p) {
+  const std::size_t k = samples_.size();
+  if (!std::isfinite(p.s) || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.theta) ||
+      !std::isfinite(p.kappa))
+    throw std::invalid_argument("LineProjector: sample " + std::to_string(k) + " is not finite");
+  if (k > 0 && !(p.s > samples_.back().s))
+    throw std::invalid_argument("LineProjector: sample s must increase strictly (sample " + std::to_string(k) + ")");
+  if (k > 0) spacing_m_ = std::max(spacing_m_, p.s - samples_.back().s);
+  max_abs_kappa_ = std::max(max_abs_kappa_, std::abs(p.kappa));
+  const double radius = std::abs(p.kappa) < 1e-12 ? 0.0 : 1.0 / std::abs(p.kappa);
+  samples_.push_back({p.s, p.x, p.y, std::cos(p.theta), std::sin(p.theta), p.theta, p.kappa, radius});
+}
+
+void LineProjector::finish() {
   start_s_ = samples_.front().s;
   length_ = samples_.back().s - start_s_;
-
 }
 
 int LineProjector::hint_near(int hint_index, double ds_m) const {

@@ -74,6 +74,9 @@ class LineProjector {
   struct Sample {
     double s, x, y, cos_theta, sin_theta, theta, kappa, radius;  // radius 0: straight
   };
+  void add_sample(const GuidePoint& p);
+  void finish();
+
   std::vector<Sample> samples_;
   double length_ = 0.0;
   double max_abs_kappa_ = 0.0;
