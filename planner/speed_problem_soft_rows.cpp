@@ -30,10 +30,6 @@ void SoftenableConstraintSet::build_rows(int slack_begin) {
     logical_hessian_structure(k, hess);
     hessian_per_logical_.push_back(static_cast<int>(hess.rows.size()));
   }
-  const int widest = columns_per_logical_.empty()
-                         ? 0
-                         : *std::max_element(columns_per_logical_.begin(), columns_per_logical_.end());
-  scratch_.assign(widest, 0.0);
 }
 
 void SoftenableConstraintSet::bounds(double* lower, double* upper) const {

@@ -50,7 +50,6 @@ class SoftenableConstraintSet : public SpeedConstraintSet {
   std::vector<int> columns_per_logical_;  // count of state columns of each k
   std::vector<int> hessian_per_logical_;
   int slack_begin_ = -1;
-  mutable std::vector<double> scratch_;
 };
 
 }  // namespace inlane

@@ -236,6 +236,7 @@ int plan_command(int argc, char** argv) {
       {"status", to_string(plan.status)},
       {"iterations", plan.iterations},
       {"solve_ms", plan.solve_ms},
+      {"total_ms", plan.total_ms},
       {"distance", plan.trajectory.back().s - plan.trajectory.front().s},
       {"max_abs_ac", max_abs_ac},
       {"max_abs_jerk", max_abs_jerk},
