@@ -1,5 +1,6 @@
 #include "planner/guide_line_smoother.hpp"
 
+#include "planner/smoother_frame.hpp"
 #include "planner/smoother_solve.hpp"
 
 #include <algorithm>
@@ -26,6 +27,15 @@ IpoptSettings SmootherSettings::default_ipopt() {
   // From the good initial guess the adaptive barrier (LOQO's centrality rule) needs
   // about 8 iterations on the U-turn where the monotone default needs 11.
   settings.string_options = {{"mu_strategy", "adaptive"}, {"mu_oracle", "loqo"}};
+  settings.numeric_options.push_back({"mu_min", 1e-9});  // the oracle otherwise dives to 1e-11 and stalls
+  return settings;
+}
+
+IpoptSettings SmootherSettings::default_ipopt_retry() {
+  IpoptSettings settings = default_ipopt();
+  settings.string_options = {{"mu_strategy", "monotone"}};
+  settings.numeric_options = {{"constr_viol_tol", 1e-8}, {"mu_init", 1e-2}};
+  settings.max_iterations = 500;
   return settings;
 }
 
@@ -110,24 +120,27 @@ SmoothResult smooth_guide_line(const std::vector<Point2>& knots, const SmootherS
   result.message = validate_smoother_input(knots, settings, start);
   if (!result.message.empty()) return result;
 
-  // Solve near the origin: map coordinates can be kilometres away, which would spoil
-  // the scaling of the position variables.
-  const Point2 origin = knots.front();
+  const SmootherFrame frame = SmootherFrame::for_knots(knots);
   std::vector<Point2> local;
   local.reserve(knots.size());
-  for (const Point2& p : knots) local.push_back({p.x - origin.x, p.y - origin.y});
-  std::optional<SmootherStartPose> local_start = start;
-  if (local_start) {
-    local_start->x -= origin.x;
-    local_start->y -= origin.y;
-  }
+  for (const Point2& p : knots) local.push_back(frame.to_local(p));
+  std::optional<SmootherStartPose> local_start;
+  if (start) local_start = frame.to_local(*start);
+  SmootherSettings local_settings = settings;
+  local_settings.max_deviation_m = settings.max_deviation_m / frame.unit_m;
 
   std::vector<SolveOutcome> runs;
   if (settings.solver == SmootherSolver::Ipopt) {
-    runs.push_back(solve_once(local, settings, local_start, SolverKind::Ipopt));
-    if (!runs.back().success && settings.fallback_to_slsqp) runs.push_back(solve_slsqp_windowed(local, settings, local_start));
+    runs.push_back(solve_once(local, local_settings, local_start, SolverKind::Ipopt));
+    if (!runs.back().success && settings.ipopt_retry) {
+      SmootherSettings retry = local_settings;
+      retry.ipopt = *settings.ipopt_retry;
+      runs.push_back(solve_once(local, retry, local_start, SolverKind::Ipopt));
+    }
+    if (!runs.back().success && settings.fallback_to_slsqp)
+      runs.push_back(solve_slsqp_windowed(local, local_settings, local_start));
   } else {
-    runs.push_back(solve_slsqp_windowed(local, settings, local_start));
+    runs.push_back(solve_slsqp_windowed(local, local_settings, local_start));
   }
 
   const SolveOutcome* chosen = nullptr;
@@ -147,7 +160,7 @@ SmoothResult smooth_guide_line(const std::vector<Point2>& knots, const SmootherS
   result.solver_status = chosen->status;
   result.iterations = chosen->iterations;
   result.max_violation = chosen->max_violation;
-  result.max_deviation_m = chosen->max_deviation_m;
+  result.max_deviation_m = chosen->max_deviation_m * frame.unit_m;
   if (chosen->success) {
     result.status = chosen == &runs.front() ? SmoothStatus::Solved : SmoothStatus::SolvedByFallback;
   } else {
@@ -160,11 +173,8 @@ SmoothResult smooth_guide_line(const std::vector<Point2>& knots, const SmootherS
   }
 
   SmootherGuess solution = chosen->solution;
-  for (GuideKnot& knot : solution.knots) {
-    knot.x += origin.x;
-    knot.y += origin.y;
-  }
-  for (double& ds : solution.segment_lengths) ds = std::max(ds, 1e-9);  // a positive length, even unconverged
+  for (GuideKnot& knot : solution.knots) knot = frame.to_world(knot);
+  for (double& ds : solution.segment_lengths) ds = std::max(ds * frame.unit_m, 1e-9);  // positive, even unconverged
   result.line = GuideLine(std::move(solution.knots), std::move(solution.segment_lengths));
   return result;
 }

@@ -22,16 +22,21 @@
 namespace inlane {
 
 enum class SmootherSolver {
-  Ipopt,  // Ipopt, SLSQP as the fallback when fallback_to_slsqp
+  Ipopt,  // Ipopt; if it fails, Ipopt again with ipopt_retry, then SLSQP (fallback_to_slsqp)
   Slsqp,  // SLSQP only
 };
 
 struct SmootherSettings {
   double max_deviation_m = 0.1;
+  // Apply in the solver's frame, where knots are on average 150 m / 16 apart whatever
+  // their real spacing (smoother_frame.hpp): the same shape smooths the same at any scale.
   SmootherWeights weights;
   SmootherSolver solver = SmootherSolver::Ipopt;
   bool fallback_to_slsqp = true;
   IpoptSettings ipopt = default_ipopt();
+  // A second Ipopt run with the monotone barrier, more patient where the adaptive one
+  // stalls (e.g. knots 1 km apart with 0.1 m discs); none: straight to SLSQP.
+  std::optional<IpoptSettings> ipopt_retry = default_ipopt_retry();
   SlsqpSettings slsqp = default_slsqp();
   // SLSQP is dense: more knots than this are solved in overlapping windows joined C2
   // (each window pinned to the previous one's state at a shared knot).
@@ -40,12 +45,13 @@ struct SmootherSettings {
 
   // Tuned for this problem: few iterations from the good initial guess.
   static IpoptSettings default_ipopt();
+  static IpoptSettings default_ipopt_retry();
   static SlsqpSettings default_slsqp();
 };
 
 enum class SmoothStatus {
   Solved,              // the first solver converged
-  SolvedByFallback,    // Ipopt failed, SLSQP converged
+  SolvedByFallback,    // the first Ipopt run failed, a later rung (Ipopt retry, SLSQP) converged
   NotConverged,        // no solver converged; line is the least-violating point, flagged
   ErrorInvalidInput,   // nothing solved; message names the problem
 };
@@ -69,7 +75,7 @@ struct SmoothResult {
   int iterations = 0;                 // of that solver
   double solve_ms = 0.0;              // all attempts together
   double max_deviation_m = 0.0;       // largest knot distance from its input
-  double max_violation = 0.0;         // of the NLP's bounds and constraints at the point
+  double max_violation = 0.0;         // of the NLP's bounds and constraints (solver units, smoother_frame.hpp)
   std::vector<SolveAttempt> attempts; // in the order they ran
 
   bool ok() const { return status == SmoothStatus::Solved || status == SmoothStatus::SolvedByFallback; }

@@ -248,22 +248,54 @@ TEST(Smoother, RandomisedBendsAllSolve) {
   }
 }
 
+TEST(Smoother, RetriesIpoptWithTheMonotoneBarrier) {
+  const auto knots = fixtures::uturn_knots();
+  SmootherSettings settings;
+  settings.ipopt.max_iterations = 1;  // the first run cannot converge in one iteration
+  const SmoothResult result = smooth_guide_line(knots, settings);
+  EXPECT_EQ(result.status, SmoothStatus::SolvedByFallback);
+  EXPECT_EQ(result.solver, SolverKind::Ipopt);
+  ASSERT_EQ(result.attempts.size(), 2u);
+  EXPECT_FALSE(result.attempts[0].success);
+  EXPECT_TRUE(result.attempts[1].success);
+  expect_valid_line(result, knots, fixtures::kMaxDeviationM);
+}
+
 TEST(Smoother, FallsBackToSlsqpWhenIpoptFails) {
   const auto knots = fixtures::uturn_knots();
   SmootherSettings settings;
   settings.ipopt.max_iterations = 1;  // Ipopt cannot converge in one iteration
+  settings.ipopt_retry->max_iterations = 1;
   const SmoothResult result = smooth_guide_line(knots, settings);
   EXPECT_EQ(result.status, SmoothStatus::SolvedByFallback);
   EXPECT_EQ(result.solver, SolverKind::Slsqp);
-  ASSERT_EQ(result.attempts.size(), 2u);
+  ASSERT_EQ(result.attempts.size(), 3u);
   EXPECT_EQ(result.attempts[0].solver, SolverKind::Ipopt);
   EXPECT_FALSE(result.attempts[0].success);
+  EXPECT_FALSE(result.attempts[1].success);
+  EXPECT_EQ(result.attempts[2].solver, SolverKind::Slsqp);
   expect_valid_line(result, knots, fixtures::kMaxDeviationM);
+}
+
+TEST(Smoother, SparseKnotsSmoothLikeDenseOnes) {
+  // A 500 m radius with knots 100 m apart, and 1 km radius... 5 km with knots 1 km apart:
+  // the solver frame (smoother_frame.hpp) makes both look like the paper's spacing.
+  for (const double spacing : {100.0, 1000.0}) {
+    const double radius = 5.0 * spacing;
+    const fixtures::ArcRoad road({{11 * spacing, 1.0 / radius}});
+    const auto knots = road.knots(12);
+    const SmoothResult result = smooth_guide_line(knots);
+    EXPECT_EQ(result.status, SmoothStatus::Solved) << "spacing " << spacing << ": " << result.message;
+    expect_valid_line(result, knots, 0.1);
+    for (double s = spacing; s < result.line.length() - spacing; s += spacing / 7)
+      EXPECT_NEAR(result.line.kappa(s), 1.0 / radius, 0.02 / radius) << "spacing " << spacing << " s " << s;
+  }
 }
 
 TEST(Smoother, ReportsWhenNoSolverConverges) {
   SmootherSettings settings;
   settings.ipopt.max_iterations = 1;
+  settings.ipopt_retry.reset();
   settings.fallback_to_slsqp = false;
   const SmoothResult result = smooth_guide_line(fixtures::uturn_knots(), settings);
   EXPECT_EQ(result.status, SmoothStatus::NotConverged);
