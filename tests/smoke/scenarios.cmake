@@ -12,18 +12,6 @@ set(INLANE_SUMO_SEED 42)
 set(INLANE_AC_MAX 2.0)
 set(INLANE_AC_MAX_CHECK 2.05)
 
-# The smoke runs need a working `inlane sim`; while sim_command.cpp is the placeholder they
-# are registered but DISABLED (ctest lists them as "Not Run (Disabled)"). Decided afresh
-# at every configure (no cache entry), and cmake re-runs when that file changes.
-set(_inlane_sim_command ${PROJECT_SOURCE_DIR}/sim/cli/sim_command.cpp)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_inlane_sim_command})
-file(READ ${_inlane_sim_command} _inlane_sim_source)
-if(_inlane_sim_source MATCHES "not implemented yet")
-  set(_inlane_sim_ready FALSE)
-else()
-  set(_inlane_sim_ready TRUE)
-endif()
-
 find_program(INLANE_SUMO_BINARY sumo PATHS /usr/bin)
 
 # The committed random traffic is what routes/generate_traffic.sh makes on the current nets.
@@ -93,8 +81,5 @@ foreach(entry ${INLANE_SCENARIOS})
     set_tests_properties(${test_name} PROPERTIES
         LABELS smoke TIMEOUT 600
         ENVIRONMENT SUMO_HOME=/usr/share/sumo)
-    if(NOT _inlane_sim_ready)
-      set_tests_properties(${test_name} PROPERTIES DISABLED TRUE)
-    endif()
   endforeach()
 endforeach()
