@@ -236,32 +236,51 @@ PathTimeGraph build_path_time_graph(const LineProjector& projector, const EgoGeo
   const auto braking = ramp_profile(ego_s_front0, ego_v0, -options.ego_max_decel_mps2, jerk, v_max, grid);
   const double ego_length = ego.length_m;
 
-  // 3. One decision per obstacle. A PassAhead obstacle bounds s from below at its first
-  // blocked time and for the rest of that first blocked run while it is crossing.
+  // 3. One decision per obstacle, taken on its first blocked run (consecutive blocked
+  // times) that is not behind the ego: a vehicle behind that leaves the corridor,
+  // overtakes and cuts in ahead is decided on its cut-in. The decision's run and all
+  // later blocked times bound s (ranges[j].begin is moved to that run). A PassAhead
+  // obstacle bounds s from below at the run's first time and while it is crossing.
   for (std::size_t j = 0; j < m; ++j) {
     ObstacleDecisionRecord& record = graph.decisions[j];
-    const BlockedRange r = ranges[j];
+    BlockedRange& r = ranges[j];
     if (r.begin == r.end) continue;  // Ignore, NeverInCorridor
-    const BlockedRegion& first = blocked[r.begin];
-    const BlockedExtra& first_extra = extra[r.begin];
-    const int k = first.time_index;
-    extra[r.begin].lower_applies = true;
-    for (std::size_t b = r.begin + 1; b < r.end && blocked[b].time_index == blocked[b - 1].time_index + 1; ++b)
-      extra[b].lower_applies = is_crossing(extra[b].cos_relative_heading);
-
-    if (!is_crossing(first_extra.cos_relative_heading)) {
+    auto run_end = [&](std::size_t b) {
+      ++b;
+      while (b < r.end && blocked[b].time_index == blocked[b - 1].time_index + 1) ++b;
+      return b;
+    };
+    std::size_t start = r.begin;
+    bool decided = false;
+    while (!decided) {
+      const BlockedRegion& first = blocked[start];
+      const BlockedExtra& first_extra = extra[start];
+      const int k = first.time_index;
+      if (is_crossing(first_extra.cos_relative_heading)) break;
       const bool oncoming = first_extra.cos_relative_heading < 0.0;
       if (first.s_hi <= nominal[k] - ego_length) {
+        const std::size_t next = run_end(start);
+        if (next < r.end) {
+          start = next;
+          continue;
+        }
         record.decision = ObstacleDecision::Ignore;
         record.reason = DecisionReason::BehindEgo;
-        continue;
-      }
-      if (first.s_lo >= nominal[k]) {
+        decided = true;
+      } else if (first.s_lo >= nominal[k]) {
         record.decision = oncoming ? ObstacleDecision::Yield : ObstacleDecision::Follow;
         record.reason = (k == 0) ? DecisionReason::AheadInLane : DecisionReason::EntersAhead;
-        continue;
+        decided = true;
+      } else {
+        break;  // alongside the ego: resolved below like a crossing
       }
     }
+    r.begin = start;
+    record.decision_index = blocked[start].time_index;
+    if (decided) continue;
+    extra[start].lower_applies = true;
+    for (std::size_t b = start + 1; b < run_end(start); ++b) extra[b].lower_applies = is_crossing(extra[b].cos_relative_heading);
+
     // Crossing, or running along the lane but overlapping the ego's position: which side
     // can the ego take within its limits?
     auto clears = [&](const std::vector<double>& front) {
@@ -296,13 +315,15 @@ PathTimeGraph build_path_time_graph(const LineProjector& projector, const EgoGeo
   for (;;) {
     std::fill(graph.s_max.begin(), graph.s_max.end(), kNlpInfinity);
     std::fill(graph.s_max_obstacle.begin(), graph.s_max_obstacle.end(), -1);
-    for (std::size_t b = 0; b < blocked.size(); ++b) {
-      if (!is_upper(graph.decisions[blocked[b].obstacle].decision)) continue;
-      const double bound = blocked[b].s_lo - extra[b].buffer_m;
-      const int i = blocked[b].time_index;
-      if (bound < graph.s_max[i]) {
-        graph.s_max[i] = bound;
-        graph.s_max_obstacle[i] = blocked[b].obstacle;
+    for (std::size_t j = 0; j < m; ++j) {
+      if (!is_upper(graph.decisions[j].decision)) continue;
+      for (std::size_t b = ranges[j].begin; b < ranges[j].end; ++b) {
+        const double bound = blocked[b].s_lo - extra[b].buffer_m;
+        const int i = blocked[b].time_index;
+        if (bound < graph.s_max[i]) {
+          graph.s_max[i] = bound;
+          graph.s_max_obstacle[i] = static_cast<int>(j);
+        }
       }
     }
     bool flipped = false;
@@ -321,13 +342,16 @@ PathTimeGraph build_path_time_graph(const LineProjector& projector, const EgoGeo
     }
     if (!flipped) break;
   }
-  for (std::size_t b = 0; b < blocked.size(); ++b) {
-    if (!extra[b].lower_applies || graph.decisions[blocked[b].obstacle].decision != ObstacleDecision::PassAhead) continue;
-    const double bound = blocked[b].s_hi + extra[b].buffer_m + ego_length;
-    const int i = blocked[b].time_index;
-    if (bound > graph.s_min[i]) {
-      graph.s_min[i] = bound;
-      graph.s_min_obstacle[i] = blocked[b].obstacle;
+  for (std::size_t j = 0; j < m; ++j) {
+    if (graph.decisions[j].decision != ObstacleDecision::PassAhead) continue;
+    for (std::size_t b = ranges[j].begin; b < ranges[j].end; ++b) {
+      if (!extra[b].lower_applies) continue;
+      const double bound = blocked[b].s_hi + extra[b].buffer_m + ego_length;
+      const int i = blocked[b].time_index;
+      if (bound > graph.s_min[i]) {
+        graph.s_min[i] = bound;
+        graph.s_min_obstacle[i] = static_cast<int>(j);
+      }
     }
   }
   return graph;

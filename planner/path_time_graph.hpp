@@ -84,6 +84,10 @@ struct ObstacleDecisionRecord {
   DecisionReason reason = DecisionReason::NeverInCorridor;
   int first_blocked_index = -1;  // grid indices of its first and last blocked time (-1: none)
   int last_blocked_index = -1;
+  // Grid index where the blocked run the decision was taken on starts (-1: none); it and
+  // every later blocked time bound s. Later than first_blocked_index when the vehicle was
+  // first in the corridor behind the ego and came back ahead of it (an overtaker).
+  int decision_index = -1;
 };
 
 struct PathTimeGraph {
@@ -108,7 +112,8 @@ std::string validate_input(const EgoGeometry& ego, double ego_s_front0, double e
 
 // Throws std::invalid_argument with validate_input()'s message on bad input.
 // Rules (one decision per obstacle, taken where it first blocks the corridor, against
-// the ego's constant-speed position there):
+// the ego's constant-speed position there; a blocked run behind the ego followed by
+// another run is skipped, so an overtaker is decided where it cuts back in):
 // - moving along the line (|relative heading| <= 45 deg or >= 135 deg): wholly behind the
 //   ego's rear -> Ignore; wholly ahead of its front -> Follow (same direction) or Yield
 //   (oncoming); overlapping the ego -> resolved like a crossing vehicle;

@@ -352,6 +352,27 @@ TEST(PathTimeGraph, VehicleBehindTheEgoIsIgnored) {
   }
 }
 
+TEST(PathTimeGraph, VehicleBehindThatOvertakesAndCutsInAheadIsFollowedFromItsCutIn) {
+  const GuideLine line = straight_line(400.0);
+  const double s0 = 50.0;
+  // Starts 10 m behind the ego in its lane at 25 m/s, pulls out to the left lane over
+  // 0.5-1.5 s, passes, and pulls back in over 4-5 s, well ahead of the ego (15 m/s).
+  auto d = [](double t) { return 3.5 * (std::clamp((t - 0.5) / 1.0, 0.0, 1.0) - std::clamp((t - 4.0) / 1.0, 0.0, 1.0)); };
+  auto overtaker = along_line(line, "overtaker", [&](double t) { return s0 - kEgoLength - 10.0 - 2.5 + 25.0 * t; }, d);
+  const PathTimeGraph g = build_path_time_graph(line, {}, s0, 15.0, {overtaker}, grid81());
+  expect_consistent(g);
+  const ObstacleDecisionRecord& r = g.decisions[0];
+  EXPECT_EQ(r.first_blocked_index, 0);  // behind the ego in its lane at first
+  EXPECT_EQ(r.decision, ObstacleDecision::Follow);
+  EXPECT_EQ(r.reason, DecisionReason::EntersAhead);
+  EXPECT_GT(g.grid.time(r.decision_index), 4.0);
+  EXPECT_LT(g.grid.time(r.decision_index), 5.0);
+  for (int i = 0; i < kPoints; ++i) {
+    EXPECT_TRUE(free_below(g.s_min[i]));
+    EXPECT_EQ(free_above(g.s_max[i]), i < r.decision_index) << i;
+  }
+}
+
 TEST(PathTimeGraph, VehicleLeavingTheSceneStopsBounding) {
   const GuideLine line = straight_line(300.0);
   auto lead = along_line(line, "leaves", [](double t) { return 32.5 + 3.0 * t; }, [](double t) { return constant(0.0, t); },
@@ -475,7 +496,8 @@ TEST(PathTimeGraph, RandomTrafficKeepsEveryBoundConsistentWithItsDecisions) {
       ++blocked_count[b.obstacle];
       const ObstacleDecision d = g.decisions[b.obstacle].decision;
       // Every upper-bounding obstacle is respected with at least the standstill buffer.
-      if (d == ObstacleDecision::Follow || d == ObstacleDecision::Yield) {
+      if ((d == ObstacleDecision::Follow || d == ObstacleDecision::Yield) &&
+          b.time_index >= g.decisions[b.obstacle].decision_index) {
         EXPECT_LE(g.s_max[b.time_index], b.s_lo - options.standstill_buffer_m + 1e-9);
       }
     }
@@ -484,6 +506,8 @@ TEST(PathTimeGraph, RandomTrafficKeepsEveryBoundConsistentWithItsDecisions) {
       EXPECT_EQ(r.reason == DecisionReason::NeverInCorridor, blocked_count[j] == 0) << j;
       if (blocked_count[j] > 0) {
         EXPECT_LE(r.first_blocked_index, r.last_blocked_index);
+        EXPECT_LE(r.first_blocked_index, r.decision_index);
+        EXPECT_LE(r.decision_index, r.last_blocked_index);
       }
     }
     for (int i = 0; i < kPoints; ++i) {
