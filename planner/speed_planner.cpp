@@ -317,8 +317,11 @@ PlanResult SpeedPlanner::solve(const SpeedPlannerInput& input, const std::vector
     result.iterations = iterations;
     result.objective = problem.objective_without_slack(x.data());
     result.slack_used = problem.slack_sum(x.data());
-    result.status = result.slack_used > settings_.slack_tolerance ? PlanStatus::LeastViolation : PlanStatus::Optimal;
     result.max_violation = violation_of_hard_problem(problem.definition(), result.trajectory);
+    // Slack that only ate into the between-grid margins is no violation of the limits.
+    result.status = result.slack_used > settings_.slack_tolerance && result.max_violation > settings_.slack_tolerance
+                        ? PlanStatus::LeastViolation
+                        : PlanStatus::Optimal;
   };
 
   bool solved = false;

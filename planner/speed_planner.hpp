@@ -60,7 +60,9 @@ struct SpeedPlannerSettings {
   // stays under ac_max between grid points.
   double ac_margin_mps2 = 0.02;
   double slack_weight = 1e4;
-  double slack_tolerance = 1e-4;  // summed slack above this means LeastViolation
+  // LeastViolation: summed slack and the largest violation of the real limits (without
+  // the between-grid margins) both above this.
+  double slack_tolerance = 1e-4;
 
   static IpoptSettings default_ipopt();
   static IpoptSettings default_ipopt_warm();

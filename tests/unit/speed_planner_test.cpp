@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 #include "planner/guide_line_smoother.hpp"
 #include "planner/nlp.hpp"
@@ -102,6 +103,48 @@ TEST(SpeedPlanner, SpeedLimitZoneHoldsBetweenGridPointsToo) {
   EXPECT_GT(inside, 20);
   EXPECT_LE(fastest, kZoneLimit + kTol);
   EXPECT_GT(fastest, kZoneLimit - 0.5);  // it does use the zone's limit
+}
+
+// A batch of random starts along the U-turn (fixed seed): every plan is either
+// optimal and within every bound (between grid points too) or flagged least-violation
+// because even braking at once breaks a limit.
+TEST(SpeedPlanner, RandomStartsGiveFeasibleOrFlaggedPlans) {
+  constexpr int kCases = 40;
+  std::mt19937 rng(2019);
+  std::uniform_real_distribution<double> s0(0.0, 120.0), v0(0.0, 25.0), a0(-3.0, 1.5), horizon(2.0, 10.0),
+      vref(5.0, 25.0);
+  SpeedPlanner planner(uturn());
+  int optimal = 0, flagged = 0;
+  for (int k = 0; k < kCases; ++k) {
+    SpeedPlannerInput in = cruise(std::round(horizon(rng) * 10.0) / 10.0, {s0(rng), v0(rng), a0(rng)});
+    in.v_ref_mps = vref(rng);
+    in.weights = preset_weights(k % 2 ? SpeedPreset::Sport : SpeedPreset::Comfort);
+    const PlanResult r = planner.plan(in);
+    ASSERT_EQ(static_cast<int>(r.trajectory.size()), in.num_points()) << r.message;
+    const auto w = testing::check_plan(r.trajectory, in.limits, curvature_of(uturn()));
+    EXPECT_LE(w.a_outside, kTol) << "case " << k << ": " << w.describe();
+    EXPECT_LE(w.jerk_outside, kTol) << "case " << k << ": " << w.describe();
+    EXPECT_LE(w.continuity, kTol) << "case " << k << ": " << w.describe();
+    if (r.status == PlanStatus::Optimal) {
+      ++optimal;
+      EXPECT_LE(w.ac_excess, kTol) << "case " << k << ": " << w.describe();
+      EXPECT_LE(w.v_below_zero, kTol) << "case " << k << ": " << w.describe();
+      EXPECT_LE(r.max_violation, kTol) << "case " << k;
+    } else {
+      ++flagged;
+      EXPECT_EQ(r.status, PlanStatus::LeastViolation) << "case " << k << ": " << r.message;
+      // Only a start that even braking at once cannot save is flagged: braking breaks the
+      // centripetal limit, or ends the horizon above the envelope (the bends beyond).
+      const auto brake = braking_profile(in.start, in.limits, kDt, in.num_points());
+      const auto wb = testing::check_plan(brake, in.limits, curvature_of(uturn()));
+      const double end_excess = brake.back().v * brake.back().v - planner.envelope(in.limits).speed_sq(brake.back().s);
+      EXPECT_TRUE(wb.ac_excess > 0.0 || end_excess > 0.0)
+          << "case " << k << " s0 " << in.start.s << " v0 " << in.start.v << " a0 " << in.start.a << " H "
+          << in.horizon_s << " slack " << r.slack_used << " viol " << r.max_violation << " " << r.message;
+    }
+  }
+  std::printf("[ report ] random starts: %d optimal, %d least-violation\n", optimal, flagged);
+  EXPECT_GT(optimal, kCases / 2);
 }
 
 // The plan executed for one step, as the car would (constant jerk).
