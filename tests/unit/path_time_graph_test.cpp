@@ -373,6 +373,19 @@ TEST(PathTimeGraph, VehicleBehindThatOvertakesAndCutsInAheadIsFollowedFromItsCut
   }
 }
 
+TEST(PathTimeGraph, OnlyTimesRelativeToTheGridStartMatter) {
+  const GuideLine line = straight_line(200.0);
+  const PredictedVehicle car = crossing_car("car", 2.95, 10.0);
+  PredictedVehicle shifted = car;
+  for (PredictedPose& p : shifted.poses) p.t_s += 100.0;
+  const PathTimeGraph a = build_path_time_graph(line, {}, 0.0, 15.0, {car}, grid81());
+  const PathTimeGraph b = build_path_time_graph(line, {}, 0.0, 15.0, {shifted}, TimeGrid{100.0, kDt, kPoints});
+  EXPECT_EQ(a.decisions[0].decision, b.decisions[0].decision);
+  ASSERT_EQ(a.blocked.size(), b.blocked.size());
+  for (int i = 0; i < kPoints; ++i) EXPECT_NEAR(a.s_max[i], b.s_max[i], 1e-6);
+  EXPECT_NEAR(b.blocked.front().t_s, 100.0 + a.blocked.front().t_s, 1e-9);
+}
+
 TEST(PathTimeGraph, VehicleLeavingTheSceneStopsBounding) {
   const GuideLine line = straight_line(300.0);
   auto lead = along_line(line, "leaves", [](double t) { return 32.5 + 3.0 * t; }, [](double t) { return constant(0.0, t); },
