@@ -105,6 +105,25 @@ TEST(SpeedPlanner, SpeedLimitZoneHoldsBetweenGridPointsToo) {
   EXPECT_GT(fastest, kZoneLimit - 0.5);  // it does use the zone's limit
 }
 
+// s_min from a pass-ahead decision: be past kAheadS by kAheadT, which the comfort plan
+// alone would not be.
+TEST(SpeedPlanner, PassAheadLowerBoundIsKept) {
+  constexpr double kAheadT = 3.0;
+  SpeedPlanner planner(uturn());
+  auto in = cruise(kClosedLoopHorizon);
+  const PlanResult free_plan = planner.plan(in);
+  ASSERT_EQ(free_plan.status, PlanStatus::Optimal) << free_plan.message;
+  const int k = static_cast<int>(std::lround(kAheadT / kDt));
+  const double ahead_s = free_plan.trajectory[k].s + 2.0;
+  in.s_min.assign(in.num_points(), -kNlpInfinity);
+  for (int i = k; i < in.num_points(); ++i) in.s_min[i] = ahead_s;
+  const PlanResult r = planner.plan(in);
+  ASSERT_EQ(r.status, PlanStatus::Optimal) << r.message;
+  for (int i = k; i < in.num_points(); ++i) EXPECT_GE(r.trajectory[i].s, ahead_s - kTol) << i;
+  const auto w = testing::check_plan(r.trajectory, in.limits, curvature_of(uturn()));
+  EXPECT_LE(w.ac_excess, kTol) << w.describe();
+}
+
 // A batch of random starts along the U-turn (fixed seed): every plan is either
 // optimal and within every bound (between grid points too) or flagged least-violation
 // because even braking at once breaks a limit.
