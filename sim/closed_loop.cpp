@@ -90,7 +90,13 @@ RunSummary run_closed_loop(const ClosedLoopOptions& options, Controller& control
 
     LaneCache lanes;
     SumoWorldReader reader(options.ego_id, options.reader, lanes);
-    GuideLineTracker guide(options.guide, phase_one_builder(options.phase_one), lanes.lookup());
+    GuideLineTrackerOptions guide_options = options.guide;
+    if (options.auto_lookahead) {
+      const double v_top = options.limits.v_max_mps;
+      guide_options.lookahead_m =
+          v_top * options.horizon_s + v_top * v_top / (2.0 * options.envelope_decel_mps2) + 20.0;
+    }
+    GuideLineTracker guide(guide_options, phase_one_builder(options.phase_one), lanes.lookup());
     SpeedEnvelope envelope;
     bool departed = false;
     std::optional<double> last_command;

@@ -29,6 +29,8 @@ struct ClosedLoopOptions {
   std::string out_dir;
   WorldReaderOptions reader;
   GuideLineTrackerOptions guide;
+  // guide.lookahead_m from the horizon at top speed plus a stop from it (envelope decel).
+  bool auto_lookahead = true;
   PhaseOneOptions phase_one;
   SpeedLimits limits;                // envelope and metrics (a_c,max) for both controllers
   double envelope_decel_mps2 = 2.0;

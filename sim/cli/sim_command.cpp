@@ -54,6 +54,7 @@ int sim_command(int argc, char** argv) {
   std::string preset = "comfort";
   std::string prediction = "constant-speed";
   double end_s = -1.0;
+  double plan_dt_s = 0.1;
   po::options_description desc(kUsage);
   desc.add_options()
       ("help", "this text")
@@ -71,6 +72,7 @@ int sim_command(int argc, char** argv) {
        "radius of the SUMO context subscription for neighbours, m")
       ("depart-timeout", po::value<double>(&options.depart_timeout_s)->default_value(300.0),
        "SUMO seconds to wait for the ego to depart")
+      ("plan-dt", po::value<double>(&plan_dt_s)->default_value(0.1), "Phase II time grid step, s")
       ("knot-spacing", po::value<double>(&options.phase_one.knot_spacing_m)->default_value(8.0),
        "Phase I knot spacing along the lanes, m")
       ("max-deviation", po::value<double>(&options.phase_one.max_deviation_m)->default_value(0.1),
@@ -108,6 +110,8 @@ int sim_command(int argc, char** argv) {
   if (!finite_positive(options.reader.neighbour_radius_m))
     return usage_error("--neighbour-radius: expected metres > 0");
   if (!finite_positive(options.depart_timeout_s)) return usage_error("--depart-timeout: expected seconds > 0");
+  if (!finite_positive(plan_dt_s) || plan_dt_s > options.horizon_s / 2.0)
+    return usage_error("--plan-dt: expected seconds > 0 and at most half the horizon");
   if (!finite_positive(options.phase_one.knot_spacing_m)) return usage_error("--knot-spacing: expected metres > 0");
   if (!finite_positive(options.phase_one.max_deviation_m)) return usage_error("--max-deviation: expected metres > 0");
   sim::PlannerControllerOptions planner_options;
@@ -123,11 +127,9 @@ int sim_command(int argc, char** argv) {
   options.preset_name = preset;
   planner_options.preset = *parsed_preset;
   planner_options.horizon_s = options.horizon_s;
+  planner_options.dt_s = plan_dt_s;
   planner_options.limits = options.limits;
   planner_options.predictor.horizon_s = options.horizon_s;
-  // The line must cover the horizon at top speed plus a stop from it.
-  const double v_top = options.limits.v_max_mps;
-  options.guide.lookahead_m = v_top * options.horizon_s + v_top * v_top / (2.0 * options.envelope_decel_mps2) + 20.0;
 
   std::unique_ptr<sim::Controller> driver;
   if (controller == "planner")

@@ -1,0 +1,137 @@
+// `inlane sim` as a process (one libsumo simulation per process): options, bad input,
+// a short real run, and the failure paths (ego never departs, SUMO refuses an option),
+// which must keep the rows so far and write a complete=false summary.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path repo_root() { return fs::path(__FILE__).parent_path().parent_path().parent_path(); }
+
+// The test binary lives in BUILD/tests, the CLI in BUILD/sim.
+fs::path inlane_binary() { return fs::canonical("/proc/self/exe").parent_path().parent_path() / "sim" / "inlane"; }
+
+struct Result {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+class SimCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("inlane_sim_cli_test_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  Result run(const std::string& args) {
+    const std::string cmd = "cd " + repo_root().string() + " && SUMO_HOME=/usr/share/sumo " + inlane_binary().string() +
+                            " sim " + args + " >" + (dir_ / "stdout").string() + " 2>" + (dir_ / "stderr").string();
+    const int status = std::system(cmd.c_str());
+    Result r;
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(dir_ / "stdout");
+    r.err = slurp(dir_ / "stderr");
+    return r;
+  }
+  std::string out_dir() const { return (dir_ / "run").string(); }
+  fs::path dir_;
+};
+
+int count_lines(const fs::path& path) {
+  std::ifstream in(path);
+  int n = 0;
+  std::string line;
+  while (std::getline(in, line)) ++n;
+  return n;
+}
+
+TEST_F(SimCli, HelpListsTheOptions) {
+  const Result r = run("--help");
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* option : {"--config", "--ego", "--controller", "--preset", "--horizon", "--end", "--out"})
+    EXPECT_NE(r.out.find(option), std::string::npos) << option;
+}
+
+TEST_F(SimCli, MissingConfigIsAUsageError) {
+  const Result r = run("--out " + out_dir());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--config"), std::string::npos) << r.err;
+}
+
+TEST_F(SimCli, UnreadableConfigNamesTheFile) {
+  const Result r = run("--config /nonexistent/scenario.sumocfg --out " + out_dir());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("/nonexistent/scenario.sumocfg"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(fs::path(out_dir()) / "summary.json"));
+}
+
+TEST_F(SimCli, BadOptionValuesNameTheOption) {
+  for (const std::string& bad : {std::string("--controller pid"), std::string("--preset lazy"),
+                                 std::string("--horizon -1"), std::string("--end -5"),
+                                 std::string("--prediction psychic"), std::string("--horizon abc")}) {
+    const Result r = run("--config routes/uturn.sumocfg --out " + out_dir() + " " + bad);
+    EXPECT_EQ(r.exit_code, 2) << bad;
+    const std::string option = bad.substr(0, bad.find(' '));
+    EXPECT_NE(r.err.find(option), std::string::npos) << bad << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+  }
+}
+
+TEST_F(SimCli, ShortBaselineRunWritesEveryFile) {
+  const Result r = run("--config routes/uturn.sumocfg --controller sumo --end 5 --out " + out_dir() + " -- --seed 42");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const fs::path dir(out_dir());
+  for (const char* file : {"steps.csv", "summary.json", "guide_line.csv", "knots.csv", "plans.csv", "path_time.csv"})
+    EXPECT_TRUE(fs::exists(dir / file)) << file;
+  EXPECT_EQ(count_lines(dir / "steps.csv"), 1 + 50);  // header + one row per 0.1 s step
+  const auto summary = nlohmann::json::parse(slurp(dir / "summary.json"));
+  EXPECT_TRUE(summary["complete"].get<bool>());
+  EXPECT_EQ(summary["steps"].get<int>(), 50);
+  EXPECT_EQ(summary["rung_counts"]["sumo"].get<int>(), 50);
+  EXPECT_GT(summary["realtime_factor"].get<double>(), 0.0);
+  // No progress line when stderr is not a terminal.
+  EXPECT_EQ(r.err.find("inlane sim: t "), std::string::npos);
+}
+
+TEST_F(SimCli, EgoThatNeverDepartsIsAnIncompleteRun) {
+  const Result r = run("--config routes/uturn.sumocfg --ego nobody --depart-timeout 2 --out " + out_dir() +
+                       " -- --seed 42");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("nobody"), std::string::npos) << r.err;
+  const fs::path dir(out_dir());
+  EXPECT_EQ(count_lines(dir / "steps.csv"), 1);  // the header, no rows
+  const auto summary = nlohmann::json::parse(slurp(dir / "summary.json"));
+  EXPECT_FALSE(summary["complete"].get<bool>());
+  EXPECT_NE(summary["reason"].get<std::string>().find("nobody"), std::string::npos);
+}
+
+TEST_F(SimCli, SumoErrorsEndTheRunWithSumosMessage) {
+  const Result r = run("--config routes/uturn.sumocfg --out " + out_dir() + " -- --no-such-sumo-option 1");
+  EXPECT_EQ(r.exit_code, 1);
+  const auto summary = nlohmann::json::parse(slurp(fs::path(out_dir()) / "summary.json"));
+  EXPECT_FALSE(summary["complete"].get<bool>());
+  EXPECT_NE(summary["reason"].get<std::string>().find("SUMO"), std::string::npos) << summary["reason"];
+}
+
+}  // namespace
