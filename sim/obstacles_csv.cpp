@@ -15,6 +15,7 @@ namespace {
 enum Column { kId, kT, kX, kY, kHeading, kLength, kWidth, kColumnCount };
 constexpr std::array<const char*, kColumnCount> kColumnNames = {"id", "t", "x", "y", "heading", "length", "width"};
 constexpr const char* kExpectedHeader = "id,t,x,y,heading,length,width";
+constexpr double kPi = 3.14159265358979323846;
 
 std::string trim(const std::string& s) {
   const auto first = s.find_first_not_of(" \t\r\n");
@@ -110,6 +111,9 @@ std::vector<PredictedVehicle> read_obstacles_csv(const std::string& path) {
     pose.heading = parse_number(fields[column_of[kHeading]], "heading", error);
     const double length = parse_number(fields[column_of[kLength]], "length", error);
     const double width = parse_number(fields[column_of[kWidth]], "width", error);
+    // Degrees (SUMO's angle) are the likely mistake: radians never need more than a turn.
+    if (std::abs(pose.heading) > 2.0 * kPi + 1e-9)
+      error.field("heading", "expected radians in [-2pi, 2pi], counter-clockwise from +x, got " + number_text(pose.heading));
     if (!(length > 0.0)) error.field("length", "expected a length > 0 m, got " + number_text(length));
     if (!(width > 0.0)) error.field("width", "expected a width > 0 m, got " + number_text(width));
 

@@ -1,10 +1,11 @@
 #pragma once
 // `--obstacles FILE.csv`: predicted vehicles from a CSV with the header
-// id,t,x,y,heading,length,width (columns in any order; x, y the vehicle's CENTRE in m,
-// heading in rad counter-clockwise from +x, t in s on the planner's clock, length and
-// width in m, the same on every row of a vehicle). Rows of one vehicle are in increasing
-// t; vehicles may interleave (e.g. written time step by time step). Blank lines are
-// skipped. The planner interpolates the poses onto its grid (planner/footprint.hpp).
+// id,t,x,y,heading,length,width (columns in any order). x, y: the vehicle's CENTRE, m;
+// heading: rad, counter-clockwise from +x, |heading| <= 2 pi (so degrees are caught);
+// t: s on the planner's clock (0 = the plan's start); length, width: m, the same on
+// every row of a vehicle. Rows of one vehicle are in increasing t; vehicles may
+// interleave (e.g. written time step by time step). Blank lines are skipped. The
+// planner interpolates the poses onto its grid (planner/footprint.hpp snapshot_at).
 // A file with only the header means no obstacles.
 #include <string>
 #include <vector>

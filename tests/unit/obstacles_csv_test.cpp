@@ -77,6 +77,8 @@ TEST(ObstaclesCsv, BadInputNamesTheFileTheLineAndTheField) {
       {"nan.csv", "id,t,x,y,heading,length,width\na,0,1,nan,0,5,1.8\n", ":2: field 'y': expected a finite number"},
       {"blank.csv", "id,t,x,y,heading,length,width\na,,1,2,0,5,1.8\n", ":2: field 't': expected a finite number, got an empty field"},
       {"width.csv", "id,t,x,y,heading,length,width\na,0,1,2,0,5,-1\n", ":2: field 'width': expected a width > 0 m"},
+      {"degrees.csv", "id,t,x,y,heading,length,width\na,0,1,2,90,5,1.8\n",
+       ":2: field 'heading': expected radians in [-2pi, 2pi], counter-clockwise from +x, got 90"},
       {"id.csv", "id,t,x,y,heading,length,width\n,0,1,2,0,5,1.8\n", ":2: field 'id': expected a non-empty vehicle id"},
       {"order.csv", "id,t,x,y,heading,length,width\na,1,1,2,0,5,1.8\nb,0,1,2,0,5,1.8\na,1,2,2,0,5,1.8\n",
        ":4: field 't': expected increasing times for vehicle 'a', got 1 after 1 on line 2"},
