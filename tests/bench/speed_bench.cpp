@@ -54,6 +54,21 @@ void BM_IpoptCold(benchmark::State& state) {
 }
 BENCHMARK(BM_IpoptCold)->Arg(41)->Arg(81)->Arg(181)->Arg(361)->Unit(benchmark::kMillisecond);
 
+// The sport preset rides its acceleration and jerk bounds: more active constraints,
+// more interior-point iterations (the paper's sport run is 15 s: 151 points).
+void BM_IpoptColdSport(benchmark::State& state) {
+  auto in = paper_input(static_cast<int>(state.range(0)));
+  in.weights = preset_weights(SpeedPreset::Sport);
+  SpeedPlanner planner(uturn());
+  PlanResult r;
+  for (auto _ : state) {
+    r = planner.plan(in);
+    benchmark::DoNotOptimize(r.objective);
+  }
+  report(state, r, Rung::Ipopt);
+}
+BENCHMARK(BM_IpoptColdSport)->Arg(81)->Arg(151)->Unit(benchmark::kMillisecond);
+
 void BM_SlsqpCold(benchmark::State& state) {
   const auto in = paper_input(static_cast<int>(state.range(0)));
   SpeedPlannerSettings settings;
