@@ -44,7 +44,9 @@ SlsqpSettings SmootherSettings::default_slsqp() {
   settings.max_evaluations = 2000;
   settings.max_time_s = 10.0;
   settings.constraint_tolerance = 1e-9;
-  settings.feasibility_tolerance = 1e-6;
+  // In solver units (smoother_frame.hpp): about 10 micrometres, or a disc 5 ppm too big.
+  settings.feasibility_tolerance = 1e-5;
+  settings.relative_f_tolerance = 1e-14;  // FTOL otherwise stops some windows just short of feasible
   return settings;
 }
 
