@@ -2,13 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
+#include <string>
 #include <stdexcept>
 
 namespace inlane {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // |relative heading| <= 45 deg: moving along the line; >= 135 deg: against it; else crossing.
 const double kCos45 = std::sqrt(0.5);
 
@@ -53,11 +52,6 @@ std::vector<double> ramp_profile(double s0, double v0, double target_accel, doub
   return out;
 }
 
-struct Decision {
-  ObstacleDecision decision = ObstacleDecision::Ignore;
-  DecisionReason reason = DecisionReason::NeverInCorridor;
-};
-
 std::string name_of(const std::vector<PredictedVehicle>& predictions, std::size_t j) {
   return "predictions[" + std::to_string(j) + "] ('" + predictions[j].id + "')";
 }
@@ -95,7 +89,6 @@ const char* to_string(DecisionReason reason) {
 std::string validate_input(const EgoGeometry& ego, double ego_s_front0, double ego_v0,
                            const std::vector<PredictedVehicle>& predictions, const TimeGrid& grid,
                            const PathTimeOptions& options) {
-  std::ostringstream m;
   if (!finite_positive(ego.length_m)) return "ego.length_m: expected a finite value > 0";
   if (!finite_positive(ego.width_m)) return "ego.width_m: expected a finite value > 0";
   if (!std::isfinite(ego_s_front0)) return "ego_s_front0: expected a finite arc length";
