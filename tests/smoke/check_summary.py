@@ -56,6 +56,9 @@ def parse_args(argv):
     parser.add_argument("--min-distance", type=float,
                         help="fail unless summary distance_m >= this (m): the ego got past "
                              "the scenario's obstacle (e.g. a red light that turned green)")
+    parser.add_argument("--max-min-gap", type=float,
+                        help="fail unless summary min_gap_m <= this (m): the ego really met "
+                             "the scenario's traffic (a leader, a cut-in)")
     parser.add_argument("--stops-near", type=point_arg, metavar="X,Y",
                         help="fail unless some step has v <= %g m/s within %g m of X,Y "
                              "(the ego came to rest at a stop)" % (STOP_SPEED, STOP_RADIUS_M))
@@ -212,6 +215,11 @@ def check(args, exit_status):
         distance = summary.get("distance_m")
         if not isinstance(distance, (int, float)) or not distance >= args.min_distance:
             failures.append(f"distance_m = {distance!r}, expected >= {args.min_distance:g} m")
+    if args.max_min_gap is not None:
+        gap = summary.get("min_gap_m")
+        if not isinstance(gap, (int, float)) or not gap <= args.max_min_gap:
+            failures.append(f"min_gap_m = {gap!r}, expected <= {args.max_min_gap:g} m "
+                            "(the ego never got close to the traffic)")
     if args.stops_near is not None and steps is not None and \
             not steps[3] <= STOP_RADIUS_M:
         x, y = args.stops_near
@@ -255,6 +263,9 @@ def self_test():
         ("NaN in summary", lambda s: s.replace('"rms_a": 1.0', '"rms_a": NaN'), None, [], False),
         ("nan in steps", None, lambda r: [r[0].replace(",0.01,", ",nan,")] + r[1:], [], False),
         ("key missing", lambda s: s.replace('"solve_ms_p99"', '"solve_p99"'), None, [], False),
+        ("no leader seen", None, None, ["--max-min-gap", "30"], False),
+        ("leader seen", lambda s: s.replace('"min_gap_m": null', '"min_gap_m": 12.5'), None,
+         ["--max-min-gap", "30"], True),
         ("far enough", None, None, ["--min-distance", "150"], True),
         ("not far enough", None, None, ["--min-distance", "250"], False),
         ("stops at the point", None, rest_at_100, ["--stops-near", "100.5,0"], True),

@@ -4,8 +4,8 @@
 #  - smoke_<name>_<controller> (label smoke): one `inlane sim` run plus
 #    tests/smoke/check_summary.py on its summary.json / steps.csv. Planner runs must be
 #    collision-free with |ac| <= a_c,max + 0.05; the SUMO baseline on uturn must exceed
-#    a_c,max; uturn-stop must stop at s = 130 m and signal must get past the light once it
-#    is green. End times are short so that the whole smoke suite takes a few minutes.
+#    a_c,max; uturn-stop must stop at s = 130 m, signal must get past the light once it
+#    is green, uturn-lead and scurve-traffic must come close to their traffic. End times are short so that the whole smoke suite takes a few minutes.
 set(INLANE_PYTHON /usr/bin/python3)
 set(INLANE_SUMO_SEED 42)
 # a_c,max of the planner presets, and the smoke bound a_c,max + 0.05 (cmake has no float math).
@@ -38,6 +38,10 @@ set(INLANE_SCENARIOS
 set(INLANE_TASK_CHECKS_uturn-stop --stops-near 20,20)
 # signal: past the stop line (s = 291 m) by the end: it waited for red, then went on green.
 set(INLANE_TASK_CHECKS_signal --min-distance 300)
+# uturn-lead, scurve-traffic: the ego really followed the slow lead / met the cut-ins (a
+# leader closer than this, bumper to bumper; SUMO alone: 5.4 m and 13.3 m).
+set(INLANE_TASK_CHECKS_uturn-lead --max-min-gap 20)
+set(INLANE_TASK_CHECKS_scurve-traffic --max-min-gap 40)
 
 foreach(entry ${INLANE_SCENARIOS})
   string(REPLACE ":" ";" entry ${entry})
