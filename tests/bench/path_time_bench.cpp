@@ -49,7 +49,7 @@ GuideLine curvy_road() {
 
 // Same-direction traffic in the ego's lane and the right lane, oncoming traffic in the
 // left lane, a few cut-ins and vehicles crossing the road.
-std::vector<PredictedVehicle> traffic(const GuideLine& line) {
+std::vector<PredictedVehicle> traffic(const GuideLine& line, int points = kPoints) {
   std::mt19937 rng(50);
   std::uniform_real_distribution<double> s_start(0.0, 350.0);
   std::uniform_real_distribution<double> speed(5.0, 20.0);
@@ -59,7 +59,7 @@ std::vector<PredictedVehicle> traffic(const GuideLine& line) {
     const double s0 = s_start(rng);
     const double v = speed(rng);
     PredictedVehicle p{"v" + std::to_string(j), 4.5, 1.8, {}};
-    for (int i = 0; i < kPoints; ++i) {
+    for (int i = 0; i < points; ++i) {
       const double t = i * kDt;
       double s = s0 + v * t;
       double d = 0.0;
@@ -111,6 +111,20 @@ void BM_PathTimeGraph50x81WithLineSampling(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_PathTimeGraph50x81WithLineSampling)->Unit(benchmark::kMicrosecond);
+
+// The paper's offline horizon: 18 s, 181 grid times.
+void BM_PathTimeGraph50x181(benchmark::State& state) {
+  const GuideLine line = curvy_road();
+  const LineProjector projector(line);
+  const int points = 181;
+  const auto vehicles = traffic(line, points);
+  const TimeGrid grid{0.0, kDt, points};
+  for (auto _ : state) {
+    const PathTimeGraph g = build_path_time_graph(projector, {}, 60.0, 15.0, vehicles, grid);
+    benchmark::DoNotOptimize(g.s_max.data());
+  }
+}
+BENCHMARK(BM_PathTimeGraph50x181)->Unit(benchmark::kMicrosecond);
 
 void BM_LineProjectorBuild450m(benchmark::State& state) {
   const GuideLine line = curvy_road();
