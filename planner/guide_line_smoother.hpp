@@ -1,7 +1,8 @@
 #pragma once
 // Phase I: knots -> a guide line of quintic spirals, C2 in heading, every knot within
-// max_deviation_m of its input. Ipopt first; NLopt SLSQP when Ipopt fails (or alone,
-// for comparison). The result says which solver produced the line and how it went.
+// max_deviation_m of its input. Ipopt first (then Ipopt with a monotone barrier); NLopt
+// SLSQP when both fail (or alone, for comparison). The result says which solver
+// produced the line and how it went.
 //
 //   SmootherSettings settings;                    // defaults pass the paper's U-turn
 //   SmoothResult r = smooth_guide_line(knots, settings);
@@ -50,7 +51,7 @@ struct SmootherSettings {
 };
 
 enum class SmoothStatus {
-  Solved,              // the first solver converged
+  Solved,              // the first solver run converged
   SolvedByFallback,    // the first Ipopt run failed, a later rung (Ipopt retry, SLSQP) converged
   NotConverged,        // no solver converged; line is the least-violating point, flagged
   ErrorInvalidInput,   // nothing solved; message names the problem

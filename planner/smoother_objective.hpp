@@ -1,7 +1,10 @@
 #pragma once
 // Phase I objective (paper, Phase I):
 //   w_length * sum ds + sum over m equally spaced internal points of every segment of
-//   w_kappa kappa^2 + w_dkappa dkappa^2 + w_d2kappa d2kappa^2.
+//   w_kappa kappa^2 + w_dkappa dkappa^2 + w_d2kappa d2kappa^2,
+// each segment's curvature terms times its chord / mean chord (1 for evenly spaced
+// knots; on uneven ones the sum then approximates the integral). The knot anchor term
+// is a separate piece (smoother_anchor.hpp).
 #include <array>
 #include <vector>
 
@@ -11,7 +14,9 @@
 namespace inlane {
 
 // Defaults chosen on the paper's U-turn and 108 deg bend (tests/unit/smoother_test.cpp):
-// curvature within 10% of the arc's and Ipopt in about 12 iterations.
+// curvature within 10% of the arc's and Ipopt in 8-11 iterations. They apply in the
+// solver's frame (smoother_frame.hpp), i.e. as if knots were 150 m / 16 apart.
+// anchor = 0 gives exactly the paper's objective.
 struct SmootherWeights {
   double length = 1.0;
   double kappa = 1.0;
