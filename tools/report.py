@@ -133,7 +133,10 @@ def plot_dynamics(scenario, runs, out):
 
 
 def plot_path_time(scenario, runs, out):
-    """Blocked regions and one planned s(t), from a planner run's path_time.csv and plans.csv."""
+    """Blocked regions, s_free bounds and the planned s(t) of one planner snapshot.
+
+    The snapshot shown is the one whose plan comes closest to its upper bound: the
+    moment the obstacles mattered most (the first snapshot when nothing blocks)."""
     fig, ax = plt.subplots(figsize=(9, 4.5))
     run = next((r for r in runs if r.controller == "planner" and os.path.exists(os.path.join(r.dir, "plans.csv"))), None)
     if run is None:
@@ -141,29 +144,36 @@ def plot_path_time(scenario, runs, out):
     else:
         plans = read_csv(os.path.join(run.dir, "plans.csv"))
         graph = read_csv(os.path.join(run.dir, "path_time.csv"))
-        # The snapshot with the most blocked area is the interesting one; else the first.
-        starts = sorted({r["t0"] for r in plans if isinstance(r.get("t0"), float)})
-        blocked_by_t0 = {}
+        plan_by_t0, graph_by_t0 = {}, {}
+        for r in plans:
+            plan_by_t0.setdefault(r.get("t0"), []).append(r)
         for r in graph:
-            if isinstance(r.get("t0"), float):
-                blocked_by_t0.setdefault(r["t0"], []).append(r)
-        busy = [t0 for t0 in starts if any(_is_blocked(r) for r in blocked_by_t0.get(t0, []))]
-        t0 = busy[0] if busy else (starts[0] if starts else None)
+            graph_by_t0.setdefault(r.get("t0"), []).append(r)
+        t0 = _closest_snapshot(plan_by_t0, graph_by_t0)
         if t0 is None:
             say_missing(ax, "plans.csv is empty")
         else:
-            snap = blocked_by_t0.get(t0, [])
-            if snap:
-                t = column(snap, "t")
-                lo, hi = column(snap, "s_min"), column(snap, "s_max")
-                ax.fill_between(t, [x if math.isfinite(x) else math.nan for x in lo],
-                                [x if math.isfinite(x) else math.nan for x in hi],
-                                color="green", alpha=0.12, label="s_free(t) for the ego front")
-                for key, color in (("blocked_lo", "red"),):
-                    if key in snap[0]:
-                        ax.fill_between(t, column(snap, "blocked_lo"), column(snap, "blocked_hi"),
-                                        color=color, alpha=0.4, label="blocked by obstacles")
-            plan = [r for r in plans if r.get("t0") == t0]
+            snap = graph_by_t0.get(t0, [])
+            by_obstacle = {}
+            for r in snap:
+                if _is_blocked(r):
+                    by_obstacle.setdefault(r.get("obstacle") or "?", []).append(r)
+            for i, (name, rows) in enumerate(sorted(by_obstacle.items())):
+                ax.fill_between(column(rows, "t"), column(rows, "blocked_lo"), column(rows, "blocked_hi"),
+                                color="red", alpha=0.4, label="blocked (by obstacle)" if i == 0 else None)
+                mid = rows[len(rows) // 2]
+                ax.annotate(str(name), (mid["t"], mid["blocked_hi"]), fontsize=7, color="darkred")
+            bounds = {}
+            for r in snap:  # one s_free row per grid time (repeated per obstacle)
+                bounds.setdefault(r["t"], (r["s_min"], r["s_max"]))
+            times = sorted(bounds)
+            upper = [bounds[t][1] if math.isfinite(bounds[t][1]) else math.nan for t in times]
+            lower = [bounds[t][0] if math.isfinite(bounds[t][0]) else math.nan for t in times]
+            if any(not math.isnan(x) for x in upper):
+                ax.plot(times, upper, "g--", lw=1, label="s_max(t) (front bumper, with buffer)")
+            if any(not math.isnan(x) for x in lower):
+                ax.plot(times, lower, "g:", lw=1, label="s_min(t)")
+            plan = plan_by_t0[t0]
             ax.plot(column(plan, "t"), column(plan, "s"), "b", label=f"planned s(t) at t0 = {t0:.1f} s")
             ax.legend(loc="upper left", fontsize=8)
     ax.set_xlabel("t [s]")
@@ -173,6 +183,23 @@ def plot_path_time(scenario, runs, out):
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     plt.close(fig)
+
+
+def _closest_snapshot(plan_by_t0, graph_by_t0):
+    starts = sorted(t0 for t0 in plan_by_t0 if isinstance(t0, float))
+    if not starts:
+        return None
+    best, best_gap = starts[0], math.inf
+    for t0 in starts:
+        upper = {}
+        for r in graph_by_t0.get(t0, []):
+            if isinstance(r.get("s_max"), float) and math.isfinite(r["s_max"]):
+                upper[round(r["t"], 3)] = min(upper.get(round(r["t"], 3), math.inf), r["s_max"])
+        for p in plan_by_t0[t0]:
+            gap = upper.get(round(p["t"], 3), math.inf) - p["s"]
+            if gap < best_gap:
+                best, best_gap = t0, gap
+    return best
 
 
 def _is_blocked(row):
