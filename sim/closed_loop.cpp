@@ -176,7 +176,10 @@ RunSummary run_closed_loop(const ClosedLoopOptions& options, Controller& control
       row.rung = command.rung;
       row.solve_ms = command.solve_ms;
       const StepRow done = metrics->add(row);
-      if (command.speed_mps) metrics->add_solver_ms(command.solver_ms);
+      if (command.speed_mps) {
+        metrics->add_solver_ms(command.solver_ms);
+        metrics->add_status(command.status);
+      }
       steps.write(done);
       const double odometer = libsumo::Vehicle::getDistance(options.ego_id);
       metrics->add_distance(std::max(0.0, odometer - last_odometer));

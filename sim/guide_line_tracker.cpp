@@ -18,12 +18,13 @@ GuideLineTracker::GuideLineTracker(const GuideLineTrackerOptions& options, Guide
 
 bool GuideLineTracker::needs_rebuild(const EgoState& ego, const LaneChain& chain) const {
   if (line_.empty()) return true;
-  const int index = lanes_.index_of(ego.lane_id, ego_lane_index_);
+  const std::string& lane = chain.lane_ids.front();
+  const int index = lanes_.index_of(lane, ego_lane_index_);
   if (index < 0) return true;  // lane change, reroute, or we drove off the line's lanes
   // The lanes ahead must still be the line's lanes (overlap compared).
   for (size_t k = 0; k < chain.lane_ids.size() && index + k < lanes_.lanes.size(); ++k)
     if (chain.lane_ids[k] != lanes_.lanes[index + k].lane_id) return true;
-  const auto path_s = lanes_.s_at(ego.lane_id, ego.lane_pos_m, index);
+  const auto path_s = lanes_.s_at(lane, ego.lane_pos_m, index);
   const double remaining = lanes_.length() - path_s.value_or(0.0);
   if (remaining >= options_.lookahead_m) return false;
   // Short of road ahead: worth rebuilding only if the lanes go on beyond the line.
@@ -39,7 +40,7 @@ void GuideLineTracker::rebuild(const EgoState& ego, const LaneChain& chain) {
   const double wanted = (ego.lane_pos_m - start_pos) + options_.lookahead_m + options_.extension_m;
   LaneSequence lanes = make_lane_sequence(chain.lane_ids, lookup_, start_pos, wanted);
   lanes.complete = chain.complete;
-  if (lanes.path.empty()) throw std::runtime_error("lane '" + ego.lane_id + "' has no usable shape");
+  if (lanes.path.empty()) throw std::runtime_error("lane '" + chain.lane_ids.front() + "' has no usable shape");
   // Where the lanes end (the route's end, where the ego leaves the network) the road is
   // continued straight: a horizon reaching past the end must not read it as a wall.
   road_ends_ = lanes.length() + 1.0 < wanted;
@@ -58,7 +59,7 @@ void GuideLineTracker::rebuild(const EgoState& ego, const LaneChain& chain) {
   // Continuing on the same lanes: start the new line where and as the old one is there,
   // so that curvature does not jump under the car (not after a lane change).
   std::optional<SmootherStartPose> start_pose;
-  if (!line_.empty() && lanes_.index_of(ego.lane_id) >= 0) {
+  if (!line_.empty() && lanes_.index_of(chain.lane_ids.front()) >= 0) {
     const Point2 p0 = lanes.path.points().front();
     const FrenetPoint f = line_.project(p0.x, p0.y, std::max(0.0, ego_s_ - options_.behind_m));
     if (std::abs(f.d) < kContinuationTolerance_m && f.s > 0.0 && f.s < line_.length()) {
@@ -82,17 +83,26 @@ void GuideLineTracker::rebuild(const EgoState& ego, const LaneChain& chain) {
 
 bool GuideLineTracker::update(const EgoState& ego) {
   const double reach = ego.lane_pos_m + options_.lookahead_m + options_.extension_m + lookup_(ego.lane_id).length_m;
-  const LaneChain chain = chain_lanes(ego.lane_id, ego.continuation_lanes, lookup_, ego.route_edges_ahead, reach);
+  LaneChain chain = chain_lanes(ego.lane_id, ego.continuation_lanes, lookup_, ego.route_edges_ahead, reach);
+  // A lane that does not lead on along the route (the ego must change lanes): follow the
+  // lane it must change to instead, from the same lane position.
+  if (!chain.complete && !ego.best_lane_id.empty() && ego.best_lane_id != ego.lane_id &&
+      lookup_(ego.best_lane_id).edge_id == lookup_(ego.lane_id).edge_id) {
+    LaneChain best =
+        chain_lanes(ego.best_lane_id, ego.best_continuation_lanes, lookup_, ego.route_edges_ahead, reach);
+    if (best.complete || best.lane_ids.size() > chain.lane_ids.size()) chain = std::move(best);
+  }
   bool rebuilt = false;
   if (needs_rebuild(ego, chain)) {
     rebuild(ego, chain);
     rebuilt = true;
   }
-  const int index = lanes_.index_of(ego.lane_id, ego_lane_index_);
+  const std::string& lane = chain.lane_ids.front();
+  const int index = lanes_.index_of(lane, ego_lane_index_);
   if (index >= 0) ego_lane_index_ = index;
   // The lane position gives a hint that keeps the projection on the right leg of a
   // U-turn; the projection itself is on the smoothed line.
-  const auto path_s = lanes_.s_at(ego.lane_id, ego.lane_pos_m, ego_lane_index_);
+  const auto path_s = lanes_.s_at(lane, ego.lane_pos_m, ego_lane_index_);
   const double hint = rebuilt || !path_s ? path_s.value_or(0.0) : *path_s;
   const FrenetPoint f = line_.project(ego.x, ego.y, hint);
   ego_s_ = f.s;

@@ -26,6 +26,7 @@ struct RunMetrics {
   std::optional<double> min_gap_m;  // none: never had a leader
   std::optional<double> min_ttc_s;  // none: never closing in on a leader
   std::map<std::string, int> rung_counts;
+  std::map<std::string, int> status_counts;  // Phase II plan status per planned step
   double solve_ms_p50 = 0.0;
   double solve_ms_p99 = 0.0;
   double solve_ms_max = 0.0;
@@ -42,6 +43,7 @@ class MetricsAccumulator {
   // and returns the completed row.
   StepRow add(StepRow row);
   void add_solver_ms(double ms) { solver_ms_.push_back(ms); }
+  void add_status(const std::string& status) { ++status_counts_[status]; }
   void add_distance(double metres) { distance_m_ += metres; }
 
   RunMetrics summary() const;
@@ -54,6 +56,7 @@ class MetricsAccumulator {
   std::vector<double> a_, jerk_, ac_, solve_ms_, solver_ms_;
   std::optional<double> min_gap_, min_ttc_;
   std::map<std::string, int> rung_counts_;
+  std::map<std::string, int> status_counts_;
   double first_t_ = 0.0;
   double last_t_ = 0.0;
 };

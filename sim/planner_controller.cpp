@@ -105,9 +105,16 @@ void PlannerController::ensure_planner(const ControlInput& input, const std::opt
                          (!stop_s || std::abs(*stop_s - *planner_stop_s_) < 0.5);
   if (planner_ && !input.line_rebuilt && same_stop) return;
   std::vector<SpeedLimitZone> zones = input.guide.speed_limit_zones();
+  // Phase II widens zones by one step's travel at top speed; the slow zone starts that far
+  // beyond the stop so the car is not made to crawl the last metres (the Stop task and
+  // the s bound stop it at the line).
+  const double zone_offset_m = limits_.v_max_mps * options_.dt_s + 0.5;
   if (stop_s && *stop_s > 0.0)
-    zones.push_back({*stop_s, *stop_s + options_.stop_zone_length_m, options_.stop_zone_speed_mps});
-  planner_ = std::make_unique<SpeedPlanner>(input.guide.line(), SpeedPlannerSettings{}, zones);
+    zones.push_back({*stop_s + zone_offset_m, *stop_s + zone_offset_m + options_.stop_zone_length_m,
+                     options_.stop_zone_speed_mps});
+  SpeedPlannerSettings settings;
+  settings.ac_margin_mps2 = std::max(settings.ac_margin_mps2, options_.ac_margin_mps2);
+  planner_ = std::make_unique<SpeedPlanner>(input.guide.line(), settings, zones);
   planner_stop_s_ = stop_s;
   // A new planner has no plan to warm-start from; s is the same only on the same line.
   if (input.line_rebuilt) have_plan_ = false;
@@ -137,6 +144,24 @@ ControlOutput PlannerController::control(const ControlInput& input) {
   }
   in.start.a = std::clamp(in.start.a, limits_.a_min_mps2, limits_.a_max_mps2);
 
+  if (stop_s) {
+    const double distance = *stop_s - in.start.s;
+    // Resting within the horizon is the Stop task; a farther stop is the envelope's slow
+    // zone (ensure_planner) and a bound on s.
+    if (distance <= 0.5 * in.start.v * in.horizon_s + 15.0) {
+      in.task = SpeedTask::Stop;
+      in.stop_s = std::max(*stop_s, in.start.s);
+      // The Stop task rests at the horizon's end; a horizon that always ends 8 s ahead
+      // keeps the arrival 8 s away (the car creeps). Shrink it towards the time a steady
+      // slow-down needs (2 d / v), so the arrival comes closer with every step.
+      const double time_to_stop = 2.0 * std::max(distance, 0.0) / std::max(in.start.v, 0.5);
+      in.horizon_s = std::clamp(time_to_stop + 1.0, options_.min_stop_horizon_s, options_.horizon_s);
+    } else {
+      // No speeding up towards a far stop: v_ref follows a gentle braking curve to it.
+      in.v_ref_mps = std::min(in.v_ref_mps, std::sqrt(2.0 * options_.stop_approach_decel_mps2 * distance));
+    }
+  }
+
   // Neighbours -> path-time graph -> s_free(t).
   TimeGrid grid;
   grid.t0_s = 0.0;
@@ -151,20 +176,17 @@ ControlOutput PlannerController::control(const ControlInput& input) {
                                                     in.start.s, in.start.v, predictions, grid, pt);
   in.s_min = graph.s_min;
   in.s_max = graph.s_max;
+  // Pass-ahead lower bounds make the car speed up to clear a vehicle that will enter
+  // behind it; in SUMO that vehicle yields (right of way, its own car following), and a
+  // lower bound that a later obstacle's upper bound contradicts forces a least-violation
+  // plan that accelerates into the conflict. Off unless asked for.
+  if (!options_.respect_pass_ahead) in.s_min.assign(in.s_min.size(), -kNlpInfinity);
 
   if (stop_s) {
-    const double distance = *stop_s - in.start.s;
-    // Resting within the horizon is the Stop task; a farther stop is the envelope's slow
-    // zone (ensure_planner) and a bound on s.
-    if (distance <= 0.5 * in.start.v * in.horizon_s + 15.0) {
-      in.task = SpeedTask::Stop;
-      in.stop_s = std::max(*stop_s, in.start.s);
-    }
-    // No speeding up towards a stop: v_ref follows a gentle braking curve to it.
-    in.v_ref_mps = std::min(in.v_ref_mps, std::sqrt(2.0 * options_.stop_approach_decel_mps2 * std::max(distance, 0.0)));
     for (auto& s_max : in.s_max) s_max = std::min(s_max, std::max(*stop_s, in.start.s));
     for (size_t i = 0; i < in.s_max.size(); ++i) in.s_min[i] = std::min(in.s_min[i], in.s_max[i]);
   }
+
 
   const std::string invalid = planner_->validate_input(in);
   PlanResult plan;
@@ -180,6 +202,7 @@ ControlOutput PlannerController::control(const ControlInput& input) {
   ControlOutput out;
   out.rung = to_string(plan.rung);
   out.solver_ms = plan.solve_ms;
+  out.status = to_string(plan.status);
   out.speed_mps = std::max(0.0, plan_at(plan.trajectory, input.step_s).v);
   out.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 

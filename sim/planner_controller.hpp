@@ -34,6 +34,11 @@ struct PlannerControllerOptions {
   double stop_zone_speed_mps = 0.3;
   double stop_zone_length_m = 5.0;
   double stop_approach_decel_mps2 = 1.0;  // v_ref <= sqrt(2 b d) at distance d to a stop
+  double min_stop_horizon_s = 3.0;        // the Stop task's horizon never gets shorter
+  // Centripetal rows plan for ac_max minus this: room for what the closed loop adds to
+  // a plan (re-plans as traffic appears, a rebuilt guide line's slightly other kappa).
+  double ac_margin_mps2 = 0.1;
+  bool respect_pass_ahead = false;  // keep the path-time graph's lower bounds on s
   double snapshot_period_s = 1.0;      // plans.csv / path_time.csv every this many seconds
   int speed_mode = kPlannerSpeedMode;
 };

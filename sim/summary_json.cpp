@@ -47,6 +47,7 @@ nlohmann::json to_json(const RunSummary& s) {
   j["min_ttc_s"] = number_or_null(m.min_ttc_s);
   j["collisions"] = s.collisions;
   j["rung_counts"] = m.rung_counts;
+  j["status_counts"] = m.status_counts;
   j["solve_ms_p50"] = finite(m.solve_ms_p50);
   j["solve_ms_p99"] = finite(m.solve_ms_p99);
   j["solve_ms_max"] = finite(m.solve_ms_max);

@@ -139,6 +139,12 @@ WorldSnapshot SumoWorldReader::read() {
     e.route_size = e.route_index + 1 + static_cast<int>(e.route_edges_ahead.size());
     e.allowed_speed_mps = ls::Vehicle::getAllowedSpeed(ego_id_);
     e.continuation_lanes = continuation_of(ego_id_, e.lane_id);
+    for (const auto& entry : ls::Vehicle::getBestLanes(ego_id_))
+      if (entry.bestLaneOffset == 0 && entry.allowsContinuation) {
+        e.best_lane_id = entry.laneID;
+        e.best_continuation_lanes = entry.continuationLanes;
+        break;
+      }
     last_route_index_ = e.route_index;
     last_route_size_ = e.route_size;
 

@@ -32,6 +32,10 @@ struct EgoState : VehicleState {
   int route_size = 0;
   double allowed_speed_mps = 0.0;  // lane speed limit x speed factor, as SUMO applies it
   double min_gap_m = 2.5;
+  // The lane of the current edge that continues along the route (SUMO's best lane,
+  // bestLaneOffset 0) and its continuation: where the ego must change to.
+  std::string best_lane_id;
+  std::vector<std::string> best_continuation_lanes;
 };
 
 // A neighbour, with the lanes it will drive (its own best-lane continuation and route).
