@@ -91,7 +91,7 @@ int plan_command(int argc, char** argv) {
       ("a0", po::value<double>(&in.start.a)->default_value(0.0), "initial acceleration, m/s^2")
       ("vref", po::value<double>(&in.v_ref_mps)->default_value(20.0), "reference (cruise) speed, m/s")
       ("horizon", po::value<double>(&in.horizon_s)->default_value(18.0), "planning horizon, s")
-      ("dt", po::value<double>(&in.dt_s)->default_value(0.1), "time step of the grid, s")
+      ("dt", po::value<double>(&in.dt_s)->default_value(0.1, "0.1"), "time step of the grid, s")
       ("preset", po::value<std::string>(&preset_name)->default_value("comfort"), "weights: comfort or sport")
       ("weights", po::value<std::string>(&weights_text),
        "override weights, e.g. jerk=2,ref_speed=0.1 (accel, jerk, centripetal, ref_speed, end_s, end_v, end_a)")
