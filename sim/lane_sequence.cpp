@@ -76,9 +76,9 @@ std::optional<double> LaneSequence::s_at(const std::string& lane_id, double lane
   if (i < 0) return std::nullopt;
   const LaneSpan& span = lanes[i];
   const double offset = (i == 0) ? first_lane_pos_m : 0.0;
-  const double usable = std::max(span.lane_length_m - offset, 1e-9);
-  const double u = std::clamp((lane_pos_m - offset) / usable, 0.0, 1.0);
-  return span.start_s + u * span.shape_length_m;
+  // The last lane may be cut short: scale lane positions, then clamp to the part kept.
+  const double along = std::max(lane_pos_m - offset, 0.0) * span.path_m_per_lane_m;
+  return span.start_s + std::min(along, span.shape_length_m);
 }
 
 double LaneSequence::speed_limit_at(double s) const {
@@ -168,6 +168,7 @@ LaneSequence make_lane_sequence(const std::vector<std::string>& lane_ids, const 
     span.start_s = s;
     span.shape_length_m = std::max(to - from, 0.0);
     span.lane_length_m = lane_length;
+    span.path_m_per_lane_m = scale;
     span.speed_limit_mps = info.max_speed_mps;
     span.internal = info.internal();
     seq.lanes.push_back(span);
@@ -182,6 +183,7 @@ LaneSequence make_lane_sequence(const std::vector<std::string>& lane_ids, const 
     for (auto& span : seq.lanes) {
       span.start_s *= ratio;
       span.shape_length_m *= ratio;
+      span.path_m_per_lane_m *= ratio;
     }
   }
   return seq;

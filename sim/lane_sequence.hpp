@@ -16,6 +16,7 @@ struct LaneSpan {
   double start_s = 0.0;         // arc length of the lane's first shape point on the polyline
   double shape_length_m = 0.0;  // length of its shape
   double lane_length_m = 0.0;   // SUMO's length (lane positions are in these units)
+  double path_m_per_lane_m = 1.0;  // path arc length per unit of lane position
   double speed_limit_mps = 0.0;
   bool internal = false;
 };

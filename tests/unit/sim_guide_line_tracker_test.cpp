@@ -1,0 +1,150 @@
+// The guide line is built once per lane sequence and reused while the ego drives along
+// it; it is rebuilt on a lane change or near its end, with a route distance that goes
+// on continuously. Real Phase I on a hand-made two-lane road with a bend (no SUMO).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "sim/closed_loop.hpp"
+#include "sim/guide_line_tracker.hpp"
+
+namespace inlane::sim {
+namespace {
+
+// Two parallel lanes "r_0" (y = 0) and "r_1" (y = 3.2) of a 300 m road, then a bend of
+// radius 50 m to the left into "b_0"/"b_1" (200 m), lane-keeping links only.
+class TwoLaneRoad {
+ public:
+  TwoLaneRoad() {
+    for (int lane = 0; lane < 2; ++lane) {
+      const double y = 3.2 * lane;
+      const std::string r = "r_" + std::to_string(lane), b = "b_" + std::to_string(lane);
+      add(r, "r", {{0, y}, {300, y}}, 300.0, {{b, ""}});
+      std::vector<Point2> bend;
+      const double radius = 50.0 - y;
+      for (int k = 0; k <= 40; ++k) {
+        const double phi = -M_PI / 2 + k * (M_PI / 2) / 40;
+        bend.push_back({300 + radius * std::cos(phi), 50 + radius * std::sin(phi)});
+      }
+      for (int k = 1; k <= 10; ++k) bend.push_back({300 + radius, 50 + 10.0 * k});
+      double length = 0;
+      for (size_t i = 1; i < bend.size(); ++i)
+        length += std::hypot(bend[i].x - bend[i - 1].x, bend[i].y - bend[i - 1].y);
+      add(b, "b", bend, length, {});
+    }
+  }
+  LaneLookup lookup() const {
+    return [this](const std::string& id) -> const LaneInfo& { return lanes_.at(id); };
+  }
+
+ private:
+  void add(const std::string& id, const std::string& edge, std::vector<Point2> shape, double length,
+           std::vector<LaneLink> links) {
+    LaneInfo info;
+    info.id = id;
+    info.edge_id = edge;
+    info.shape = std::move(shape);
+    info.length_m = length;
+    info.max_speed_mps = 20.0;
+    info.links = std::move(links);
+    lanes_[id] = info;
+  }
+  std::map<std::string, LaneInfo> lanes_;
+};
+
+EgoState ego_at(const std::string& lane, double x, double y) {
+  EgoState e;
+  e.id = "ego";
+  e.lane_id = lane;
+  e.lane_pos_m = x;
+  e.x = x;
+  e.y = y;
+  e.continuation_lanes = {lane, lane == "r_0" ? "b_0" : "b_1"};
+  e.route_edges_ahead = {"b"};
+  return e;
+}
+
+GuideLineTrackerOptions short_lookahead() {
+  GuideLineTrackerOptions options;
+  options.lookahead_m = 150.0;
+  options.extension_m = 100.0;
+  return options;
+}
+
+TEST(GuideLineTracker, BuildsOnceWhileTheEgoDrivesAlong) {
+  TwoLaneRoad road;
+  int builds = 0;
+  const GuideLineBuilder counting = [&](const std::vector<Point2>& p, const std::optional<SmootherStartPose>& s) {
+    ++builds;
+    return phase_one_builder()(p, s);
+  };
+  GuideLineTracker tracker(short_lookahead(), counting, road.lookup());
+  EXPECT_TRUE(tracker.update(ego_at("r_0", 10.0, 0.0)));
+  EXPECT_TRUE(tracker.ready());
+  EXPECT_GE(tracker.line().length(), 10.0 + 150.0);
+  double last_s = tracker.ego_s();
+  for (double x = 20.0; x <= 80.0; x += 10.0) {
+    EXPECT_FALSE(tracker.update(ego_at("r_0", x, 0.0))) << x;
+    EXPECT_NEAR(tracker.ego_s() - last_s, 10.0, 0.05);
+    EXPECT_NEAR(tracker.ego_lateral_m(), 0.0, 0.15);
+    last_s = tracker.ego_s();
+  }
+  EXPECT_EQ(builds, 1);
+  EXPECT_EQ(tracker.builds(), 1);
+}
+
+TEST(GuideLineTracker, RebuildsNearTheEndWithContinuousRouteDistance) {
+  TwoLaneRoad road;
+  GuideLineTracker tracker(short_lookahead(), phase_one_builder(), road.lookup());
+  tracker.update(ego_at("r_0", 0.0, 0.0));
+  double previous_route_s = tracker.route_offset_m() + tracker.ego_s();
+  int rebuilds = 0;
+  for (double x = 5.0; x <= 295.0; x += 5.0) {
+    if (tracker.update(ego_at("r_0", x, 0.0))) ++rebuilds;
+    const double route_s = tracker.route_offset_m() + tracker.ego_s();
+    // Within the smoother's knot deviation (0.1 m): knots and line start may move that much.
+    EXPECT_NEAR(route_s - previous_route_s, 5.0, 0.15) << "at x = " << x;
+    previous_route_s = route_s;
+    EXPECT_GE(tracker.line().length() - tracker.ego_s(), 150.0 - 5.0) << "at x = " << x << " builds " << tracker.builds();
+  }
+  EXPECT_GE(rebuilds, 1);
+  // The bend's curvature (1/50) shows on the line ahead.
+  double kappa_max = 0.0;
+  for (double s = tracker.ego_s(); s < tracker.line().length(); s += 1.0)
+    kappa_max = std::max(kappa_max, std::abs(tracker.line().kappa(s)));
+  EXPECT_NEAR(kappa_max, 1.0 / 50.0, 0.004);
+}
+
+TEST(GuideLineTracker, RebuildsOnALaneChange) {
+  TwoLaneRoad road;
+  GuideLineTracker tracker(short_lookahead(), phase_one_builder(), road.lookup());
+  tracker.update(ego_at("r_0", 50.0, 0.0));
+  EXPECT_TRUE(tracker.update(ego_at("r_1", 52.0, 3.2)));
+  EXPECT_EQ(tracker.lanes().lanes.front().lane_id, "r_1");
+  EXPECT_NEAR(tracker.ego_lateral_m(), 0.0, 0.15);
+  EXPECT_FALSE(tracker.update(ego_at("r_1", 60.0, 3.2)));
+}
+
+TEST(GuideLineTracker, LineGoesOnStraightPastTheRouteEnd) {
+  TwoLaneRoad road;
+  GuideLineTracker tracker(short_lookahead(), phase_one_builder(), road.lookup());
+  // From 250 m on r_0 the road has 50 m + the bend (~88 m) left: less than lookahead.
+  tracker.update(ego_at("r_0", 250.0, 0.0));
+  EXPECT_TRUE(tracker.road_ends_on_line());
+  EXPECT_GE(tracker.line().length() - tracker.ego_s(), 150.0);
+}
+
+TEST(GuideLineTracker, SpeedLimitZonesCoverTheLine) {
+  TwoLaneRoad road;
+  GuideLineTracker tracker(short_lookahead(), phase_one_builder(), road.lookup());
+  tracker.update(ego_at("r_0", 10.0, 0.0));
+  const auto zones = tracker.speed_limit_zones();
+  ASSERT_FALSE(zones.empty());
+  EXPECT_DOUBLE_EQ(zones.front().s_begin_m, 0.0);
+  EXPECT_GE(zones.back().s_end_m, tracker.line().length() - 1e-9);
+  EXPECT_DOUBLE_EQ(tracker.speed_limit_at(tracker.ego_s()), 20.0);
+}
+
+}  // namespace
+}  // namespace inlane::sim
