@@ -24,6 +24,20 @@ MotionState step_constant_jerk(const MotionState& x, double jerk, double dt) {
   return next;
 }
 
+bool can_release_brake_in_time(const MotionState& start, const SpeedLimits& limits, double dt) {
+  constexpr double kSpeedTolerance = 1e-6;  // what Ipopt's bound handling absorbs anyway
+  double v = start.v, a = start.a;
+  // Releasing at full jerk keeps the most speed at every grid point; a grows by at
+  // least jerk_max dt per step, so this ends after about -a0 / (jerk_max dt) steps.
+  while (a < 0.0 && limits.jerk_max_mps3 > 0.0 && dt > 0.0) {
+    const double a_next = std::min(limits.a_max_mps2, a + limits.jerk_max_mps3 * dt);
+    v += 0.5 * (a + a_next) * dt;
+    a = a_next;
+    if (v < -kSpeedTolerance) return false;
+  }
+  return true;
+}
+
 std::vector<TrajectoryPoint> braking_profile(const MotionState& start, const SpeedLimits& limits,
                                              double dt, int num_points) {
   std::vector<TrajectoryPoint> out;

@@ -23,6 +23,11 @@ struct MotionState {
 std::vector<TrajectoryPoint> braking_profile(const MotionState& start, const SpeedLimits& limits,
                                              double dt_s, int num_points);
 
+// Whether some jerk-limited motion from `start` keeps v >= 0 at every grid point: with
+// a0 < 0 the braking must be released at jerk_max, and the speed lost meanwhile must not
+// exceed v0. When it does, no plan within the limits exists (v >= 0 is a hard bound).
+bool can_release_brake_in_time(const MotionState& start, const SpeedLimits& limits, double dt_s);
+
 // One constant-jerk step of the paper's continuity equations.
 MotionState step_constant_jerk(const MotionState& state, double jerk, double dt_s);
 

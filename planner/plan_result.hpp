@@ -13,7 +13,8 @@ enum class Rung { Ipopt, Slsqp, Braking };
 enum class PlanStatus {
   Optimal,         // a solver converged and every constraint holds (no slack used)
   LeastViolation,  // infeasible start: the solver minimised the (L1) violation; slack used
-  Fallback,        // both solvers disabled or failed: the braking profile
+  Fallback,        // both solvers disabled or failed, or a start no plan within the
+                   // limits can follow (see message): the braking profile
   InvalidInput,    // validate_input() refused the input; no trajectory
 };
 

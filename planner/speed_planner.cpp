@@ -135,10 +135,13 @@ IpoptSettings SpeedPlannerSettings::default_ipopt() {
 
 IpoptSettings SpeedPlannerSettings::default_ipopt_warm() {
   IpoptSettings s = default_ipopt();
-  s.string_options.push_back({"warm_start_init_point", "yes"});
+  // Warm: the monotone barrier from a small mu. The adaptive strategy's quality-function
+  // oracle spends several extra linear solves per iteration (about three quarters of the
+  // time of a warm replan) and saves no iterations from a start this close.
+  s.string_options = {{"mu_strategy", "monotone"}, {"warm_start_init_point", "yes"}};
   s.numeric_options.push_back({"warm_start_bound_push", 1e-6});
   s.numeric_options.push_back({"warm_start_mult_bound_push", 1e-6});
-  s.numeric_options.push_back({"mu_init", 1e-4});
+  s.numeric_options.push_back({"mu_init", 1e-5});
   return s;
 }
 
@@ -300,6 +303,11 @@ PlanResult SpeedPlanner::solve(const SpeedPlannerInput& input, const std::vector
   }
   def.initial_states = states_of(guess);
 
+  // v >= 0 is a hard bound (never softened): from a start that cannot release its
+  // braking in time (e.g. SUMO braked harder than planned, just before standstill) no
+  // solver can succeed, and proving infeasibility costs them hundreds of milliseconds.
+  const bool start_admits_plan = can_release_brake_in_time(input.start, input.limits, input.dt_s);
+
   // Braking is the slowest motion: if even it breaks a constraint, the start is
   // infeasible and the problem is solved softened (least violation).
   const auto brake = braking_profile(input.start, input.limits, input.dt_s, n);
@@ -325,7 +333,12 @@ PlanResult SpeedPlanner::solve(const SpeedPlannerInput& input, const std::vector
   };
 
   bool solved = false;
-  if (settings_.use_ipopt) {
+  if (!start_admits_plan) {
+    std::ostringstream why;
+    why << "start v = " << input.start.v << " m/s, a = " << input.start.a
+        << " m/s^2 cannot release its braking within the jerk limit before v < 0: no plan within the limits; ";
+    notes << why.str();
+  } else if (settings_.use_ipopt) {
     for (int attempt = 0; attempt < 2 && !solved; ++attempt) {
       SpeedProblem problem(def);
       std::optional<SolveResult> warm_start;
@@ -367,7 +380,9 @@ PlanResult SpeedPlanner::solve(const SpeedPlannerInput& input, const std::vector
     notes << "ipopt disabled; ";
   }
 
-  if (!solved && settings_.use_slsqp) {
+  if (!start_admits_plan) {
+    // straight to the braking profile (it holds the car at rest where v would turn negative)
+  } else if (!solved && settings_.use_slsqp) {
     SpeedProblem problem(def);
     SpeedCondensedProblem condensed(problem);
     const SolveResult r = solve_slsqp(condensed, settings_.slsqp);

@@ -6,6 +6,7 @@
 // Counters: iterations of the solver, solver_ms (inside the solver), total_ms (plan()).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "planner/guide_line_smoother.hpp"
@@ -107,12 +108,13 @@ BENCHMARK(BM_IpoptWarmReplanAfterCold)->Arg(41)->Arg(81)->Arg(181)->Unit(benchma
 // The closed loop: every timed iteration is one replan, 0.1 s after the previous one,
 // from the state it reached (as the car would drive it); back to the start, untimed,
 // once past the U-turn.
-void BM_IpoptClosedLoopReplan(benchmark::State& state) {
-  const auto start = paper_input(static_cast<int>(state.range(0)));
+void closed_loop_replans(benchmark::State& state, SpeedPreset preset) {
+  auto start = paper_input(static_cast<int>(state.range(0)));
+  start.weights = preset_weights(preset);
   SpeedPlanner planner(uturn());
   PlanResult r = planner.plan(start);
   auto in = start;
-  int iterations = 0, replans = 0;
+  int iterations = 0, replans = 0, max_iterations = 0;
   for (auto _ : state) {
     if (in.start.s > fixtures::uturn_line().arc_end_s() + 20.0) {
       state.PauseTiming();
@@ -124,10 +126,18 @@ void BM_IpoptClosedLoopReplan(benchmark::State& state) {
     r = planner.replan(in, in.dt_s);
     if (r.rung != Rung::Ipopt || r.status != PlanStatus::Optimal) state.SkipWithError(("replan failed: " + r.message).c_str());
     iterations += r.iterations;
+    max_iterations = std::max(max_iterations, r.iterations);
     ++replans;
   }
   state.counters["mean_iterations"] = replans ? static_cast<double>(iterations) / replans : 0.0;
+  state.counters["max_iterations"] = max_iterations;
 }
+
+void BM_IpoptClosedLoopReplan(benchmark::State& state) { closed_loop_replans(state, SpeedPreset::Comfort); }
 BENCHMARK(BM_IpoptClosedLoopReplan)->Arg(81)->Unit(benchmark::kMillisecond);
+
+// The same with the sport preset, which rides its acceleration and jerk bounds.
+void BM_IpoptClosedLoopReplanSport(benchmark::State& state) { closed_loop_replans(state, SpeedPreset::Sport); }
+BENCHMARK(BM_IpoptClosedLoopReplanSport)->Arg(81)->Unit(benchmark::kMillisecond);
 
 }  // namespace

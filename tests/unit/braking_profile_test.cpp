@@ -70,6 +70,31 @@ TEST(BrakingProfile, UnstoppableStartStandsStillInsteadOfRollingBack) {
   EXPECT_EQ(traj.back().a, 0.0);
 }
 
+// Releasing a = -4 at jerk 4 on a 0.1 s grid takes 1 s and sheds exactly 2 m/s.
+TEST(BrakingProfile, BrakeReleaseInTimeKnownAnswer) {
+  const SpeedLimits lim;
+  EXPECT_FALSE(can_release_brake_in_time({0.0, 1.85, -4.0}, lim, kDt));
+  EXPECT_FALSE(can_release_brake_in_time({0.0, 1.99, -4.0}, lim, kDt));
+  EXPECT_TRUE(can_release_brake_in_time({0.0, 2.0, -4.0}, lim, kDt));
+  EXPECT_TRUE(can_release_brake_in_time({0.0, 2.1, -4.0}, lim, kDt));
+  EXPECT_TRUE(can_release_brake_in_time({0.0, 0.0, 0.0}, lim, kDt));
+  EXPECT_TRUE(can_release_brake_in_time({0.0, 0.0, 1.0}, lim, kDt));
+  // On the grid: a = -0.1 released in one step ends at +0.3 with v = +0.01; -0.5 cannot.
+  EXPECT_TRUE(can_release_brake_in_time({0.0, 0.0, -0.1}, lim, kDt));
+  EXPECT_FALSE(can_release_brake_in_time({0.0, 0.0, -0.5}, lim, kDt));
+  // It agrees with the braking profile: a start it accepts brakes to rest without the
+  // profile having to hold the car (which would break continuity).
+  for (double v0 = 0.0; v0 <= 3.0; v0 += 0.25) {
+    const MotionState start{0.0, v0, -3.0};
+    if (!can_release_brake_in_time(start, lim, kDt)) continue;
+    const auto traj = braking_profile(start, lim, kDt, 41);
+    for (size_t i = 0; i + 1 < traj.size(); ++i) {
+      const MotionState next = step_constant_jerk({traj[i].s, traj[i].v, traj[i].a}, traj[i].jerk, kDt);
+      EXPECT_NEAR(next.v, traj[i + 1].v, 1e-6) << "v0 " << v0 << " step " << i;
+    }
+  }
+}
+
 TEST(BrakingProfile, ShortHorizonStillBrakesAsHardAsAllowed) {
   const SpeedLimits lim;
   const auto traj = braking_profile({0.0, 25.0, 1.0}, lim, kDt, 31);

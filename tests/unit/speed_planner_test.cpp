@@ -166,6 +166,31 @@ TEST(SpeedPlanner, RandomStartsGiveFeasibleOrFlaggedPlans) {
   EXPECT_GT(optimal, kCases / 2);
 }
 
+// SUMO braked harder than planned just before standstill: v = 1.85 with a = -4 cannot
+// release the brake (1 s at jerk 4, 2 m/s) before v < 0, a hard bound. No solver can
+// succeed, so none is run: the braking profile at once, flagged and explained.
+TEST(SpeedPlanner, StartThatCannotReleaseItsBrakeGoesStraightToBraking) {
+  SpeedPlanner planner(uturn());
+  for (const SpeedPreset preset : {SpeedPreset::Comfort, SpeedPreset::Sport}) {
+    auto in = cruise(kClosedLoopHorizon, {40.0, 1.85, -4.0});
+    in.weights = preset_weights(preset);
+    const PlanResult r = planner.plan(in);
+    EXPECT_EQ(r.rung, Rung::Braking) << r.message;
+    EXPECT_EQ(r.status, PlanStatus::Fallback) << r.message;
+    EXPECT_EQ(r.iterations, 0);
+    EXPECT_EQ(r.solve_ms, 0.0);  // no solver ran
+    EXPECT_NE(r.message.find("cannot release its braking"), std::string::npos) << r.message;
+    ASSERT_EQ(static_cast<int>(r.trajectory.size()), in.num_points());
+    for (const auto& p : r.trajectory) EXPECT_GE(p.v, 0.0) << p.t;
+    EXPECT_EQ(r.trajectory.back().v, 0.0);
+    // A replan from a start that can release in time is solved again.
+    in.start = {40.0, 2.5, -4.0};
+    const PlanResult next = planner.replan(in, kDt);
+    EXPECT_EQ(next.rung, Rung::Ipopt) << next.message;
+    EXPECT_EQ(next.status, PlanStatus::Optimal) << next.message;
+  }
+}
+
 // The plan executed for one step, as the car would (constant jerk).
 MotionState after_one_step(const PlanResult& plan) {
   const TrajectoryPoint& p = plan.trajectory[1];
