@@ -9,6 +9,7 @@ namespace inlane::sim {
 std::string csv_number(double value) {
   if (std::isnan(value)) return "0";  // never reached from the loop; never write "nan"
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  if (value == 0.0) return "0";  // no "-0"
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.10g", value);
   return buffer;

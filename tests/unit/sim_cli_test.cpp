@@ -134,4 +134,30 @@ TEST_F(SimCli, SumoErrorsEndTheRunWithSumosMessage) {
   EXPECT_NE(summary["reason"].get<std::string>().find("SUMO"), std::string::npos) << summary["reason"];
 }
 
+TEST_F(SimCli, EgoTeleportedBySumoIsAnIncompleteRunWithItsRows) {
+  // A car parked on the single lane of the U-turn net blocks the ego; SUMO teleports a
+  // vehicle that waits longer than --time-to-teleport.
+  const fs::path routes = dir_ / "blocked.rou.xml";
+  std::ofstream(routes) << R"(<routes>
+  <vType id="t" sigma="0" speedFactor="1" speedDev="0"/>
+  <route id="r" edges="uturn runout"/>
+  <vehicle id="parked" type="t" route="r" depart="0" departPos="40" departSpeed="0">
+    <stop lane="uturn_0" endPos="45" duration="1000"/>
+  </vehicle>
+  <vehicle id="ego" type="t" route="r" depart="0" departPos="0" departSpeed="5"/>
+</routes>)";
+  const fs::path config = dir_ / "blocked.sumocfg";
+  std::ofstream(config) << "<configuration><input><net-file value=\"" << (repo_root() / "nets" / "uturn.net.xml").string()
+                        << "\"/><route-files value=\"" << routes.string() << "\"/></input></configuration>\n";
+  const Result r = run("--config " + config.string() + " --controller sumo --end 60 --out " + out_dir() +
+                       " -- --seed 42 --time-to-teleport 3 --no-warnings");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const fs::path dir(out_dir());
+  const auto summary = nlohmann::json::parse(slurp(dir / "summary.json"));
+  EXPECT_FALSE(summary["complete"].get<bool>());
+  EXPECT_NE(summary["reason"].get<std::string>().find("teleported"), std::string::npos) << summary["reason"];
+  EXPECT_GT(count_lines(dir / "steps.csv"), 10);  // the rows before it are kept
+  EXPECT_EQ(summary["steps"].get<int>(), count_lines(dir / "steps.csv") - 1);
+}
+
 }  // namespace
