@@ -7,8 +7,10 @@
 namespace inlane {
 
 // The fallback chain, in order: Ipopt, then NLopt SLSQP on the condensed problem, then
-// a jerk-limited braking profile that is feasible by construction.
-enum class Rung { Ipopt, Slsqp, Braking };
+// a jerk-limited braking profile that is feasible by construction. PreviousPlan comes
+// between Ipopt and SLSQP only for an online replan whose time budget ran out: the
+// previous plan's jerks replayed from the current state, used when they keep every limit.
+enum class Rung { Ipopt, Slsqp, Braking, PreviousPlan };
 
 enum class PlanStatus {
   Optimal,         // a solver converged and every constraint holds (no slack used)
@@ -16,6 +18,8 @@ enum class PlanStatus {
   Fallback,        // both solvers disabled or failed, or a start no plan within the
                    // limits can follow (see message): the braking profile
   InvalidInput,    // validate_input() refused the input; no trajectory
+  Feasible,        // the replan's time budget ran out: a plan that keeps every constraint
+                   // but is not optimal (Ipopt's last iterate, or the previous plan)
 };
 
 inline const char* to_string(Rung rung) {
@@ -23,6 +27,7 @@ inline const char* to_string(Rung rung) {
     case Rung::Ipopt: return "ipopt";
     case Rung::Slsqp: return "slsqp";
     case Rung::Braking: return "braking";
+    case Rung::PreviousPlan: return "previous_plan";
   }
   return "unknown";
 }
@@ -33,6 +38,7 @@ inline const char* to_string(PlanStatus status) {
     case PlanStatus::LeastViolation: return "least_violation";
     case PlanStatus::Fallback: return "fallback";
     case PlanStatus::InvalidInput: return "invalid_input";
+    case PlanStatus::Feasible: return "feasible";
   }
   return "unknown";
 }

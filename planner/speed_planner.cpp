@@ -8,6 +8,7 @@
 
 #include "planner/braking_profile.hpp"
 #include "planner/speed_condensed_problem.hpp"
+#include "planner/speed_previous_plan.hpp"
 #include "planner/speed_problem_guess.hpp"
 
 namespace inlane {
@@ -17,23 +18,25 @@ constexpr int kMaxPoints = 20001;
 
 bool finite(double x) { return std::isfinite(x); }
 
-// The previous plan's constant-jerk motion sampled at elapsed + i dt; beyond its end
-// the last speed is held. Point 0 is replaced by the measured state.
+// The previous plan's constant-jerk motion at time t; beyond its end the last speed is
+// held.
+MotionState previous_plan_at(const std::vector<TrajectoryPoint>& prev, double t, double dt) {
+  const double prev_dt = prev.size() > 1 ? prev[1].t - prev[0].t : dt;
+  const int m = static_cast<int>(std::floor(t / prev_dt + 1e-9));
+  if (m + 1 < static_cast<int>(prev.size())) {
+    const TrajectoryPoint& p = prev[std::max(0, m)];
+    return step_constant_jerk({p.s, p.v, p.a}, p.jerk, t - p.t);
+  }
+  const TrajectoryPoint& p = prev.back();
+  return {p.s + p.v * (t - p.t), p.v, 0.0};
+}
+
+// The previous plan sampled at elapsed + i dt. Point 0 is replaced by the measured state.
 std::vector<TrajectoryPoint> shifted(const std::vector<TrajectoryPoint>& prev, double elapsed_s,
                                      const MotionState& start, double dt, int n) {
   std::vector<TrajectoryPoint> out(n);
-  const double prev_dt = prev.size() > 1 ? prev[1].t - prev[0].t : dt;
   for (int i = 0; i < n; ++i) {
-    const double t = elapsed_s + i * dt;
-    const int m = static_cast<int>(std::floor(t / prev_dt + 1e-9));
-    MotionState x;
-    if (m + 1 < static_cast<int>(prev.size())) {
-      const TrajectoryPoint& p = prev[std::max(0, m)];
-      x = step_constant_jerk({p.s, p.v, p.a}, p.jerk, t - p.t);
-    } else {
-      const TrajectoryPoint& p = prev.back();
-      x = {p.s + p.v * (t - p.t), p.v, 0.0};
-    }
+    const MotionState x = previous_plan_at(prev, elapsed_s + i * dt, dt);
     out[i] = {i * dt, x.s, std::max(0.0, x.v), x.a, 0.0};
   }
   out[0] = {0.0, start.s, start.v, start.a, 0.0};
@@ -97,6 +100,17 @@ double fastest_arrival_s(const SpeedPlannerInput& in, const CurvatureFunction& c
     t += ds / v_mean;
   }
   return t;
+}
+
+// A budgeted solver still gets this long (its set-up alone takes about a millisecond).
+constexpr double kMinSolverTimeS = 1e-3;
+// Largest violation of a plan that was stopped early and is still called feasible
+// (Ipopt's constr_viol_tol).
+constexpr double kFeasibleTolerance = 1e-6;
+
+// Ipopt stopped by its time or iteration limit (not by trouble with the problem).
+bool stopped_early(const SolveResult& r) {
+  return r.status == "Maximum_CpuTime_Exceeded" || r.status == "Maximum_Iterations_Exceeded";
 }
 
 double elapsed_ms(std::chrono::steady_clock::time_point since) {
@@ -286,6 +300,16 @@ PlanResult SpeedPlanner::solve(const SpeedPlannerInput& input, const std::vector
   const int n = def.num_points;
 
   // Starting point: the previous plan shifted, or the envelope followed.
+  // A start off the previous plan (SUMO clipped the command, a measured acceleration)
+  // makes its multipliers mislead: from them the monotone barrier needs up to ~150
+  // iterations. Then only the shifted states are reused, with the cold settings.
+  bool start_on_previous_plan = false;
+  if (warm) {
+    const MotionState predicted = previous_plan_at(*warm, elapsed_s, input.dt_s);
+    start_on_previous_plan = std::abs(predicted.s - input.start.s) <= settings_.warm_start_tolerance.s_m &&
+                             std::abs(predicted.v - input.start.v) <= settings_.warm_start_tolerance.v_mps &&
+                             std::abs(predicted.a - input.start.a) <= settings_.warm_start_tolerance.a_mps2;
+  }
   std::vector<TrajectoryPoint> guess;
   if (warm) {
     guess = shifted(*warm, elapsed_s, input.start, input.dt_s, n);
@@ -332,6 +356,12 @@ PlanResult SpeedPlanner::solve(const SpeedPlannerInput& input, const std::vector
                         : PlanStatus::Optimal;
   };
 
+  // Online replans may have a time budget: each solver gets what is left of it.
+  const bool budgeted = warm != nullptr && settings_.replan_budget_ms > 0.0;
+  const auto budget_left_s = [&] {
+    return std::max(kMinSolverTimeS, (settings_.replan_budget_ms - elapsed_ms(t_begin)) / 1000.0);
+  };
+
   bool solved = false;
   if (!start_admits_plan) {
     std::ostringstream why;
@@ -343,7 +373,7 @@ PlanResult SpeedPlanner::solve(const SpeedPlannerInput& input, const std::vector
       SpeedProblem problem(def);
       std::optional<SolveResult> warm_start;
       const int shift = static_cast<int>(std::lround(elapsed_s / input.dt_s));
-      if (warm && attempt == 0 && last_ipopt_ && last_soft_ == def.soft &&
+      if (warm && start_on_previous_plan && attempt == 0 && last_ipopt_ && last_soft_ == def.soft &&
           std::abs(elapsed_s - shift * input.dt_s) < 1e-6 &&
           static_cast<int>(last_ipopt_->x.size()) == problem.num_variables() &&
           static_cast<int>(last_ipopt_->lambda.size()) == problem.num_constraints()) {
@@ -361,14 +391,44 @@ PlanResult SpeedPlanner::solve(const SpeedPlannerInput& input, const std::vector
         ws.z_upper = shift_blocks(ws.z_upper, state_blocks, state_rows, n, shift);
         warm_start = std::move(ws);
       }
-      const SolveResult r = warm_start ? solve_ipopt(problem, settings_.ipopt_warm, &*warm_start)
-                                       : solve_ipopt(problem, settings_.ipopt);
+      IpoptSettings ipopt = warm_start ? settings_.ipopt_warm : settings_.ipopt;
+      if (budgeted) ipopt.max_cpu_s = std::min(ipopt.max_cpu_s, budget_left_s());
+      const SolveResult r = solve_ipopt(problem, ipopt, warm_start ? &*warm_start : nullptr);
       result.solve_ms += r.solve_ms;
       if (r.success) {
         finish(problem, r.x, Rung::Ipopt, r.iterations);
         last_ipopt_ = r;
         last_soft_ = def.soft;
         solved = true;
+      } else if (budgeted && stopped_early(r)) {
+        // Out of time: Ipopt's last iterate if it keeps every constraint, else the previous
+        // plan replayed from here if it does, else the next rung.
+        last_ipopt_.reset();
+        notes << describe(r) << " (budget " << settings_.replan_budget_ms << " ms)";
+        if (!def.soft && r.max_violation <= kFeasibleTolerance) {
+          finish(problem, r.x, Rung::Ipopt, r.iterations);
+          result.status = PlanStatus::Feasible;
+          notes << ": its last iterate is feasible; ";
+          solved = true;
+        } else if (!def.soft) {
+          const double tail_decel = std::min(settings_.envelope.decel_mps2, -input.limits.a_min_mps2);
+          const auto replay =
+              replay_previous_plan(*warm, elapsed_s, input.start, input.limits, input.dt_s, n, tail_decel);
+          std::vector<double> x(problem.num_variables(), 0.0);
+          const std::vector<double> states = states_of(replay);
+          std::copy(states.begin(), states.end(), x.begin());
+          if (max_violation(problem, x) <= kFeasibleTolerance) {
+            finish(problem, x, Rung::PreviousPlan, 0);
+            result.status = PlanStatus::Feasible;
+            notes << ": its last iterate is infeasible, the previous plan replayed from here keeps every limit; ";
+            solved = true;
+          } else {
+            notes << ": neither its last iterate nor the previous plan keeps every limit; ";
+          }
+        } else {
+          notes << "; ";
+        }
+        break;
       } else {
         notes << describe(r) << (def.soft ? "" : " (hard)") << "; ";
         last_ipopt_.reset();
@@ -385,7 +445,9 @@ PlanResult SpeedPlanner::solve(const SpeedPlannerInput& input, const std::vector
   } else if (!solved && settings_.use_slsqp) {
     SpeedProblem problem(def);
     SpeedCondensedProblem condensed(problem);
-    const SolveResult r = solve_slsqp(condensed, settings_.slsqp);
+    SlsqpSettings slsqp = settings_.slsqp;
+    if (budgeted) slsqp.max_time_s = std::min(slsqp.max_time_s, budget_left_s());
+    const SolveResult r = solve_slsqp(condensed, slsqp);
     result.solve_ms += r.solve_ms;
     if (r.success) {
       finish(problem, condensed.full_point(r.x.data()), Rung::Slsqp, r.iterations);

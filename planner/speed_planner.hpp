@@ -49,17 +49,33 @@ struct SpeedPlannerInput {
 
 enum class SolverChoice { Ipopt, Slsqp };
 
+// How far the start of a replan may be from where the previous plan said the car would
+// be for the previous solve's multipliers to be reused (warm_start_init_point).
+struct WarmStartTolerance {
+  double s_m = 0.05;
+  double v_mps = 0.02;
+  double a_mps2 = 0.05;
+};
+
 struct SpeedPlannerSettings {
   bool use_ipopt = true;  // the first rung
   bool use_slsqp = true;  // the second rung (condensed problem)
   IpoptSettings ipopt = default_ipopt();
   IpoptSettings ipopt_warm = default_ipopt_warm();
+  WarmStartTolerance warm_start_tolerance;
   SlsqpSettings slsqp = default_slsqp();
   SpeedEnvelopeOptions envelope;
   // The centripetal rows use ac_max minus this, so that the constant-jerk motion also
   // stays under ac_max between grid points.
   double ac_margin_mps2 = 0.02;
   double slack_weight = 1e4;
+  // Online replans (replan() with a previous plan): wall-time budget for the whole call,
+  // 0 for none. When Ipopt runs out of it, the plan is its last iterate if that keeps
+  // every constraint, else the previous plan replayed from the current state if that
+  // does (Rung::PreviousPlan), both with PlanStatus::Feasible, else SLSQP with what is
+  // left, else braking. Ipopt's limit is CPU time, which equals wall time when not
+  // preempted.
+  double replan_budget_ms = 0.0;
   // LeastViolation: summed slack and the largest violation of the real limits (without
   // the between-grid margins) both above this.
   double slack_tolerance = 1e-4;

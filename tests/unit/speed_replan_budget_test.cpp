@@ -1,0 +1,153 @@
+// Online replans with a time budget: when Ipopt stops early, the plan is its last iterate
+// if feasible, else the previous plan replayed from the current state if feasible, else
+// the next rung; every such plan says so. Ipopt's iteration limit stands in for the
+// clock here (the same stop, but deterministic).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+#include "planner/guide_line_smoother.hpp"
+#include "planner/speed_planner.hpp"
+#include "planner/speed_previous_plan.hpp"
+#include "tests/fixtures/uturn.hpp"
+#include "tests/unit/speed_plan_checks.hpp"
+
+namespace inlane {
+namespace {
+
+constexpr double kDt = 0.1;
+constexpr double kHorizon = 8.0;
+constexpr double kTol = 1e-5;
+
+const GuideLine& uturn() {
+  static const GuideLine line = [] {
+    SmoothResult r = smooth_guide_line(fixtures::uturn_knots());
+    if (!r.ok()) throw std::runtime_error("U-turn smoothing failed: " + r.message);
+    return r.line;
+  }();
+  return line;
+}
+
+SpeedPlannerInput sport_cruise(MotionState start) {
+  SpeedPlannerInput in;
+  in.start = start;
+  in.v_ref_mps = 20.0;
+  in.horizon_s = kHorizon;
+  in.dt_s = kDt;
+  in.weights = preset_weights(SpeedPreset::Sport);
+  return in;
+}
+
+MotionState after_one_step(const PlanResult& plan) {
+  const TrajectoryPoint& p = plan.trajectory[1];
+  return {p.s, p.v, p.a};
+}
+
+// A planner whose first (offline) plan is solved fully, then every replan is budgeted
+// and allowed only `iterations` Ipopt iterations.
+SpeedPlanner budgeted_planner(int iterations, PlanResult& first, const SpeedPlannerInput& in) {
+  SpeedPlanner planner(uturn());
+  first = planner.plan(in);
+  planner.settings().replan_budget_ms = 1000.0;
+  planner.settings().ipopt.max_iterations = iterations;
+  planner.settings().ipopt_warm.max_iterations = iterations;
+  return planner;
+}
+
+void expect_within_limits(const PlanResult& r, const SpeedLimits& lim, const std::string& where) {
+  const auto w = testing::check_plan(r.trajectory, lim, curvature_of(uturn()));
+  EXPECT_LE(w.v_below_zero, kTol) << where << ": " << w.describe();
+  EXPECT_LE(w.a_outside, kTol) << where << ": " << w.describe();
+  EXPECT_LE(w.jerk_outside, kTol) << where << ": " << w.describe();
+  EXPECT_LE(w.ac_excess, kTol) << where << ": " << w.describe();
+  EXPECT_LE(w.continuity, kTol) << where << ": " << w.describe();
+}
+
+TEST(SpeedReplanBudget, ReplayFollowsThePreviousJerksFromTheNewStart) {
+  const SpeedLimits lim;
+  std::vector<TrajectoryPoint> previous(5);
+  for (int i = 0; i < 5; ++i) previous[i] = {i * kDt, 0.0, 10.0, 0.0, i < 2 ? 1.0 : -2.0};
+  const auto replay = replay_previous_plan(previous, kDt, {3.0, 9.0, 0.5}, lim, kDt, 6);
+  ASSERT_EQ(replay.size(), 6u);
+  EXPECT_EQ(replay[0].s, 3.0);
+  EXPECT_EQ(replay[0].v, 9.0);
+  EXPECT_EQ(replay[0].a, 0.5);
+  EXPECT_DOUBLE_EQ(replay[0].jerk, 1.0);   // previous piece 1
+  EXPECT_DOUBLE_EQ(replay[1].jerk, -2.0);  // previous piece 2
+  // Beyond its end (a = 0.2 by then): a released to 0 in one step, then held.
+  EXPECT_NEAR(replay[3].jerk, -2.0, 1e-9);
+  EXPECT_NEAR(replay[4].jerk, 0.0, 1e-9);
+  EXPECT_EQ(replay.back().jerk, 0.0);
+  // A larger acceleration is released within the jerk bound.
+  const auto steep = replay_previous_plan(previous, 0.5, {0.0, 9.0, 1.5}, lim, kDt, 3);
+  EXPECT_DOUBLE_EQ(steep[0].jerk, lim.jerk_min_mps3);
+  const auto w = testing::check_plan(replay, lim, [](double) { return CurvatureJet{}; });
+  EXPECT_LE(w.continuity, 1e-12) << w.describe();
+}
+
+// Four iterations per replan along the U-turn in sport: every replan is optimal, or
+// flagged feasible (Ipopt's last iterate or the previous plan) and keeps every limit, or
+// comes from a later rung that says why.
+TEST(SpeedReplanBudget, IterationLimitedReplansKeepEveryLimitAndSaySo) {
+  auto in = sport_cruise({0.0, 15.0, 0.0});
+  PlanResult plan;
+  SpeedPlanner planner = budgeted_planner(4, plan, in);
+  ASSERT_EQ(plan.status, PlanStatus::Optimal) << plan.message;
+  int feasible_iterate = 0, previous_plan = 0, optimal = 0, later_rung = 0;
+  for (int step = 0; step < 120; ++step) {
+    in.start = after_one_step(plan);
+    plan = planner.replan(in, kDt);
+    const std::string where = "step " + std::to_string(step) + ": " + plan.message;
+    if (plan.status == PlanStatus::Optimal) {
+      ++optimal;
+      continue;
+    }
+    EXPECT_NE(plan.message.find("budget"), std::string::npos) << where;
+    if (plan.status == PlanStatus::Feasible) {
+      EXPECT_TRUE(plan.rung == Rung::Ipopt || plan.rung == Rung::PreviousPlan) << where;
+      (plan.rung == Rung::Ipopt ? feasible_iterate : previous_plan) += 1;
+      expect_within_limits(plan, in.limits, where);
+      EXPECT_LE(plan.max_violation, kTol) << where;
+    } else {
+      ++later_rung;
+      std::printf("[ report ] %s\n", where.c_str());
+      EXPECT_NE(plan.message.find("neither its last iterate nor the previous plan"), std::string::npos) << where;
+      EXPECT_TRUE(plan.rung == Rung::Slsqp || plan.rung == Rung::Braking) << where;
+      if (plan.rung == Rung::Braking) {
+        EXPECT_EQ(plan.status, PlanStatus::Fallback) << where;
+      }
+    }
+  }
+  std::printf("[ report ] 4-iteration replans: %d optimal, %d feasible iterates, %d previous plans, %d later rungs\n",
+              optimal, feasible_iterate, previous_plan, later_rung);
+  EXPECT_GT(feasible_iterate + previous_plan, 0);  // the limit did bite
+  EXPECT_GT(in.start.s, fixtures::uturn_line().arc_end_s() - 40.0);  // and the car kept going
+}
+
+// No Ipopt iteration at all, from a start 0.01 m/s slower than planned: the iterate
+// (the shifted plan with the measured start) breaks continuity, the previous plan
+// replayed from the start keeps every limit.
+TEST(SpeedReplanBudget, PreviousPlanWhenTheIterateIsInfeasible) {
+  auto in = sport_cruise({0.0, 15.0, 0.0});
+  PlanResult first;
+  SpeedPlanner planner = budgeted_planner(0, first, in);
+  ASSERT_EQ(first.status, PlanStatus::Optimal) << first.message;
+  in.start = after_one_step(first);
+  in.start.v -= 0.01;
+  const PlanResult r = planner.replan(in, kDt);
+  EXPECT_EQ(r.rung, Rung::PreviousPlan) << r.message;
+  EXPECT_EQ(r.status, PlanStatus::Feasible) << r.message;
+  EXPECT_EQ(r.iterations, 0);
+  EXPECT_NE(r.message.find("previous plan"), std::string::npos) << r.message;
+  ASSERT_EQ(static_cast<int>(r.trajectory.size()), in.num_points());
+  EXPECT_EQ(r.trajectory[0].v, in.start.v);
+  expect_within_limits(r, in.limits, r.message);
+  for (int i = 0; i + 2 < in.num_points(); ++i)
+    EXPECT_NEAR(r.trajectory[i].jerk, first.trajectory[i + 1].jerk, 1e-6) << i;  // clamped into the bounds
+}
+
+}  // namespace
+}  // namespace inlane
