@@ -13,7 +13,12 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     out << contents;
     out.flush();
-    if (!out) throw std::runtime_error(path.string() + ": cannot write");
+    if (!out) {
+      out.close();
+      std::error_code ignored;
+      std::filesystem::remove(temporary, ignored);  // no half-written file left behind
+      throw std::runtime_error(path.string() + ": cannot write");
+    }
   }
   std::error_code error;
   std::filesystem::rename(temporary, path, error);

@@ -2,8 +2,12 @@
 
 #include <libsumo/libsumo.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 
 #include "sim/sumo_home.hpp"
@@ -34,6 +38,65 @@ auto sumo_call(const char* what, F&& f) -> decltype(f()) {
   } catch (const std::exception& e) {
     throw SumoError(std::string("SUMO ") + what + ": " + e.what());
   }
+}
+
+// SUMO prints its start errors to stderr over several lines ("Error: ..." and indented
+// continuations) and then throws a bare "Process Error": capture them so that the
+// reason in the summary says what SUMO refused, on one line.
+class StderrCapture {
+ public:
+  StderrCapture() {
+    std::cerr.flush();
+    std::fflush(stderr);
+    file_ = std::tmpfile();
+    saved_fd_ = file_ ? dup(STDERR_FILENO) : -1;
+    if (saved_fd_ >= 0) dup2(fileno(file_), STDERR_FILENO);
+  }
+  ~StderrCapture() { release(); }
+  StderrCapture(const StderrCapture&) = delete;
+  StderrCapture& operator=(const StderrCapture&) = delete;
+
+  // Restores stderr and returns what was written to it meanwhile.
+  std::string release() {
+    if (saved_fd_ < 0) return {};
+    std::cerr.flush();
+    std::fflush(stderr);
+    dup2(saved_fd_, STDERR_FILENO);
+    close(saved_fd_);
+    saved_fd_ = -1;
+    std::string text;
+    std::rewind(file_);
+    char buffer[4096];
+    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, file_)) > 0;) text.append(buffer, n);
+    std::fclose(file_);
+    file_ = nullptr;
+    return text;
+  }
+
+ private:
+  std::FILE* file_ = nullptr;
+  int saved_fd_ = -1;
+};
+
+// "Error: a\n b\nError: c\n" -> "a b; c" (warnings and other lines dropped).
+std::string sumo_errors_on_one_line(const std::string& text) {
+  std::istringstream in(text);
+  std::string line, joined;
+  bool in_error = false;
+  while (std::getline(in, line)) {
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos) continue;
+    const std::string body = line.substr(first, line.find_last_not_of(" \t\r") - first + 1);
+    if (body.rfind("Error: ", 0) == 0) {
+      in_error = true;
+      joined += (joined.empty() ? "" : "; ") + body.substr(7);
+    } else if (in_error && first > 0) {
+      joined += " " + body;  // an indented continuation of the error above
+    } else {
+      in_error = false;
+    }
+  }
+  return joined;
 }
 
 }  // namespace
@@ -68,10 +131,14 @@ std::vector<std::string> sumo_command_line(const SumoSessionOptions& options) {
 SumoSession::SumoSession(const SumoSessionOptions& options) {
   ensure_sumo_home();
   const auto cmd = sumo_command_line(options);
-  sumo_call("start", [&] {
+  StderrCapture capture;
+  try {
     libsumo::Simulation::start(cmd);
-    return 0;
-  });
+  } catch (const std::exception& e) {
+    const std::string errors = sumo_errors_on_one_line(capture.release());
+    throw SumoError("SUMO start: " + (errors.empty() ? std::string(e.what()) : errors));
+  }
+  std::cerr << capture.release();  // SUMO's warnings while loading, unchanged
   open_ = true;
   step_length_s_ = sumo_call("getDeltaT", [] { return libsumo::Simulation::getDeltaT(); });
 }

@@ -38,7 +38,8 @@ const char* kUsage =
     "t,s,v,a,jerk,kappa,ac (ac = v^2 kappa). Stdout: one line of JSON with rung, status,\n"
     "iterations, solve_ms, distance, max_abs_ac, max_abs_jerk, max_violation (and the\n"
     "obstacles' decisions). Exit 0 with a plan (status says if it is least-violation or\n"
-    "the braking fallback), 1 when no plan could be made, 2 on bad options or input.\n\noptions";
+    "the braking fallback), 1 when no plan could be made, 2 on bad options or input\n"
+    "(an option's value, a knots/obstacles file missing or malformed, --out not writable).\n\noptions";
 
 struct Lead {
   double gap0_m = 0.0, speed_mps = 0.0, until_s = 0.0;
@@ -87,32 +88,32 @@ int plan_command(int argc, char** argv) {
   desc.add_options()
       ("help", "this text")
       ("knots", po::value<std::string>(&knots_path), "knots CSV with columns x,y (required)")
-      ("v0", po::value<double>(&in.start.v)->default_value(15.0), "initial speed, m/s")
-      ("a0", po::value<double>(&in.start.a)->default_value(0.0), "initial acceleration, m/s^2")
-      ("vref", po::value<double>(&in.v_ref_mps)->default_value(20.0), "reference (cruise) speed, m/s")
-      ("horizon", po::value<double>(&in.horizon_s)->default_value(18.0), "planning horizon, s")
+      ("v0", po::value<double>(&in.start.v)->default_value(15.0, "15"), "initial speed, m/s")
+      ("a0", po::value<double>(&in.start.a)->default_value(0.0, "0"), "initial acceleration, m/s^2")
+      ("vref", po::value<double>(&in.v_ref_mps)->default_value(20.0, "20"), "reference (cruise) speed, m/s")
+      ("horizon", po::value<double>(&in.horizon_s)->default_value(18.0, "18"), "planning horizon, s")
       ("dt", po::value<double>(&in.dt_s)->default_value(0.1, "0.1"), "time step of the grid, s")
       ("preset", po::value<std::string>(&preset_name)->default_value("comfort"), "weights: comfort or sport")
       ("weights", po::value<std::string>(&weights_text),
        "override weights, e.g. jerk=2,ref_speed=0.1 (accel, jerk, centripetal, ref_speed, end_s, end_v, end_a)")
       ("task", po::value<std::string>(&task_name)->default_value("cruise"), "cruise or stop")
-      ("stop-s", po::value<double>(&stop_s)->default_value(130.0), "stop task: where the front bumper rests, m")
+      ("stop-s", po::value<double>(&stop_s)->default_value(130.0, "130"), "stop task: where the front bumper rests, m")
       ("lead", po::value<std::string>(&lead_text),
        "S0,V,T_END: a vehicle whose rear is S0 m ahead of the ego's front, driving at V m/s until T_END s, then gone")
-      ("buffer", po::value<double>(&buffer_m)->default_value(5.0), "gap kept behind a lead vehicle, m")
+      ("buffer", po::value<double>(&buffer_m)->default_value(5.0, "5"), "gap kept behind a lead vehicle, m")
       ("obstacles", po::value<std::string>(&obstacles_path),
        "predicted vehicles CSV (id,t,x,y,heading,length,width) for the path-time graph")
-      ("ego-length", po::value<double>(&ego.length_m)->default_value(5.0), "ego length, m (with --obstacles)")
-      ("ego-width", po::value<double>(&ego.width_m)->default_value(1.8), "ego width, m (with --obstacles)")
-      ("time-gap", po::value<double>(&time_gap_s)->default_value(0.0), "with --obstacles: buffer + time gap * v, s")
+      ("ego-length", po::value<double>(&ego.length_m)->default_value(5.0, "5"), "ego length, m (with --obstacles)")
+      ("ego-width", po::value<double>(&ego.width_m)->default_value(1.8, "1.8"), "ego width, m (with --obstacles)")
+      ("time-gap", po::value<double>(&time_gap_s)->default_value(0.0, "0"), "with --obstacles: buffer + time gap * v, s")
       ("solver", po::value<std::string>(&solver_name)->default_value("ipopt"),
        "first rung: ipopt (then slsqp, then braking) or slsqp (then braking)")
-      ("v-max", po::value<double>(&in.limits.v_max_mps)->default_value(30.0), "speed limit, m/s")
-      ("a-min", po::value<double>(&in.limits.a_min_mps2)->default_value(-4.0), "braking limit, m/s^2 (< 0)")
-      ("a-max", po::value<double>(&in.limits.a_max_mps2)->default_value(2.0), "acceleration limit, m/s^2")
-      ("jerk-min", po::value<double>(&in.limits.jerk_min_mps3)->default_value(-4.0), "jerk lower limit, m/s^3")
-      ("jerk-max", po::value<double>(&in.limits.jerk_max_mps3)->default_value(4.0), "jerk upper limit, m/s^3")
-      ("ac-max", po::value<double>(&in.limits.ac_max_mps2)->default_value(2.0), "centripetal limit |v^2 kappa|, m/s^2")
+      ("v-max", po::value<double>(&in.limits.v_max_mps)->default_value(30.0, "30"), "speed limit, m/s")
+      ("a-min", po::value<double>(&in.limits.a_min_mps2)->default_value(-4.0, "-4"), "braking limit, m/s^2 (< 0)")
+      ("a-max", po::value<double>(&in.limits.a_max_mps2)->default_value(2.0, "2"), "acceleration limit, m/s^2")
+      ("jerk-min", po::value<double>(&in.limits.jerk_min_mps3)->default_value(-4.0, "-4"), "jerk lower limit, m/s^3")
+      ("jerk-max", po::value<double>(&in.limits.jerk_max_mps3)->default_value(4.0, "4"), "jerk upper limit, m/s^3")
+      ("ac-max", po::value<double>(&in.limits.ac_max_mps2)->default_value(2.0, "2"), "centripetal limit |v^2 kappa|, m/s^2")
       ("out", po::value<std::string>(&out_path), "trajectory CSV to write (required)");
 
   po::variables_map vm;
@@ -171,7 +172,12 @@ int plan_command(int argc, char** argv) {
   if (const std::string e = validate_limits(in.limits); !e.empty()) return usage_error(e);
 
   // Phase I.
-  const std::vector<Point2> knots = sim::read_knots_csv(knots_path);
+  std::vector<Point2> knots;
+  try {
+    knots = sim::read_knots_csv(knots_path);
+  } catch (const std::runtime_error& e) {
+    return usage_error(e.what());
+  }
   const SmoothResult smooth = smooth_guide_line(knots);
   if (smooth.status == SmoothStatus::ErrorInvalidInput) return usage_error(knots_path + ": " + smooth.message);
   if (smooth.line.empty()) {
@@ -196,7 +202,12 @@ int plan_command(int argc, char** argv) {
   if (!obstacles_path.empty()) {
     if (!finite(ego.length_m) || ego.length_m <= 0.0) return usage_error("--ego-length: expected a finite number > 0");
     if (!finite(ego.width_m) || ego.width_m <= 0.0) return usage_error("--ego-width: expected a finite number > 0");
-    const auto predictions = sim::read_obstacles_csv(obstacles_path);
+    std::vector<PredictedVehicle> predictions;
+    try {
+      predictions = sim::read_obstacles_csv(obstacles_path);
+    } catch (const std::runtime_error& e) {
+      return usage_error(e.what());
+    }
     PathTimeOptions options;
     options.standstill_buffer_m = buffer_m;
     options.time_gap_s = time_gap_s;
@@ -229,7 +240,11 @@ int plan_command(int argc, char** argv) {
     max_abs_ac = std::max(max_abs_ac, std::abs(p.v * p.v * kappa_of(p.s).kappa));
     max_abs_jerk = std::max(max_abs_jerk, std::abs(p.jerk));
   }
-  sim::write_file_atomically(out_path, format_csv(plan, kappa_of));
+  try {
+    sim::write_file_atomically(out_path, format_csv(plan, kappa_of));
+  } catch (const std::runtime_error& e) {
+    return usage_error(std::string("--out: ") + e.what());
+  }
 
   nlohmann::json summary = {
       {"rung", to_string(plan.rung)},

@@ -1,8 +1,11 @@
 // `inlane sim`: one closed-loop SUMO run of a scenario's ego, with the planner or with
 // SUMO's own driver, writing DIR/steps.csv and DIR/summary.json (sim/closed_loop.hpp).
 #include <boost/program_options.hpp>
+#include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -29,8 +32,9 @@ const char* kUsage =
     "own car-following model) and writes DIR/steps.csv, DIR/summary.json, and\n"
     "DIR/guide_line.csv, knots.csv, plans.csv, path_time.csv for the report. Everything\n"
     "after -- goes to SUMO unchanged (e.g. --fcd-output f.xml --collision-output c.xml).\n"
-    "Exit 0 when the run completed, 1 when it did not (summary.json says why), 2 on bad\n"
-    "options.\n\noptions";
+    "Exit 0 when the run completed; 1 when it did not (the ego never departed or left\n"
+    "early, SUMO refused an argument or failed: summary.json says why, steps.csv keeps\n"
+    "the rows so far); 2 on bad options or input (nothing is written).\n\noptions";
 
 bool finite_positive(double value) { return std::isfinite(value) && value > 0.0; }
 
@@ -63,19 +67,19 @@ int sim_command(int argc, char** argv) {
       ("controller", po::value<std::string>(&controller)->default_value("planner"),
        "planner (the two-phase planner commands the speed) or sumo (SUMO's own model)")
       ("preset", po::value<std::string>(&preset)->default_value("comfort"), "planner weights: comfort or sport")
-      ("horizon", po::value<double>(&options.horizon_s)->default_value(8.0), "planning horizon, s")
+      ("horizon", po::value<double>(&options.horizon_s)->default_value(8.0, "8"), "planning horizon, s")
       ("end", po::value<double>(&end_s), "stop at this SUMO time, s (default: the config's end)")
       ("out", po::value<std::string>(&options.out_dir), "output folder (required; created)")
       ("prediction", po::value<std::string>(&prediction)->default_value("constant-speed"),
        "neighbour prediction: constant-speed or constant-acceleration (to standstill)")
-      ("neighbour-radius", po::value<double>(&options.reader.neighbour_radius_m)->default_value(150.0),
+      ("neighbour-radius", po::value<double>(&options.reader.neighbour_radius_m)->default_value(150.0, "150"),
        "radius of the SUMO context subscription for neighbours, m")
-      ("depart-timeout", po::value<double>(&options.depart_timeout_s)->default_value(300.0),
+      ("depart-timeout", po::value<double>(&options.depart_timeout_s)->default_value(300.0, "300"),
        "SUMO seconds to wait for the ego to depart")
-      ("plan-dt", po::value<double>(&plan_dt_s)->default_value(0.1), "Phase II time grid step, s")
-      ("knot-spacing", po::value<double>(&options.phase_one.knot_spacing_m)->default_value(8.0),
+      ("plan-dt", po::value<double>(&plan_dt_s)->default_value(0.1, "0.1"), "Phase II time grid step, s")
+      ("knot-spacing", po::value<double>(&options.phase_one.knot_spacing_m)->default_value(8.0, "8"),
        "Phase I knot spacing along the lanes, m")
-      ("max-deviation", po::value<double>(&options.phase_one.max_deviation_m)->default_value(0.1),
+      ("max-deviation", po::value<double>(&options.phase_one.max_deviation_m)->default_value(0.1, "0.1"),
        "Phase I: how far a knot may move, m")
       ("progress", po::value<bool>(&options.progress)->default_value(true),
        "progress line on stderr (only when stderr is a terminal)");
@@ -120,6 +124,14 @@ int sim_command(int argc, char** argv) {
     (void)sim::sumo_command_line(options.sumo);  // the config must be readable
   } catch (const std::invalid_argument& e) {
     return usage_error(e.what());
+  }
+  {
+    std::error_code error;
+    std::filesystem::create_directories(options.out_dir, error);
+    if (!error && !std::filesystem::is_directory(options.out_dir, error))
+      error = std::make_error_code(std::errc::not_a_directory);
+    if (!error && access(options.out_dir.c_str(), W_OK) != 0) error = std::error_code(errno, std::generic_category());
+    if (error) return usage_error("--out: cannot create or write the folder '" + options.out_dir + "': " + error.message());
   }
 
   options.end_s = end_s;

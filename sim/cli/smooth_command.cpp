@@ -17,7 +17,8 @@ int smooth_command(int argc, char** argv) {
       "of quintic spirals; writes samples (s,x,y,theta,kappa,dkappa) and prints one JSON line\n"
       "(solver, status, iterations, solve_ms, knots, length, max_deviation, max_abs_kappa).\n"
       "Exit 0 when a solver converged, 3 when the samples are of a non-converged line,\n"
-      "1 on bad input, 2 on bad options.\n\noptions");
+      "1 on an internal error, 2 on bad options or input (an option's value,\n"
+      "the knots file missing or malformed, --out not writable).\n\noptions");
   std::string knots_path;
   std::string out_path;
   double max_deviation_m = 0.1;
@@ -75,9 +76,10 @@ int smooth_command(int argc, char** argv) {
       return 3;
     }
     return 0;
-  } catch (const std::exception& e) {
+  } catch (const std::runtime_error& e) {
+    // run_smooth_job throws only for its input: options, the knots file, the output file.
     std::cerr << "inlane smooth: " << e.what() << '\n';
-    return 1;
+    return 2;
   }
 }
 

@@ -1,6 +1,7 @@
 // `inlane sim` as a process (one libsumo simulation per process): options, bad input,
-// a short real run, and the failure paths (ego never departs, SUMO refuses an option),
-// which must keep the rows so far and write a complete=false summary.
+// a short real run, and the failure paths (ego never departs, SUMO refuses an option,
+// SUMO teleports or removes the ego), which must keep the rows so far and write a
+// complete=false summary.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -73,6 +74,25 @@ TEST_F(SimCli, HelpListsTheOptions) {
     EXPECT_NE(r.out.find(option), std::string::npos) << option;
 }
 
+TEST_F(SimCli, HelpShowsDefaultsAsWrittenAndTheExitCodes) {
+  const Result r = run("--help");
+  EXPECT_NE(r.out.find("--plan-dt arg (=0.1)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--horizon arg (=8)"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("0000000"), std::string::npos) << "binary noise in a default: " << r.out;
+  EXPECT_NE(r.out.find("2 on bad options or input"), std::string::npos) << r.out;
+}
+
+TEST_F(SimCli, OutFolderThatCannotBeCreatedIsAUsageError) {
+  const fs::path file = dir_ / "a_file";
+  std::ofstream(file) << "not a folder\n";
+  for (const fs::path& out : {file, file / "below"}) {
+    const Result r = run("--config routes/uturn.sumocfg --end 1 --out " + out.string());
+    EXPECT_EQ(r.exit_code, 2) << out;
+    EXPECT_EQ(r.err.rfind("inlane sim: --out: cannot create or write the folder '" + out.string() + "'", 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+  }
+}
+
 TEST_F(SimCli, MissingConfigIsAUsageError) {
   const Result r = run("--out " + out_dir());
   EXPECT_EQ(r.exit_code, 2);
@@ -131,7 +151,25 @@ TEST_F(SimCli, SumoErrorsEndTheRunWithSumosMessage) {
   EXPECT_EQ(r.exit_code, 1);
   const auto summary = nlohmann::json::parse(slurp(fs::path(out_dir()) / "summary.json"));
   EXPECT_FALSE(summary["complete"].get<bool>());
-  EXPECT_NE(summary["reason"].get<std::string>().find("SUMO"), std::string::npos) << summary["reason"];
+  const std::string reason = summary["reason"].get<std::string>();
+  EXPECT_NE(reason.find("SUMO"), std::string::npos) << reason;
+  // SUMO's own words (it prints them over several lines) end up in the reason, and
+  // stderr carries exactly one line.
+  EXPECT_NE(reason.find("no-such-sumo-option"), std::string::npos) << reason;
+  EXPECT_EQ(reason.find('\n'), std::string::npos) << reason;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+  EXPECT_NE(r.err.find("no-such-sumo-option"), std::string::npos) << r.err;
+}
+
+TEST_F(SimCli, ConfigNamingAMissingNetSaysWhichFile) {
+  const fs::path config = dir_ / "no_net.sumocfg";
+  std::ofstream(config) << "<configuration><input><net-file value=\"missing.net.xml\"/></input></configuration>\n";
+  const Result r = run("--config " + config.string() + " --out " + out_dir() + " -- --seed 42");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+  const auto summary = nlohmann::json::parse(slurp(fs::path(out_dir()) / "summary.json"));
+  EXPECT_FALSE(summary["complete"].get<bool>());
+  EXPECT_NE(summary["reason"].get<std::string>().find("missing.net.xml"), std::string::npos) << summary["reason"];
 }
 
 TEST_F(SimCli, EgoTeleportedBySumoIsAnIncompleteRunWithItsRows) {
@@ -158,6 +196,36 @@ TEST_F(SimCli, EgoTeleportedBySumoIsAnIncompleteRunWithItsRows) {
   EXPECT_NE(summary["reason"].get<std::string>().find("teleported"), std::string::npos) << summary["reason"];
   EXPECT_GT(count_lines(dir / "steps.csv"), 10);  // the rows before it are kept
   EXPECT_EQ(summary["steps"].get<int>(), count_lines(dir / "steps.csv") - 1);
+}
+
+TEST_F(SimCli, EgoRemovedBySumoIsAnIncompleteRunWithItsRows) {
+  // A vehicle inserted without insertion checks on top of the ego at t = 1 s (the ego's
+  // front is 13-15 m along then, whichever controller drives): SUMO sees the overlap
+  // as a collision and, with --collision.action remove, takes both off the road. The
+  // ego is then neither arrived nor teleporting: the loop's "vanished" path.
+  const fs::path routes = dir_ / "dropped.rou.xml";
+  std::ofstream(routes) << R"(<routes>
+  <vType id="t" sigma="0" speedFactor="1" speedDev="0"/>
+  <route id="r" edges="uturn runout"/>
+  <vehicle id="ego" type="t" route="r" depart="0" departPos="0" departSpeed="15"/>
+  <vehicle id="dropped" type="t" route="r" depart="1" departPos="12" departSpeed="0" insertionChecks="none"/>
+</routes>)";
+  const fs::path config = dir_ / "dropped.sumocfg";
+  std::ofstream(config) << "<configuration><input><net-file value=\"" << (repo_root() / "nets" / "uturn.net.xml").string()
+                        << "\"/><route-files value=\"" << routes.string() << "\"/></input></configuration>\n";
+  const Result r = run("--config " + config.string() + " --controller sumo --end 20 --out " + out_dir() +
+                       " -- --seed 42 --collision.action remove --no-warnings");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+  const fs::path dir(out_dir());
+  const auto summary = nlohmann::json::parse(slurp(dir / "summary.json"));
+  EXPECT_FALSE(summary["complete"].get<bool>());
+  EXPECT_NE(summary["reason"].get<std::string>().find("vanished"), std::string::npos) << summary["reason"];
+  EXPECT_GE(summary["collisions"].get<int>(), 1);
+  // The ten rows before the removal (t = 0.1 ... 1.0 s) are kept, and counted.
+  EXPECT_EQ(count_lines(dir / "steps.csv"), 1 + 10);
+  EXPECT_EQ(summary["steps"].get<int>(), 10);
+  EXPECT_EQ(slurp(dir / "steps.csv").find("nan"), std::string::npos);
 }
 
 }  // namespace
