@@ -71,7 +71,7 @@ TEST(ObstaclesCsv, BadInputNamesTheFileTheLineAndTheField) {
       {"unknown.csv", "id,t,x,y,yaw,length,width\n", ":1: header: unknown column 'yaw'"},
       {"missing.csv", "id,t,x,y,heading,length\n", ":1: header: missing column 'width'"},
       {"twice.csv", "id,t,x,y,heading,length,width,x\n", ":1: header: column 'x' appears twice"},
-      {"fields.csv", "id,t,x,y,heading,length,width\na,0,1,2,0,5\n", ":2: expected 7 fields, got 6"},
+      {"fields.csv", "id,t,x,y,heading,length,width\na,0,1,2,0,5\n", ":2: expected 7 fields like the header, got 6"},
       {"number.csv", "id,t,x,y,heading,length,width\na,0,1,2,0,5,1.8\na,1,abc,2,0,5,1.8\n",
        ":3: field 'x': expected a finite number, got 'abc'"},
       {"nan.csv", "id,t,x,y,heading,length,width\na,0,1,nan,0,5,1.8\n", ":2: field 'y': expected a finite number"},
