@@ -2,40 +2,26 @@
 #include "sim/csv_table.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-#include <filesystem>
-#include <fstream>
-#include <stdexcept>
 #include <string>
+
+#include "tests/support/temp_files.hpp"
 
 namespace inlane::sim {
 namespace {
 
 class CsvTableTest : public ::testing::Test {
  protected:
-  std::string write(const std::string& name, const std::string& contents) {
-    const auto path = std::filesystem::temp_directory_path() / ("inlane_csv_table_" + std::to_string(::getpid()) + name);
-    std::ofstream(path) << contents;
-    written_.push_back(path);
-    return path.string();
-  }
-  void TearDown() override {
-    for (const auto& path : written_) std::filesystem::remove(path);
-  }
-  std::vector<std::filesystem::path> written_;
+  std::string write(const std::string& name, const std::string& contents) { return files_.write(name, contents); }
+  test_files::TempFiles files_{"inlane_csv_table_"};
 };
-
 const CsvTable::HeaderCheck kAnyHeader = [](const CsvTable&) {};
 
 std::string error_of(const std::string& path, const CsvTable::HeaderCheck& check = kAnyHeader) {
-  try {
+  return test_files::error_of([&] {
     const CsvTable table = CsvTable::read(path, "a header a,b", check);
     for (const CsvRow& row : table.rows()) (void)table.number(row, 0, "a");
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "no error";
+  });
 }
 
 TEST_F(CsvTableTest, ReadsHeaderAndRowsWithTheirLineNumbers) {

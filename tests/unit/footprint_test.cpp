@@ -8,24 +8,15 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include "tests/support/guide_lines.hpp"
 
 namespace inlane {
 namespace {
 
+using test_lines::circle_arc;
+using test_lines::straight_line;
+
 constexpr double kPi = 3.14159265358979323846;
-
-GuideLine straight_line(double length_m) { return GuideLine({{0, 0, 0, 0, 0}, {length_m, 0, 0, 0, 0}}, {length_m}); }
-
-// Circle arc of radius_m from (0, 0) heading +x, turning left, in equal pieces.
-GuideLine circle_arc(double radius_m, double angle_rad, int pieces) {
-  std::vector<GuideKnot> knots;
-  std::vector<double> lengths(pieces, radius_m * angle_rad / pieces);
-  for (int i = 0; i <= pieces; ++i) {
-    const double phi = angle_rad * i / pieces;
-    knots.push_back({radius_m * std::sin(phi), radius_m * (1.0 - std::cos(phi)), phi, 1.0 / radius_m, 0.0});
-  }
-  return GuideLine(knots, lengths);
-}
 
 // Brute force: s range of the box's part with exact |d| < half_width. The strip is
 // unbounded along s, so that part's s extremes lie on the box's boundary: sample the

@@ -10,39 +10,20 @@
 
 #include "planner/guide_line_smoother.hpp"
 #include "tests/fixtures/uturn.hpp"
+#include "tests/support/guide_lines.hpp"
 
 namespace inlane {
 namespace {
 
+using test_lines::chained_line;
+using test_lines::circle_arc;
+using test_lines::hairpin_line;
+
 constexpr double kPi = 3.14159265358979323846;
-
-// Fills knot positions by integrating each segment from the previous knot, so the line
-// is exactly continuous.
-GuideLine chained(std::vector<GuideKnot> knots, const std::vector<double>& lengths) {
-  for (std::size_t i = 0; i + 1 < knots.size(); ++i) {
-    const QuinticSpiral spiral({knots[i].theta, knots[i].kappa, knots[i].dkappa},
-                               {knots[i + 1].theta, knots[i + 1].kappa, knots[i + 1].dkappa}, lengths[i]);
-    const auto [dx, dy] = spiral.displacement(lengths[i]);
-    knots[i + 1].x = knots[i].x + dx;
-    knots[i + 1].y = knots[i].y + dy;
-  }
-  return GuideLine(knots, lengths);
-}
-
-// A circle arc of radius_m from (0, 0) heading +x, split into pieces equal segments.
-GuideLine circle_arc(double radius_m, double angle_rad, int pieces) {
-  std::vector<GuideKnot> knots;
-  std::vector<double> lengths(pieces, radius_m * angle_rad / pieces);
-  for (int i = 0; i <= pieces; ++i) {
-    const double phi = angle_rad * i / pieces;
-    knots.push_back({radius_m * std::sin(phi), radius_m * (1.0 - std::cos(phi)), phi, 1.0 / radius_m, 0.0});
-  }
-  return GuideLine(knots, lengths);
-}
 
 // Straight 20 m, one segment turning 180 deg over 30 m (kappa 0 at both ends), straight back.
 GuideLine hairpin() {
-  return chained({{0, 0, 0, 0, 0}, {0, 0, 0, 0, 0}, {0, 0, kPi, 0, 0}, {0, 0, kPi, 0, 0}}, {20.0, 30.0, 20.0});
+  return hairpin_line(20.0, 30.0);
 }
 
 TEST(GuideLine, StraightLine) {

@@ -3,38 +3,21 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <stdexcept>
 #include <string>
-#include <unistd.h>
+
+#include "tests/support/temp_files.hpp"
 
 namespace inlane::sim {
 namespace {
 
 class KnotsCsv : public ::testing::Test {
  protected:
-  std::string write(const std::string& name, const std::string& contents) {
-    const auto path = std::filesystem::temp_directory_path() / ("inlane_knots_csv_" + std::to_string(::getpid()) + name);
-    std::ofstream(path) << contents;
-    written_.push_back(path);
-    return path.string();
+  std::string write(const std::string& name, const std::string& contents) { return files_.write(name, contents); }
+  static std::string error_of(const std::string& path) {
+    return test_files::error_of([&] { read_knots_csv(path); });
   }
-  std::string error_of(const std::string& path) {
-    try {
-      read_knots_csv(path);
-    } catch (const std::runtime_error& e) {
-      return e.what();
-    }
-    return "no error";
-  }
-  void TearDown() override {
-    for (const auto& path : written_) std::filesystem::remove(path);
-  }
-  std::vector<std::filesystem::path> written_;
+  test_files::TempFiles files_{"inlane_knots_csv_"};
 };
-
 TEST_F(KnotsCsv, ReadsXAndYInAnyOrderIgnoringOtherColumns) {
   const auto path = write("good.csv", "id,y,\"x\",lane\n0,1.5,-2,a\n\n1,  2.5 ,3e1,b\r\n");
   const auto points = read_knots_csv(path);

@@ -7,26 +7,17 @@
 #include <cmath>
 #include <random>
 #include <stdexcept>
+#include "tests/support/guide_lines.hpp"
 
-#include "planner/spiral.hpp"
 
 namespace inlane {
 namespace {
 
+using test_lines::circle_arc;
+using test_lines::hairpin_line;
+using test_lines::straight_line;
+
 constexpr double kPi = 3.14159265358979323846;
-
-GuideLine straight_line(double length_m) { return GuideLine({{0, 0, 0, 0, 0}, {length_m, 0, 0, 0, 0}}, {length_m}); }
-
-// Circle arc of radius_m from (0, 0) heading +x, turning left, in equal pieces.
-GuideLine circle_arc(double radius_m, double angle_rad, int pieces) {
-  std::vector<GuideKnot> knots;
-  std::vector<double> lengths(pieces, radius_m * angle_rad / pieces);
-  for (int i = 0; i <= pieces; ++i) {
-    const double phi = angle_rad * i / pieces;
-    knots.push_back({radius_m * std::sin(phi), radius_m * (1.0 - std::cos(phi)), phi, 1.0 / radius_m, 0.0});
-  }
-  return GuideLine(knots, lengths);
-}
 
 TEST(LineProjector, IsExactOnAStraightLineAndExtrapolatesPastTheEnds) {
   const LineProjector projector(straight_line(100.0));
@@ -70,17 +61,8 @@ TEST(LineProjector, FollowsAHintAlongAUTurnWithoutJumpingLegs) {
   // Straight 30 m, a 180-degree turn over 20 m (kappa 0 at both ends), straight 30 m
   // back: the legs are 8.15 m apart. A point 5.5 m left of the outbound leg is 2.65 m
   // from the return leg: tracked from the outbound leg, it must stay there.
-  std::vector<GuideKnot> knots{{0, 0, 0, 0, 0}, {30, 0, 0, 0, 0}, {0, 0, kPi, 0, 0}, {0, 0, kPi, 0, 0}};
-  const std::vector<double> lengths{30.0, 20.0, 30.0};
-  for (std::size_t i = 1; i + 1 < knots.size(); ++i) {
-    const QuinticSpiral spiral({knots[i].theta, knots[i].kappa, knots[i].dkappa},
-                               {knots[i + 1].theta, knots[i + 1].kappa, knots[i + 1].dkappa}, lengths[i]);
-    const auto [dx, dy] = spiral.displacement(lengths[i]);
-    knots[i + 1].x = knots[i].x + dx;
-    knots[i + 1].y = knots[i].y + dy;
-  }
-  const GuideLine line(knots, lengths);
-  const double gap = knots[2].y;
+  const GuideLine line = hairpin_line(30.0, 20.0);
+  const double gap = line.knots()[2].y;
   ASSERT_NEAR(gap, 8.15, 0.01);
   const LineProjector projector(line);
   int hint = -1;

@@ -4,25 +4,22 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
+#include <string>
+
+#include "tests/support/temp_files.hpp"
 
 namespace inlane::sim {
 namespace {
 
-std::string write_file(const std::string& name, const std::string& text) {
-  const std::filesystem::path path = std::filesystem::path(testing::TempDir()) / name;
-  std::ofstream(path, std::ios::binary) << text;
-  return path.string();
+test_files::TempFiles& files() {
+  static test_files::TempFiles files("inlane_obstacles_csv_");
+  return files;
 }
 
+std::string write_file(const std::string& name, const std::string& text) { return files().write(name, text); }
+
 std::string error_of(const std::string& path) {
-  try {
-    read_obstacles_csv(path);
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "no error";
+  return test_files::error_of([&] { read_obstacles_csv(path); });
 }
 
 TEST(ObstaclesCsv, ReadsInterleavedVehiclesInFirstAppearanceOrder) {

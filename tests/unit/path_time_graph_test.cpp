@@ -10,27 +10,20 @@
 #include <functional>
 #include <map>
 #include <random>
+#include "tests/support/guide_lines.hpp"
 
 namespace inlane {
 namespace {
+
+using test_lines::circle_arc;
+using test_lines::hairpin_line;
+using test_lines::straight_line;
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDt = 0.1;
 constexpr int kPoints = 81;  // 8 s horizon, the closed loop's grid
 constexpr double kEgoLength = 5.0;
 constexpr double kBuffer = 5.0;
-
-GuideLine straight_line(double length_m) { return GuideLine({{0, 0, 0, 0, 0}, {length_m, 0, 0, 0, 0}}, {length_m}); }
-
-GuideLine circle_arc(double radius_m, double angle_rad, int pieces) {
-  std::vector<GuideKnot> knots;
-  std::vector<double> lengths(pieces, radius_m * angle_rad / pieces);
-  for (int i = 0; i <= pieces; ++i) {
-    const double phi = angle_rad * i / pieces;
-    knots.push_back({radius_m * std::sin(phi), radius_m * (1.0 - std::cos(phi)), phi, 1.0 / radius_m, 0.0});
-  }
-  return GuideLine(knots, lengths);
-}
 
 TimeGrid grid81() { return TimeGrid{0.0, kDt, kPoints}; }
 
@@ -283,17 +276,8 @@ TEST(PathTimeGraph, VehicleCrossingBothLegsOfAHairpinBlocksBoth) {
   // Straight 40 m, a 180-degree turn over 30 m (kappa 0 at both ends), straight 40 m
   // back. A car crossing both legs at x = 20 must block each in turn, although its
   // projection is tracked from the first leg.
-  std::vector<GuideKnot> knots{{0, 0, 0, 0, 0}, {0, 0, 0, 0, 0}, {0, 0, kPi, 0, 0}, {0, 0, kPi, 0, 0}};
-  const std::vector<double> lengths{40.0, 30.0, 40.0};
-  for (std::size_t i = 0; i + 1 < knots.size(); ++i) {
-    const QuinticSpiral spiral({knots[i].theta, knots[i].kappa, knots[i].dkappa},
-                               {knots[i + 1].theta, knots[i + 1].kappa, knots[i + 1].dkappa}, lengths[i]);
-    const auto [dx, dy] = spiral.displacement(lengths[i]);
-    knots[i + 1].x = knots[i].x + dx;
-    knots[i + 1].y = knots[i].y + dy;
-  }
-  const GuideLine line(knots, lengths);
-  const double gap = knots[3].y;  // between the legs
+  const GuideLine line = hairpin_line(40.0, 30.0);
+  const double gap = line.knots()[3].y;  // between the legs
   ASSERT_GT(gap, 10.0);
   PredictedVehicle car{"across", 4.0, 1.8, {}};
   for (int i = 0; i < kPoints; ++i) car.poses.push_back({i * kDt, 20.0, -6.0 + 4.0 * i * kDt, kPi / 2});
@@ -301,7 +285,7 @@ TEST(PathTimeGraph, VehicleCrossingBothLegsOfAHairpinBlocksBoth) {
   expect_consistent(g);
   const double s_first = 20.0;
   const double s_second = line.project(20.0, gap, 100.0).s;  // on the return leg
-  ASSERT_NEAR(s_second, 40.0 + 30.0 + (knots[2].x - 20.0), 1e-6);
+  ASSERT_NEAR(s_second, 40.0 + 30.0 + (line.knots()[2].x - 20.0), 1e-6);
   int first_leg = 0;
   int second_leg = 0;
   for (const BlockedRegion& b : g.blocked) {
