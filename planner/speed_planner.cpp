@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <cmath>
 #include <sstream>
 #include <utility>
@@ -163,6 +162,9 @@ IpoptSettings SpeedPlannerSettings::default_ipopt_warm() {
   s.numeric_options.push_back({"warm_start_bound_push", 1e-6});
   s.numeric_options.push_back({"warm_start_mult_bound_push", 1e-6});
   s.numeric_options.push_back({"mu_init", 1e-5});
+  // A plan replaced 0.1 s later needs no 1e-6 optimality; feasibility keeps its 1e-6
+  // (constr_viol_tol). Saves 1-3 iterations per replan.
+  s.tolerance = 1e-4;
   return s;
 }
 
