@@ -44,22 +44,47 @@ std::vector<TrajectoryPoint> shifted(const std::vector<TrajectoryPoint>& prev, d
   return out;
 }
 
-// Multipliers of a same-shaped earlier solve moved `shift` grid points earlier: each
-// per-interval block moves by its rows per interval, the tail repeats the last block.
-std::vector<double> shift_blocks(const std::vector<double>& values, const std::vector<int>& block_begin,
-                                 const std::vector<int>& block_rows, int intervals, int shift) {
-  std::vector<double> out = values;
-  for (size_t b = 0; b < block_begin.size(); ++b) {
-    const int rows = block_rows[b];
-    if (rows == 0 || rows % intervals != 0) continue;
-    const int per = rows / intervals;
-    for (int r = 0; r < rows; ++r) {
-      const int source = std::min(r + shift * per, rows - per + r % per);
-      out[block_begin[b] + r] = values[block_begin[b] + source];
+// Multipliers of an earlier solve moved `shift` grid points earlier, onto a problem with
+// the same constraint sets but possibly another number of intervals (the stop task's
+// horizon shrinks every step): each per-interval block moves by its rows per interval,
+// a longer block repeats its last interval's rows, a block of fixed size is copied.
+// Returns false when the blocks do not correspond.
+struct BlockShape {
+  std::vector<int> begin, rows;
+};
+
+bool shift_blocks(const std::vector<double>& values, const BlockShape& from, int from_intervals,
+                  const BlockShape& to, int to_intervals, int shift, std::vector<double>& out) {
+  if (from.rows.size() != to.rows.size()) return false;
+  int total = 0;
+  for (int rows : to.rows) total += rows;
+  out.assign(total, 0.0);
+  for (size_t b = 0; b < to.rows.size(); ++b) {
+    const int old_rows = from.rows[b], new_rows = to.rows[b];
+    if (old_rows == 0 && new_rows == 0) continue;
+    const bool per_interval = old_rows % from_intervals == 0 && new_rows % to_intervals == 0 &&
+                              old_rows / from_intervals == new_rows / to_intervals && old_rows >= from_intervals;
+    if (!per_interval && old_rows != new_rows) return false;
+    const int per = per_interval ? old_rows / from_intervals : old_rows;
+    const int step = per_interval ? shift * per : 0;
+    for (int r = 0; r < new_rows; ++r) {
+      const int source = std::min(r + step, old_rows - per + r % per);
+      out[to.begin[b] + r] = values[from.begin[b] + source];
     }
   }
-  return out;
+  return true;
 }
+
+BlockShape constraint_blocks(const SpeedProblem& problem) {
+  BlockShape shape;
+  for (size_t k = 0; k < problem.constraint_sets().size(); ++k) {
+    shape.begin.push_back(problem.set_row_offsets()[k]);
+    shape.rows.push_back(problem.constraint_sets()[k]->rows());
+  }
+  return shape;
+}
+
+BlockShape state_blocks(int n) { return {{0, n, 2 * n}, {n, n, n}}; }
 
 double violation_of_hard_problem(const SpeedProblemDefinition& def, const std::vector<TrajectoryPoint>& traj) {
   SpeedProblemDefinition hard = def;
@@ -382,23 +407,29 @@ PlanResult SpeedPlanner::solve(const SpeedPlannerInput& input, const std::vector
       SpeedProblem problem(def);
       std::optional<SolveResult> warm_start;
       const int shift = static_cast<int>(std::lround(elapsed_s / input.dt_s));
+      // Slack variables have no per-interval layout: a softened problem reuses multipliers
+      // only at the same size.
+      const bool same_size = static_cast<int>(last_ipopt_ ? last_ipopt_->x.size() : 0) == problem.num_variables();
       if (warm && start_on_previous_plan && attempt == 0 && last_ipopt_ && last_soft_ == def.soft &&
-          std::abs(elapsed_s - shift * input.dt_s) < 1e-6 &&
-          static_cast<int>(last_ipopt_->x.size()) == problem.num_variables() &&
-          static_cast<int>(last_ipopt_->lambda.size()) == problem.num_constraints()) {
-        SolveResult ws = *last_ipopt_;
+          (!def.soft || same_size) && std::abs(elapsed_s - shift * input.dt_s) < 1e-6) {
+        SolveResult ws;
         ws.x.assign(problem.num_variables(), 0.0);
         problem.initial_point(ws.x.data());
-        std::vector<int> begins, rows;
-        for (size_t k = 0; k < problem.constraint_sets().size(); ++k) {
-          begins.push_back(problem.set_row_offsets()[k]);
-          rows.push_back(problem.constraint_sets()[k]->rows());
+        const int old_n = last_ipopt_n_;
+        const bool mapped =
+            shift_blocks(last_ipopt_->lambda, {last_ipopt_block_begin_, last_ipopt_block_rows_}, old_n - 1,
+                         constraint_blocks(problem), n - 1, shift, ws.lambda) &&
+            shift_blocks(last_ipopt_->z_lower, state_blocks(old_n), old_n, state_blocks(n), n, shift, ws.z_lower) &&
+            shift_blocks(last_ipopt_->z_upper, state_blocks(old_n), old_n, state_blocks(n), n, shift, ws.z_upper);
+        if (mapped && def.soft) {  // same size: the slacks' bound multipliers as they were
+          ws.z_lower.resize(problem.num_variables());
+          ws.z_upper.resize(problem.num_variables());
+          for (int k = problem.slack_begin(); k < problem.num_variables(); ++k) {
+            ws.z_lower[k] = last_ipopt_->z_lower[k];
+            ws.z_upper[k] = last_ipopt_->z_upper[k];
+          }
         }
-        ws.lambda = shift_blocks(ws.lambda, begins, rows, n - 1, shift);
-        const std::vector<int> state_blocks{0, n, 2 * n}, state_rows{n, n, n};
-        ws.z_lower = shift_blocks(ws.z_lower, state_blocks, state_rows, n, shift);
-        ws.z_upper = shift_blocks(ws.z_upper, state_blocks, state_rows, n, shift);
-        warm_start = std::move(ws);
+        if (mapped) warm_start = std::move(ws);
       }
       IpoptSettings ipopt = warm_start ? settings_.ipopt_warm : settings_.ipopt;
       if (budgeted) ipopt.max_cpu_s = std::min(ipopt.max_cpu_s, budget_left_s());
@@ -407,6 +438,10 @@ PlanResult SpeedPlanner::solve(const SpeedPlannerInput& input, const std::vector
       if (r.success) {
         finish(problem, r.x, Rung::Ipopt, r.iterations);
         last_ipopt_ = r;
+        last_ipopt_n_ = n;
+        const BlockShape blocks = constraint_blocks(problem);
+        last_ipopt_block_begin_ = blocks.begin;
+        last_ipopt_block_rows_ = blocks.rows;
         last_soft_ = def.soft;
         solved = true;
       } else if (budgeted && stopped_early(r)) {

@@ -125,6 +125,8 @@ class SpeedPlanner {
   // The previous plan, for warm starts.
   std::vector<TrajectoryPoint> last_trajectory_;
   std::optional<SolveResult> last_ipopt_;
+  int last_ipopt_n_ = 0;                          // its grid points
+  std::vector<int> last_ipopt_block_begin_, last_ipopt_block_rows_;
   bool last_soft_ = false;
   std::optional<SpeedProblemDefinition> last_definition_;
 };

@@ -215,6 +215,39 @@ TEST(SpeedPlanner, WarmReplanAfterOneStepNeedsFewerIterationsAndFindsTheSamePlan
     EXPECT_NEAR(warm.trajectory[i].v, first.trajectory[i + 1].v, 0.05) << i;
 }
 
+// The closed loop shrinks the stop task's horizon by a step every step: the previous
+// solve's multipliers are moved onto the shorter problem, so the replan stays warm.
+TEST(SpeedPlanner, ShrinkingStopHorizonReplanStaysWarm) {
+  SpeedPlanner planner(uturn());
+  auto in = cruise(6.0, {100.0, 8.0, 0.0});
+  in.task = SpeedTask::Stop;
+  in.stop_s = 130.0;
+  const PlanResult first = planner.plan(in);
+  ASSERT_EQ(first.status, PlanStatus::Optimal) << first.message;
+  in.start = after_one_step(first);
+  in.horizon_s = 5.9;
+  const PlanResult warm = planner.replan(in, kDt);
+  ASSERT_EQ(warm.status, PlanStatus::Optimal) << warm.message;
+  SpeedPlanner cold_planner(uturn());
+  const PlanResult cold = cold_planner.plan(in);
+  ASSERT_EQ(cold.status, PlanStatus::Optimal) << cold.message;
+  // The same replan with the shifted states only (no start counts as on the plan).
+  SpeedPlannerSettings states_only;
+  states_only.warm_start_tolerance = {-1.0, -1.0, -1.0};
+  SpeedPlanner states_planner(uturn(), states_only);
+  auto first_in = in;
+  first_in.start = {100.0, 8.0, 0.0};
+  first_in.horizon_s = 6.0;
+  ASSERT_EQ(states_planner.plan(first_in).status, PlanStatus::Optimal);
+  const PlanResult states = states_planner.replan(in, kDt);
+  ASSERT_EQ(states.status, PlanStatus::Optimal) << states.message;
+  std::printf("[ report ] stop replan, horizon 6 -> 5.9 s: warm %d iterations, states only %d, cold %d\n",
+              warm.iterations, states.iterations, cold.iterations);
+  EXPECT_LT(warm.iterations, states.iterations);
+  EXPECT_LT(warm.iterations, cold.iterations);
+  EXPECT_NEAR(warm.objective, cold.objective, 1e-3 * std::abs(cold.objective) + 1e-6);
+}
+
 // Receding horizon over the whole U-turn: every plan is feasible (no slack) and the
 // executed motion keeps |ac| <= ac_max although each horizon sees only part of the road
 // ahead: the end envelope keeps the end of every horizon able to make the bend.
