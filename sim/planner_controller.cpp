@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "sim/run_artifacts.hpp"
 
@@ -103,6 +104,7 @@ std::optional<double> PlannerController::stop_target(const ControlInput& input) 
 void PlannerController::ensure_planner(const ControlInput& input, const std::optional<double>& stop_s) {
   const bool same_stop = stop_s.has_value() == planner_stop_s_.has_value() &&
                          (!stop_s || std::abs(*stop_s - *planner_stop_s_) < 0.5);
+  if (input.line_rebuilt || !projector_) projector_.emplace(input.guide.line());
   if (planner_ && !input.line_rebuilt && same_stop) return;
   std::vector<SpeedLimitZone> zones = input.guide.speed_limit_zones();
   // Phase II widens zones by one step's travel at top speed; the slow zone starts that far
@@ -172,7 +174,7 @@ ControlOutput PlannerController::control(const ControlInput& input) {
   pt.ego_max_accel_mps2 = limits_.a_max_mps2;
   pt.ego_max_decel_mps2 = -limits_.a_min_mps2;
   const auto predictions = predict_neighbours(input);
-  const PathTimeGraph graph = build_path_time_graph(input.guide.line(), EgoGeometry{ego.length_m, ego.width_m},
+  const PathTimeGraph graph = build_path_time_graph(*projector_, EgoGeometry{ego.length_m, ego.width_m},
                                                     in.start.s, in.start.v, predictions, grid, pt);
   in.s_min = graph.s_min;
   in.s_max = graph.s_max;
@@ -195,7 +197,6 @@ ControlOutput PlannerController::control(const ControlInput& input) {
     throw std::runtime_error("planner input: " + invalid);
   }
   plan = have_plan_ ? planner_->replan(in, elapsed) : planner_->plan(in);
-  last_plan_ = plan;
   have_plan_ = !plan.trajectory.empty();
   last_plan_time_s_ = input.world.time_s;
 
@@ -211,6 +212,7 @@ ControlOutput PlannerController::control(const ControlInput& input) {
     input.artifacts->write_plan(input.world.time_s, input.guide.route_offset_m(), plan);
     input.artifacts->write_path_time(input.world.time_s, input.guide.route_offset_m(), graph);
   }
+  last_plan_ = std::move(plan);  // kept for the next step's warm start and start state
   return out;
 }
 

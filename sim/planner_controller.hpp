@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/line_projector.hpp"
 #include "planner/path_time_graph.hpp"
 #include "planner/speed_planner.hpp"
 #include "planner/speed_presets.hpp"
@@ -61,6 +62,9 @@ class PlannerController final : public Controller {
   double v_ref_mps_ = -1.0;
   std::unique_ptr<SpeedPlanner> planner_;
   std::optional<double> planner_stop_s_;  // the stop zone planner_ was built with
+  // The guide line sampled for the path-time graph, kept until the line is rebuilt
+  // (sampling it took as long as the graph itself, every step).
+  std::optional<LineProjector> projector_;
   std::vector<std::string> passing_signals_;  // yellow lights we were too close to stop for
   PlanResult last_plan_;
   bool have_plan_ = false;
