@@ -13,6 +13,15 @@
 #include "sim/knots_csv.hpp"
 
 namespace inlane::sim {
+namespace {
+constexpr double kMaxSamples = 1e6;
+
+std::string number_text(double x) {
+  std::ostringstream out;
+  out << x;
+  return out.str();
+}
+}  // namespace
 
 SmoothJobReport run_smooth_job(const SmoothJob& job) {
   if (!std::isfinite(job.step_m) || !(job.step_m > 0.0))
@@ -38,6 +47,11 @@ SmoothJobReport run_smooth_job(const SmoothJob& job) {
   if (report.result.status == SmoothStatus::ErrorInvalidInput)
     throw std::runtime_error(job.knots_path + ": " + report.result.message);
 
+  // A step far below the line's length would sample it without end (and fill the disk).
+  const double sample_count = report.result.line.length() / job.step_m;
+  if (sample_count > kMaxSamples)
+    throw std::runtime_error("--step: expected at most " + number_text(kMaxSamples) + " samples of the " +
+                             number_text(report.result.line.length()) + " m line, got " + number_text(sample_count));
   const std::vector<GuidePoint> samples = report.result.line.sample(job.step_m);
   std::ostringstream csv;
   csv << "s,x,y,theta,kappa,dkappa\n" << std::setprecision(10);

@@ -27,6 +27,7 @@ namespace {
 
 constexpr int kExitFailure = 1;
 constexpr int kExitUsage = 2;
+constexpr double kMaxGridSteps = 20000.0;  // Phase II's own limit (SpeedPlanner::validate_input)
 
 const char* kUsage =
     "usage: inlane plan --knots FILE.csv [--v0 15] [--a0 0] [--vref 20] [--horizon 18] [--dt 0.1]\n"
@@ -64,6 +65,12 @@ std::string parse_lead(const std::string& text, Lead& lead) {
 }
 
 bool finite(double x) { return std::isfinite(x); }
+
+std::string number_text(double x) {
+  std::ostringstream out;
+  out << x;
+  return out.str();
+}
 
 std::string format_csv(const PlanResult& plan, const CurvatureFunction& kappa_of) {
   std::ostringstream out;
@@ -152,6 +159,9 @@ int plan_command(int argc, char** argv) {
   if (!finite(in.v_ref_mps) || in.v_ref_mps < 0.0) return usage_error("--vref: expected a finite speed >= 0");
   if (!finite(in.dt_s) || in.dt_s <= 0.0) return usage_error("--dt: expected a finite time step > 0");
   if (!finite(in.horizon_s) || in.horizon_s < in.dt_s) return usage_error("--horizon: expected a finite time >= --dt");
+  if (in.horizon_s / in.dt_s > kMaxGridSteps)
+    return usage_error("--horizon, --dt: expected at most " + number_text(kMaxGridSteps) +
+                       " grid steps (horizon / dt), got " + number_text(in.horizon_s / in.dt_s));
   if (in.task == SpeedTask::Stop && (!finite(stop_s) || stop_s < 0.0))
     return usage_error("--stop-s: expected a finite arc length >= 0 (the start is at s = 0)");
   const std::pair<const char*, double> positive_limits[] = {{"--v-max", in.limits.v_max_mps},
@@ -185,6 +195,10 @@ int plan_command(int argc, char** argv) {
     return kExitFailure;
   }
   const GuideLine& line = smooth.line;
+  // The plan runs along the guide line only: a stop beyond its end cannot be reached.
+  if (in.task == SpeedTask::Stop && stop_s > line.length())
+    return usage_error("--stop-s: expected an arc length within the guide line (0 to " +
+                       number_text(line.length()) + " m), got " + number_text(stop_s));
 
   // Phase II's bounds: the lead vehicle, then the path-time graph of --obstacles.
   const int n = in.num_points();

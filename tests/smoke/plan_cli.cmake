@@ -71,6 +71,9 @@ plan_cli_test(bad_empty_obstacles bad 0 ARGS ${K} --obstacles ${PLAN_INPUTS}/emp
 plan_cli_test(bad_missing_obstacles bad 0 ARGS ${K} --obstacles ${PLAN_INPUTS}/does_not_exist.csv)
 plan_cli_test(bad_out_folder bad 0 ARGS ${K} --horizon 4 OUT ${PLAN_DIR}/no_such_folder/traj.csv)
 plan_cli_test(bad_v0_nan bad 0 ARGS ${K} --v0 nan)
+plan_cli_test(bad_knots_folder bad 0 ARGS --knots ${PLAN_INPUTS})
+plan_cli_test(bad_stop_beyond_line bad 0 ARGS ${K} --task stop --stop-s 1e9)
+plan_cli_test(bad_too_many_points bad 0 ARGS ${K} --horizon 1 --dt 1e-9)
 add_test(NAME plan_cli_help COMMAND inlane plan --help)
 set_tests_properties(plan_cli_help PROPERTIES LABELS "unit;cli"
                      PASS_REGULAR_EXPRESSION "--knots.*--v0 arg \\(=15\\).*--vref.*--horizon.*--preset.*--task.*--lead.*--obstacles.*--solver.*--out.*")

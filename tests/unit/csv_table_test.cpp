@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 #include "tests/support/temp_files.hpp"
@@ -50,6 +51,8 @@ TEST_F(CsvTableTest, ErrorsNameTheFileTheLineAndTheField) {
   const std::string empty = write("empty.csv", "\n \n");
   EXPECT_EQ(error_of(empty), empty + ": empty file, expected a header a,b");
   EXPECT_EQ(error_of("/nonexistent/table.csv"), "/nonexistent/table.csv: cannot open for reading");
+  const std::string folder = std::filesystem::temp_directory_path().string();
+  EXPECT_EQ(error_of(folder), folder + ": is a folder, expected a CSV file");
 }
 
 TEST_F(CsvTableTest, HeaderIsCheckedBeforeAnyRow) {
