@@ -23,6 +23,8 @@ namespace {
 
 constexpr int kExitIncomplete = 1;
 constexpr int kExitUsage = 2;
+constexpr double kMaxPlanSteps = 20000.0;    // Phase II's own limit on the grid
+constexpr double kMinKnotSpacing_m = 0.5;
 
 const char* kUsage =
     "usage: inlane sim --config SCENARIO.sumocfg [--ego ego] [--controller planner|sumo]\n"
@@ -114,9 +116,13 @@ int sim_command(int argc, char** argv) {
   if (!finite_positive(options.reader.neighbour_radius_m))
     return usage_error("--neighbour-radius: expected metres > 0");
   if (!finite_positive(options.depart_timeout_s)) return usage_error("--depart-timeout: expected seconds > 0");
-  if (!finite_positive(plan_dt_s) || plan_dt_s > options.horizon_s / 2.0)
-    return usage_error("--plan-dt: expected seconds > 0 and at most half the horizon");
-  if (!finite_positive(options.phase_one.knot_spacing_m)) return usage_error("--knot-spacing: expected metres > 0");
+  if (!finite_positive(plan_dt_s) || plan_dt_s > options.horizon_s / 2.0 ||
+      options.horizon_s / plan_dt_s > kMaxPlanSteps)
+    return usage_error("--plan-dt: expected seconds > 0, at most half the horizon and at least 1/" +
+                       std::to_string(static_cast<int>(kMaxPlanSteps)) + " of it");
+  // Finer knots only slow Phase I down (0.01 m: 90 000 knots on uturn, no end in sight).
+  if (!std::isfinite(options.phase_one.knot_spacing_m) || options.phase_one.knot_spacing_m < kMinKnotSpacing_m)
+    return usage_error("--knot-spacing: expected metres >= 0.5");
   if (!finite_positive(options.phase_one.max_deviation_m)) return usage_error("--max-deviation: expected metres > 0");
   sim::PlannerControllerOptions planner_options;
   try {

@@ -109,7 +109,9 @@ TEST_F(SimCli, UnreadableConfigNamesTheFile) {
 TEST_F(SimCli, BadOptionValuesNameTheOption) {
   for (const std::string& bad : {std::string("--controller pid"), std::string("--preset lazy"),
                                  std::string("--horizon -1"), std::string("--end -5"),
-                                 std::string("--prediction psychic"), std::string("--horizon abc")}) {
+                                 std::string("--prediction psychic"), std::string("--horizon abc"),
+                                 std::string("--plan-dt 0.00001"), std::string("--knot-spacing 0.01"),
+                                 std::string("--end nan"), std::string("--neighbour-radius -1")}) {
     const Result r = run("--config routes/uturn.sumocfg --out " + out_dir() + " " + bad);
     EXPECT_EQ(r.exit_code, 2) << bad;
     const std::string option = bad.substr(0, bad.find(' '));
