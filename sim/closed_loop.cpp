@@ -73,6 +73,9 @@ RunSummary run_closed_loop(const ClosedLoopOptions& options, Controller& control
   RunArtifacts artifacts(options.out_dir);
   const std::string summary_path = options.out_dir + "/summary.json";
 
+  summary.reason = "the run did not finish (killed or crashed before writing its summary)";
+  write_summary_json(summary_path, summary);
+  summary.reason.clear();
   ProgressLine progress(options.progress);
   std::optional<MetricsAccumulator> metrics;
   double sim_start_s = 0.0;
@@ -107,6 +110,10 @@ RunSummary run_closed_loop(const ClosedLoopOptions& options, Controller& control
       if (end_s >= 0.0 && session.time_s() + 0.5 * summary.step_s >= end_s) {
         summary.complete = departed;
         summary.reason = departed ? "end time reached" : "the ego '" + options.ego_id + "' did not depart before the end time";
+        break;
+      }
+      if (options.stop_requested && *options.stop_requested) {
+        summary.reason = "interrupted by a signal at t = " + csv_number(session.time_s()) + " s";
         break;
       }
       session.step();

@@ -1,6 +1,7 @@
 #pragma once
 // The closed loop: step SUMO, read the world, keep the guide line, let the controller
 // command the ego's speed, log one row per step, summarise the run.
+#include <csignal>
 #include <memory>
 #include <string>
 
@@ -35,13 +36,16 @@ struct ClosedLoopOptions {
   SpeedLimits limits;                // envelope and metrics (a_c,max) for both controllers
   double envelope_decel_mps2 = 2.0;
   bool progress = false;             // a progress line on stderr
+  // Set (e.g. by a SIGINT handler) to end the run after the current step, incomplete.
+  const volatile std::sig_atomic_t* stop_requested = nullptr;
 };
 
 // The guide-line builder both controllers share (Phase I on the lanes ahead).
 GuideLineBuilder phase_one_builder(const PhaseOneOptions& options = {});
 
 // Runs to the end and writes DIR/steps.csv (as it goes), DIR/summary.json and the
-// report files (run_artifacts.hpp). Never throws for SUMO or planner trouble: the
+// report files (run_artifacts.hpp). summary.json is first written as complete=false
+// ("did not finish"), so a killed run never leaves an older complete summary behind. Never throws for SUMO or planner trouble: the
 // summary says what happened (complete=false with the reason).
 RunSummary run_closed_loop(const ClosedLoopOptions& options, Controller& controller);
 

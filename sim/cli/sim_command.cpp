@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -35,10 +36,14 @@ const char* kUsage =
     "DIR/guide_line.csv, knots.csv, plans.csv, path_time.csv for the report. Everything\n"
     "after -- goes to SUMO unchanged (e.g. --fcd-output f.xml --collision-output c.xml).\n"
     "Exit 0 when the run completed; 1 when it did not (the ego never departed or left\n"
-    "early, SUMO refused an argument or failed: summary.json says why, steps.csv keeps\n"
-    "the rows so far); 2 on bad options or input (nothing is written).\n\noptions";
+    "early, SUMO refused an argument or failed, Ctrl-C: summary.json says why, steps.csv\n"
+    "keeps the rows so far); 2 on bad options or input (nothing is written).\n\noptions";
 
 bool finite_positive(double value) { return std::isfinite(value) && value > 0.0; }
+
+// Ctrl-C (or a kill) ends the run after the current step with its summary written.
+volatile std::sig_atomic_t g_stop_requested = 0;
+extern "C" void request_stop(int) { g_stop_requested = 1; }
 
 }  // namespace
 
@@ -155,7 +160,12 @@ int sim_command(int argc, char** argv) {
   else
     driver = std::make_unique<sim::SumoController>();
 
+  options.stop_requested = &g_stop_requested;
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
   const sim::RunSummary summary = sim::run_closed_loop(options, *driver);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
   if (!summary.complete) {
     std::cerr << "inlane sim: run incomplete: " << summary.reason << " (" << options.out_dir << "/summary.json)\n";
     return kExitIncomplete;

@@ -45,9 +45,10 @@ class SimCli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  Result run(const std::string& args) {
-    const std::string cmd = "cd " + repo_root().string() + " && SUMO_HOME=/usr/share/sumo " + inlane_binary().string() +
-                            " sim " + args + " >" + (dir_ / "stdout").string() + " 2>" + (dir_ / "stderr").string();
+  // prefix: e.g. "timeout -s INT 2" to signal the run.
+  Result run(const std::string& args, const std::string& prefix = "") {
+    const std::string cmd = "cd " + repo_root().string() + " && SUMO_HOME=/usr/share/sumo " + prefix + " " +
+                            inlane_binary().string() + " sim " + args + " >" + (dir_ / "stdout").string() + " 2>" + (dir_ / "stderr").string();
     const int status = std::system(cmd.c_str());
     Result r;
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -228,6 +229,29 @@ TEST_F(SimCli, EgoRemovedBySumoIsAnIncompleteRunWithItsRows) {
   EXPECT_EQ(count_lines(dir / "steps.csv"), 1 + 10);
   EXPECT_EQ(summary["steps"].get<int>(), 10);
   EXPECT_EQ(slurp(dir / "steps.csv").find("nan"), std::string::npos);
+}
+
+TEST_F(SimCli, InterruptedRunEndsIncompleteWithItsSummary) {
+  // mountain drives for minutes; Ctrl-C after 2 s ends it after the current step.
+  const Result r = run("--config routes/mountain.sumocfg --out " + out_dir() + " -- --seed 42",
+                       "timeout --preserve-status -s INT 2");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const fs::path dir(out_dir());
+  const auto summary = nlohmann::json::parse(slurp(dir / "summary.json"));
+  EXPECT_FALSE(summary["complete"].get<bool>());
+  EXPECT_NE(summary["reason"].get<std::string>().find("interrupted"), std::string::npos) << summary["reason"];
+  EXPECT_EQ(summary["steps"].get<int>(), count_lines(dir / "steps.csv") - 1);
+}
+
+TEST_F(SimCli, KilledRunNeverLeavesAnOlderCompleteSummary) {
+  const fs::path dir(out_dir());
+  fs::create_directories(dir);
+  std::ofstream(dir / "summary.json") << R"({"complete": true, "reason": "an earlier run"})";
+  const Result r = run("--config routes/mountain.sumocfg --out " + out_dir() + " -- --seed 42", "timeout -s KILL 2");
+  EXPECT_NE(r.exit_code, 0);
+  const auto summary = nlohmann::json::parse(slurp(dir / "summary.json"));
+  EXPECT_FALSE(summary["complete"].get<bool>());
+  EXPECT_NE(summary["reason"].get<std::string>().find("did not finish"), std::string::npos) << summary["reason"];
 }
 
 }  // namespace
