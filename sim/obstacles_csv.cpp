@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "sim/csv_table.hpp"
+#include "sim/number_text.hpp"
 
 namespace inlane::sim {
 namespace {
@@ -15,11 +16,6 @@ constexpr std::array<const char*, kColumnCount> kColumnNames = {"id", "t", "x", 
 constexpr const char* kExpectedHeader = "id,t,x,y,heading,length,width";
 constexpr double kPi = 3.14159265358979323846;
 
-std::string number_text(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
 
 }  // namespace
 

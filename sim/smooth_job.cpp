@@ -11,25 +11,20 @@
 #include "planner/knots.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/knots_csv.hpp"
+#include "sim/number_text.hpp"
 
 namespace inlane::sim {
 namespace {
-constexpr double kMaxSamples = 1e6;
-
-std::string number_text(double x) {
-  std::ostringstream out;
-  out << x;
-  return out.str();
-}
+constexpr double kMaxSamples = 1e6;  // output rows; a tiny --step would never end
 }  // namespace
 
 SmoothJobReport run_smooth_job(const SmoothJob& job) {
   if (!std::isfinite(job.step_m) || !(job.step_m > 0.0))
-    throw std::runtime_error("--step: expected a finite number > 0, got " + std::to_string(job.step_m));
+    throw std::runtime_error("--step: expected a finite number > 0, got " + number_text(job.step_m));
   if (!std::isfinite(job.max_deviation_m) || !(job.max_deviation_m > 0.0))
-    throw std::runtime_error("--max-deviation: expected a finite number > 0, got " + std::to_string(job.max_deviation_m));
+    throw std::runtime_error("--max-deviation: expected a finite number > 0, got " + number_text(job.max_deviation_m));
   if (job.spacing_m && (!std::isfinite(*job.spacing_m) || !(*job.spacing_m > 0.0)))
-    throw std::runtime_error("--spacing: expected a finite number > 0, got " + std::to_string(*job.spacing_m));
+    throw std::runtime_error("--spacing: expected a finite number > 0, got " + number_text(*job.spacing_m));
 
   const std::vector<Point2> points = read_knots_csv(job.knots_path);
   KnotSettings knot_settings;

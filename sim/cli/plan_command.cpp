@@ -17,6 +17,7 @@
 #include "planner/speed_planner.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/cli/commands.hpp"
+#include "sim/number_text.hpp"
 #include "sim/knots_csv.hpp"
 #include "sim/obstacles_csv.hpp"
 
@@ -65,12 +66,6 @@ std::string parse_lead(const std::string& text, Lead& lead) {
 }
 
 bool finite(double x) { return std::isfinite(x); }
-
-std::string number_text(double x) {
-  std::ostringstream out;
-  out << x;
-  return out.str();
-}
 
 std::string format_csv(const PlanResult& plan, const CurvatureFunction& kappa_of) {
   std::ostringstream out;
@@ -160,8 +155,8 @@ int plan_command(int argc, char** argv) {
   if (!finite(in.dt_s) || in.dt_s <= 0.0) return usage_error("--dt: expected a finite time step > 0");
   if (!finite(in.horizon_s) || in.horizon_s < in.dt_s) return usage_error("--horizon: expected a finite time >= --dt");
   if (in.horizon_s / in.dt_s > kMaxGridSteps)
-    return usage_error("--horizon, --dt: expected at most " + number_text(kMaxGridSteps) +
-                       " grid steps (horizon / dt), got " + number_text(in.horizon_s / in.dt_s));
+    return usage_error("--horizon, --dt: expected at most " + sim::number_text(kMaxGridSteps) +
+                       " grid steps (horizon / dt), got " + sim::number_text(in.horizon_s / in.dt_s));
   if (in.task == SpeedTask::Stop && (!finite(stop_s) || stop_s < 0.0))
     return usage_error("--stop-s: expected a finite arc length >= 0 (the start is at s = 0)");
   const std::pair<const char*, double> positive_limits[] = {{"--v-max", in.limits.v_max_mps},
@@ -198,7 +193,7 @@ int plan_command(int argc, char** argv) {
   // The plan runs along the guide line only: a stop beyond its end cannot be reached.
   if (in.task == SpeedTask::Stop && stop_s > line.length())
     return usage_error("--stop-s: expected an arc length within the guide line (0 to " +
-                       number_text(line.length()) + " m), got " + number_text(stop_s));
+                       sim::number_text(line.length()) + " m), got " + sim::number_text(stop_s));
 
   // Phase II's bounds: the lead vehicle, then the path-time graph of --obstacles.
   const int n = in.num_points();
