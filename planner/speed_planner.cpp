@@ -107,6 +107,9 @@ double fastest_arrival_s(const SpeedPlannerInput& in, const CurvatureFunction& c
   constexpr double kDs = 0.5;
   const double distance = in.stop_s - in.start.s;
   if (distance <= 0.0) return 0.0;
+  // Out of reach within the horizon even at v_max: distance / v_max is a valid lower bound,
+  // and the s grid below would otherwise grow with a stop line far down the road.
+  if (distance > in.limits.v_max_mps * in.horizon_s) return distance / in.limits.v_max_mps;
   const int steps = static_cast<int>(std::ceil(distance / kDs));
   const double ds = distance / steps;
   std::vector<double> v(steps + 1);

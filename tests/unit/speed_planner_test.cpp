@@ -294,6 +294,21 @@ TEST(SpeedPlanner, StopLineBeyondTheHorizonIsApproachedNotRestedShortOf) {
   EXPECT_LE(end.v * end.v, 2.0 * kDecel * (kStopS - end.s) + 1e-6);  // and able to stop before it
 }
 
+// A stop line far down the road (a red light known kilometres ahead) must cost nothing:
+// the reachability bound once walked an s grid all the way to it.
+TEST(SpeedPlanner, StopLineFarDownTheRoadIsOutOfReachAndPlansLikeAnApproach) {
+  constexpr double kFarStopS = 1e9;
+  SpeedPlanner planner(uturn());
+  auto in = cruise(kClosedLoopHorizon);
+  in.task = SpeedTask::Stop;
+  in.stop_s = kFarStopS;
+  const PlanResult r = planner.plan(in);
+  ASSERT_EQ(r.status, PlanStatus::Optimal) << r.message;
+  ASSERT_TRUE(planner.last_definition());
+  EXPECT_FALSE(planner.last_definition()->rest_at_end);
+  EXPECT_GT(r.trajectory.back().v, 1.0);
+}
+
 // The stop task in a receding horizon: the car comes to rest at the line, never past it.
 TEST(SpeedPlanner, ClosedLoopStopRestsAtTheLine) {
   constexpr double kStopS = 130.0;
