@@ -26,7 +26,9 @@ void print_usage(std::ostream& out) {
          "Curvature-aware speed planning for SUMO vehicles (Zhang et al., ITSC 2019).\n\n"
          "subcommands:\n";
   for (const auto& sub : kSubcommands) out << "  " << sub.name << std::string(8 - std::strlen(sub.name), ' ') << sub.summary << '\n';
-  out << "\noptions:\n  --help     this text\n  --version  print the version\n";
+  out << "\noptions:\n  --help     this text\n  --version  print the version\n"
+         "\nexit status: 0 success; 1 a run or plan failed or stopped early; 2 bad options or\n"
+         "input; 3 smooth: the line did not converge, suite: some runs failed (see --help).\n";
 }
 
 }  // namespace
