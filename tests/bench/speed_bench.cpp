@@ -11,20 +11,11 @@
 
 #include "planner/guide_line_smoother.hpp"
 #include "planner/speed_planner.hpp"
-#include "tests/fixtures/uturn.hpp"
+#include "tests/fixtures/smoothed_uturn.hpp"
 
 namespace {
 
 using namespace inlane;
-
-const GuideLine& uturn() {
-  static const GuideLine line = [] {
-    SmoothResult r = smooth_guide_line(fixtures::uturn_knots());
-    if (!r.ok()) throw std::runtime_error("U-turn smoothing failed: " + r.message);
-    return r.line;
-  }();
-  return line;
-}
 
 SpeedPlannerInput paper_input(int points) {
   SpeedPlannerInput in;
@@ -45,7 +36,7 @@ void report(benchmark::State& state, const PlanResult& r, Rung expected) {
 
 void BM_IpoptCold(benchmark::State& state) {
   const auto in = paper_input(static_cast<int>(state.range(0)));
-  SpeedPlanner planner(uturn());
+  SpeedPlanner planner(fixtures::smoothed_uturn());
   PlanResult r;
   for (auto _ : state) {
     r = planner.plan(in);
@@ -60,7 +51,7 @@ BENCHMARK(BM_IpoptCold)->Arg(41)->Arg(81)->Arg(181)->Arg(361)->Unit(benchmark::k
 void BM_IpoptColdSport(benchmark::State& state) {
   auto in = paper_input(static_cast<int>(state.range(0)));
   in.weights = preset_weights(SpeedPreset::Sport);
-  SpeedPlanner planner(uturn());
+  SpeedPlanner planner(fixtures::smoothed_uturn());
   PlanResult r;
   for (auto _ : state) {
     r = planner.plan(in);
@@ -76,7 +67,7 @@ void BM_SlsqpCold(benchmark::State& state) {
   settings.use_ipopt = false;
   settings.slsqp.max_time_s = 60.0;
   settings.slsqp.max_evaluations = 2000;
-  SpeedPlanner planner(uturn(), settings);
+  SpeedPlanner planner(fixtures::smoothed_uturn(), settings);
   PlanResult r;
   for (auto _ : state) {
     r = planner.plan(in);
@@ -89,7 +80,7 @@ BENCHMARK(BM_SlsqpCold)->Arg(41)->Arg(81)->Arg(181)->Arg(361)->Unit(benchmark::k
 // The first replan after a cold plan: 0.1 s later, from the state the plan reached.
 void BM_IpoptWarmReplanAfterCold(benchmark::State& state) {
   const auto in = paper_input(static_cast<int>(state.range(0)));
-  SpeedPlanner planner(uturn());
+  SpeedPlanner planner(fixtures::smoothed_uturn());
   const PlanResult first = planner.plan(in);
   auto next = in;
   next.start = {first.trajectory[1].s, first.trajectory[1].v, first.trajectory[1].a};
@@ -111,7 +102,7 @@ BENCHMARK(BM_IpoptWarmReplanAfterCold)->Arg(41)->Arg(81)->Arg(181)->Unit(benchma
 void closed_loop_replans(benchmark::State& state, SpeedPreset preset) {
   auto start = paper_input(static_cast<int>(state.range(0)));
   start.weights = preset_weights(preset);
-  SpeedPlanner planner(uturn());
+  SpeedPlanner planner(fixtures::smoothed_uturn());
   PlanResult r = planner.plan(start);
   auto in = start;
   int iterations = 0, replans = 0, max_iterations = 0;

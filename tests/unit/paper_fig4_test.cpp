@@ -9,7 +9,7 @@
 #include "planner/guide_line_smoother.hpp"
 #include "planner/nlp.hpp"
 #include "planner/speed_planner.hpp"
-#include "tests/fixtures/uturn.hpp"
+#include "tests/fixtures/smoothed_uturn.hpp"
 #include "tests/unit/speed_plan_checks.hpp"
 
 namespace inlane {
@@ -33,15 +33,6 @@ constexpr double kSlsqpObjectiveTol = 0.01; // SLSQP within 1 % of Ipopt's objec
 // Tolerances: solver feasibility (Ipopt's constr_viol_tol is 1e-6).
 constexpr double kBoundTol = 1e-5;
 
-const GuideLine& uturn() {
-  static const GuideLine line = [] {
-    SmoothResult r = smooth_guide_line(fixtures::uturn_knots());
-    if (!r.ok()) throw std::runtime_error("U-turn smoothing failed: " + r.message);
-    return r.line;
-  }();
-  return line;
-}
-
 SpeedPlannerInput paper_input(SpeedPreset preset, double horizon_s) {
   SpeedPlannerInput in;
   in.start = {0.0, kV0, 0.0};
@@ -53,7 +44,7 @@ SpeedPlannerInput paper_input(SpeedPreset preset, double horizon_s) {
 }
 
 void expect_within_bounds(const PlanResult& plan, const SpeedLimits& lim) {
-  const auto w = testing::check_plan(plan.trajectory, lim, curvature_of(uturn()));
+  const auto w = testing::check_plan(plan.trajectory, lim, curvature_of(fixtures::smoothed_uturn()));
   EXPECT_LE(w.v_below_zero, kBoundTol) << w.describe();
   EXPECT_LE(w.v_above_max, kBoundTol) << w.describe();
   EXPECT_LE(w.a_outside, kBoundTol) << w.describe();
@@ -66,7 +57,7 @@ void expect_within_bounds(const PlanResult& plan, const SpeedLimits& lim) {
 // v <= sqrt(ac_max / |kappa|) at every grid point on the arc.
 void expect_under_curve_limit(const PlanResult& plan, const SpeedLimits& lim) {
   const auto bend = fixtures::uturn_line();
-  const auto kappa = curvature_of(uturn());
+  const auto kappa = curvature_of(fixtures::smoothed_uturn());
   int on_arc = 0;
   for (const auto& p : plan.trajectory) {
     if (p.s < bend.arc_start_s() || p.s > bend.arc_end_s()) continue;
@@ -77,7 +68,7 @@ void expect_under_curve_limit(const PlanResult& plan, const SpeedLimits& lim) {
 }
 
 TEST(PaperFig4, ComfortAndSportCruiseKeepEveryBoundAndSportGoesFarther) {
-  SpeedPlanner planner(uturn());
+  SpeedPlanner planner(fixtures::smoothed_uturn());
   const auto comfort_in = paper_input(SpeedPreset::Comfort, kComfortHorizon);
   const PlanResult comfort = planner.plan(comfort_in);
   ASSERT_EQ(comfort.rung, Rung::Ipopt) << comfort.message;
@@ -108,7 +99,7 @@ TEST(PaperFig4, ComfortAndSportCruiseKeepEveryBoundAndSportGoesFarther) {
 }
 
 TEST(PaperFig4, StopTaskRestsAtTheStopLineNeverPastIt) {
-  SpeedPlanner planner(uturn());
+  SpeedPlanner planner(fixtures::smoothed_uturn());
   auto in = paper_input(SpeedPreset::Comfort, kComfortHorizon);
   in.task = SpeedTask::Stop;
   in.stop_s = kStopS;
@@ -123,7 +114,7 @@ TEST(PaperFig4, StopTaskRestsAtTheStopLineNeverPastIt) {
 }
 
 TEST(PaperFig4, SlowLeadVehicleKeepsTheBuffer) {
-  SpeedPlanner planner(uturn());
+  SpeedPlanner planner(fixtures::smoothed_uturn());
   auto in = paper_input(SpeedPreset::Comfort, kComfortHorizon);
   const int n = in.num_points();
   in.s_max.assign(n, kNlpInfinity);
@@ -143,7 +134,7 @@ TEST(PaperFig4, SlowLeadVehicleKeepsTheBuffer) {
 }
 
 TEST(PaperFig4, InfeasibleStartGivesAFlaggedLeastViolationPlan) {
-  SpeedPlanner planner(uturn());
+  SpeedPlanner planner(fixtures::smoothed_uturn());
   auto in = paper_input(SpeedPreset::Comfort, kComfortHorizon);
   in.start = {fixtures::uturn_line().arc_start_s() - kFastBeforeArcM, kFastV0, 0.0};
   PlanResult plan;
@@ -156,7 +147,7 @@ TEST(PaperFig4, InfeasibleStartGivesAFlaggedLeastViolationPlan) {
   // Everything but the centripetal limit still holds, and it brakes as hard as allowed.
   auto relaxed = in.limits;
   relaxed.ac_max_mps2 = 1e9;
-  const auto w = testing::check_plan(plan.trajectory, relaxed, curvature_of(uturn()));
+  const auto w = testing::check_plan(plan.trajectory, relaxed, curvature_of(fixtures::smoothed_uturn()));
   EXPECT_LE(w.a_outside, kBoundTol) << w.describe();
   EXPECT_LE(w.jerk_outside, kBoundTol) << w.describe();
   EXPECT_LE(w.continuity, kBoundTol) << w.describe();
@@ -171,7 +162,7 @@ TEST(PaperFig4, BothSolversDisabledGivesTheBrakingProfile) {
   SpeedPlannerSettings settings;
   settings.use_ipopt = false;
   settings.use_slsqp = false;
-  SpeedPlanner planner(uturn(), settings);
+  SpeedPlanner planner(fixtures::smoothed_uturn(), settings);
   const auto in = paper_input(SpeedPreset::Comfort, kComfortHorizon);
   const PlanResult plan = planner.plan(in);
   EXPECT_EQ(plan.rung, Rung::Braking);
@@ -184,12 +175,12 @@ TEST(PaperFig4, BothSolversDisabledGivesTheBrakingProfile) {
 
 TEST(PaperFig4, SlsqpReachesIpoptsObjectiveOnComfortCruise) {
   const auto in = paper_input(SpeedPreset::Comfort, kComfortHorizon);
-  SpeedPlanner ipopt_planner(uturn());
+  SpeedPlanner ipopt_planner(fixtures::smoothed_uturn());
   const PlanResult by_ipopt = ipopt_planner.plan(in);
   ASSERT_EQ(by_ipopt.rung, Rung::Ipopt) << by_ipopt.message;
   SpeedPlannerSettings settings;
   settings.use_ipopt = false;
-  SpeedPlanner slsqp_planner(uturn(), settings);
+  SpeedPlanner slsqp_planner(fixtures::smoothed_uturn(), settings);
   const PlanResult by_slsqp = slsqp_planner.plan(in);
   ASSERT_EQ(by_slsqp.rung, Rung::Slsqp) << by_slsqp.message;
   EXPECT_EQ(by_slsqp.status, PlanStatus::Optimal) << by_slsqp.message;

@@ -9,7 +9,7 @@
 #include "planner/guide_line_smoother.hpp"
 #include "planner/nlp.hpp"
 #include "planner/speed_planner.hpp"
-#include "tests/fixtures/uturn.hpp"
+#include "tests/fixtures/smoothed_uturn.hpp"
 #include "tests/unit/speed_plan_checks.hpp"
 
 namespace inlane {
@@ -18,15 +18,6 @@ namespace {
 constexpr double kDt = 0.1;
 constexpr double kClosedLoopHorizon = 8.0;
 constexpr double kTol = 1e-5;
-
-const GuideLine& uturn() {
-  static const GuideLine line = [] {
-    SmoothResult r = smooth_guide_line(fixtures::uturn_knots());
-    if (!r.ok()) throw std::runtime_error("U-turn smoothing failed: " + r.message);
-    return r.line;
-  }();
-  return line;
-}
 
 SpeedPlannerInput cruise(double horizon_s, MotionState start = {0.0, 15.0, 0.0}) {
   SpeedPlannerInput in;
@@ -38,7 +29,7 @@ SpeedPlannerInput cruise(double horizon_s, MotionState start = {0.0, 15.0, 0.0})
 }
 
 TEST(SpeedPlanner, ValidateInputNamesTheField) {
-  SpeedPlanner planner(uturn());
+  SpeedPlanner planner(fixtures::smoothed_uturn());
   EXPECT_EQ(planner.validate_input(cruise(8.0)), "");
   auto in = cruise(8.0);
   in.dt_s = 0.0;
@@ -71,20 +62,20 @@ TEST(SpeedPlanner, ValidateInputNamesTheField) {
 TEST(SpeedPlanner, SlsqpTakesOverWhenIpoptFails) {
   SpeedPlannerSettings settings;
   settings.ipopt.max_iterations = 1;  // Ipopt cannot converge in one iteration
-  SpeedPlanner planner(uturn(), settings);
+  SpeedPlanner planner(fixtures::smoothed_uturn(), settings);
   const auto in = cruise(4.0);
   const PlanResult r = planner.plan(in);
   EXPECT_EQ(r.rung, Rung::Slsqp) << r.message;
   EXPECT_EQ(r.status, PlanStatus::Optimal) << r.message;
   EXPECT_NE(r.message.find("ipopt: Maximum_Iterations_Exceeded"), std::string::npos) << r.message;
-  const auto w = testing::check_plan(r.trajectory, in.limits, curvature_of(uturn()));
+  const auto w = testing::check_plan(r.trajectory, in.limits, curvature_of(fixtures::smoothed_uturn()));
   EXPECT_LE(w.ac_excess, kTol) << w.describe();
   EXPECT_LE(w.continuity, kTol) << w.describe();
 }
 
 TEST(SpeedPlanner, SpeedLimitZoneHoldsBetweenGridPointsToo) {
   constexpr double kZoneBegin = 30.0, kZoneEnd = 45.0, kZoneLimit = 12.0;
-  SpeedPlanner planner(uturn(), {}, {{kZoneBegin, kZoneEnd, kZoneLimit}});
+  SpeedPlanner planner(fixtures::smoothed_uturn(), {}, {{kZoneBegin, kZoneEnd, kZoneLimit}});
   auto in = cruise(kClosedLoopHorizon);
   in.weights = preset_weights(SpeedPreset::Sport);
   const PlanResult r = planner.plan(in);
@@ -109,7 +100,7 @@ TEST(SpeedPlanner, SpeedLimitZoneHoldsBetweenGridPointsToo) {
 // alone would not be.
 TEST(SpeedPlanner, PassAheadLowerBoundIsKept) {
   constexpr double kAheadT = 3.0;
-  SpeedPlanner planner(uturn());
+  SpeedPlanner planner(fixtures::smoothed_uturn());
   auto in = cruise(kClosedLoopHorizon);
   const PlanResult free_plan = planner.plan(in);
   ASSERT_EQ(free_plan.status, PlanStatus::Optimal) << free_plan.message;
@@ -120,7 +111,7 @@ TEST(SpeedPlanner, PassAheadLowerBoundIsKept) {
   const PlanResult r = planner.plan(in);
   ASSERT_EQ(r.status, PlanStatus::Optimal) << r.message;
   for (int i = k; i < in.num_points(); ++i) EXPECT_GE(r.trajectory[i].s, ahead_s - kTol) << i;
-  const auto w = testing::check_plan(r.trajectory, in.limits, curvature_of(uturn()));
+  const auto w = testing::check_plan(r.trajectory, in.limits, curvature_of(fixtures::smoothed_uturn()));
   EXPECT_LE(w.ac_excess, kTol) << w.describe();
 }
 
@@ -132,7 +123,7 @@ TEST(SpeedPlanner, RandomStartsGiveFeasibleOrFlaggedPlans) {
   std::mt19937 rng(2019);
   std::uniform_real_distribution<double> s0(0.0, 120.0), v0(0.0, 25.0), a0(-3.0, 1.5), horizon(2.0, 10.0),
       vref(5.0, 25.0);
-  SpeedPlanner planner(uturn());
+  SpeedPlanner planner(fixtures::smoothed_uturn());
   int optimal = 0, flagged = 0;
   for (int k = 0; k < kCases; ++k) {
     SpeedPlannerInput in = cruise(std::round(horizon(rng) * 10.0) / 10.0, {s0(rng), v0(rng), a0(rng)});
@@ -140,7 +131,7 @@ TEST(SpeedPlanner, RandomStartsGiveFeasibleOrFlaggedPlans) {
     in.weights = preset_weights(k % 2 ? SpeedPreset::Sport : SpeedPreset::Comfort);
     const PlanResult r = planner.plan(in);
     ASSERT_EQ(static_cast<int>(r.trajectory.size()), in.num_points()) << r.message;
-    const auto w = testing::check_plan(r.trajectory, in.limits, curvature_of(uturn()));
+    const auto w = testing::check_plan(r.trajectory, in.limits, curvature_of(fixtures::smoothed_uturn()));
     EXPECT_LE(w.a_outside, kTol) << "case " << k << ": " << w.describe();
     EXPECT_LE(w.jerk_outside, kTol) << "case " << k << ": " << w.describe();
     EXPECT_LE(w.continuity, kTol) << "case " << k << ": " << w.describe();
@@ -155,7 +146,7 @@ TEST(SpeedPlanner, RandomStartsGiveFeasibleOrFlaggedPlans) {
       // Only a start that even braking at once cannot save is flagged: braking breaks the
       // centripetal limit, or ends the horizon above the envelope (the bends beyond).
       const auto brake = braking_profile(in.start, in.limits, kDt, in.num_points());
-      const auto wb = testing::check_plan(brake, in.limits, curvature_of(uturn()));
+      const auto wb = testing::check_plan(brake, in.limits, curvature_of(fixtures::smoothed_uturn()));
       const double end_excess = brake.back().v * brake.back().v - planner.envelope(in.limits).speed_sq(brake.back().s);
       EXPECT_TRUE(wb.ac_excess > 0.0 || end_excess > 0.0)
           << "case " << k << " s0 " << in.start.s << " v0 " << in.start.v << " a0 " << in.start.a << " H "
@@ -170,7 +161,7 @@ TEST(SpeedPlanner, RandomStartsGiveFeasibleOrFlaggedPlans) {
 // release the brake (1 s at jerk 4, 2 m/s) before v < 0, a hard bound. No solver can
 // succeed, so none is run: the braking profile at once, flagged and explained.
 TEST(SpeedPlanner, StartThatCannotReleaseItsBrakeGoesStraightToBraking) {
-  SpeedPlanner planner(uturn());
+  SpeedPlanner planner(fixtures::smoothed_uturn());
   for (const SpeedPreset preset : {SpeedPreset::Comfort, SpeedPreset::Sport}) {
     auto in = cruise(kClosedLoopHorizon, {40.0, 1.85, -4.0});
     in.weights = preset_weights(preset);
@@ -198,13 +189,13 @@ MotionState after_one_step(const PlanResult& plan) {
 }
 
 TEST(SpeedPlanner, WarmReplanAfterOneStepNeedsFewerIterationsAndFindsTheSamePlan) {
-  SpeedPlanner planner(uturn());
+  SpeedPlanner planner(fixtures::smoothed_uturn());
   const PlanResult first = planner.plan(cruise(kClosedLoopHorizon));
   ASSERT_EQ(first.status, PlanStatus::Optimal) << first.message;
   const auto next_in = cruise(kClosedLoopHorizon, after_one_step(first));
   const PlanResult warm = planner.replan(next_in, kDt);
   ASSERT_EQ(warm.status, PlanStatus::Optimal) << warm.message;
-  SpeedPlanner cold_planner(uturn());
+  SpeedPlanner cold_planner(fixtures::smoothed_uturn());
   const PlanResult cold = cold_planner.plan(next_in);
   ASSERT_EQ(cold.status, PlanStatus::Optimal) << cold.message;
   std::printf("[ report ] replan after 0.1 s: warm %d iterations, cold %d\n", warm.iterations, cold.iterations);
@@ -218,7 +209,7 @@ TEST(SpeedPlanner, WarmReplanAfterOneStepNeedsFewerIterationsAndFindsTheSamePlan
 // The closed loop shrinks the stop task's horizon by a step every step: the previous
 // solve's multipliers are moved onto the shorter problem, so the replan stays warm.
 TEST(SpeedPlanner, ShrinkingStopHorizonReplanStaysWarm) {
-  SpeedPlanner planner(uturn());
+  SpeedPlanner planner(fixtures::smoothed_uturn());
   auto in = cruise(6.0, {100.0, 8.0, 0.0});
   in.task = SpeedTask::Stop;
   in.stop_s = 130.0;
@@ -228,13 +219,13 @@ TEST(SpeedPlanner, ShrinkingStopHorizonReplanStaysWarm) {
   in.horizon_s = 5.9;
   const PlanResult warm = planner.replan(in, kDt);
   ASSERT_EQ(warm.status, PlanStatus::Optimal) << warm.message;
-  SpeedPlanner cold_planner(uturn());
+  SpeedPlanner cold_planner(fixtures::smoothed_uturn());
   const PlanResult cold = cold_planner.plan(in);
   ASSERT_EQ(cold.status, PlanStatus::Optimal) << cold.message;
   // The same replan with the shifted states only (no start counts as on the plan).
   SpeedPlannerSettings states_only;
   states_only.warm_start_tolerance = {-1.0, -1.0, -1.0};
-  SpeedPlanner states_planner(uturn(), states_only);
+  SpeedPlanner states_planner(fixtures::smoothed_uturn(), states_only);
   auto first_in = in;
   first_in.start = {100.0, 8.0, 0.0};
   first_in.horizon_s = 6.0;
@@ -252,7 +243,7 @@ TEST(SpeedPlanner, ShrinkingStopHorizonReplanStaysWarm) {
 // executed motion keeps |ac| <= ac_max although each horizon sees only part of the road
 // ahead: the end envelope keeps the end of every horizon able to make the bend.
 void drive_closed_loop(double horizon_s, SpeedPreset preset) {
-  SpeedPlanner planner(uturn());
+  SpeedPlanner planner(fixtures::smoothed_uturn());
   auto in = cruise(horizon_s);
   in.weights = preset_weights(preset);
   const PlanResult first = planner.plan(in);
@@ -260,7 +251,7 @@ void drive_closed_loop(double horizon_s, SpeedPreset preset) {
   PlanResult plan = first;
   std::vector<TrajectoryPoint> executed;
   int worst_iterations = 0;
-  for (int step = 0; step < 200 && in.start.s < uturn().length(); ++step) {
+  for (int step = 0; step < 200 && in.start.s < fixtures::smoothed_uturn().length(); ++step) {
     executed.push_back(plan.trajectory[0]);
     executed.back().jerk = plan.trajectory[0].jerk;
     in.start = after_one_step(plan);
@@ -270,7 +261,7 @@ void drive_closed_loop(double horizon_s, SpeedPreset preset) {
     worst_iterations = std::max(worst_iterations, plan.iterations);
   }
   for (size_t i = 0; i < executed.size(); ++i) executed[i].t = i * kDt;
-  const auto w = testing::check_plan(executed, in.limits, curvature_of(uturn()));
+  const auto w = testing::check_plan(executed, in.limits, curvature_of(fixtures::smoothed_uturn()));
   std::printf("[ report ] closed loop %s, horizon %.0f s: %zu steps, max |ac| %.3f, worst replan %d iterations\n",
               to_string(preset), horizon_s, executed.size(), w.max_abs_ac, worst_iterations);
   EXPECT_LE(w.ac_excess, kTol) << w.describe();
@@ -281,7 +272,7 @@ void drive_closed_loop(double horizon_s, SpeedPreset preset) {
 
 TEST(SpeedPlanner, StopLineBeyondTheHorizonIsApproachedNotRestedShortOf) {
   constexpr double kStopS = 130.0, kShortHorizon = 5.0, kDecel = 2.0;
-  SpeedPlanner planner(uturn());
+  SpeedPlanner planner(fixtures::smoothed_uturn());
   auto in = cruise(kShortHorizon);
   in.task = SpeedTask::Stop;
   in.stop_s = kStopS;
@@ -298,7 +289,7 @@ TEST(SpeedPlanner, StopLineBeyondTheHorizonIsApproachedNotRestedShortOf) {
 // the reachability bound once walked an s grid all the way to it.
 TEST(SpeedPlanner, StopLineFarDownTheRoadIsOutOfReachAndPlansLikeAnApproach) {
   constexpr double kFarStopS = 1e9;
-  SpeedPlanner planner(uturn());
+  SpeedPlanner planner(fixtures::smoothed_uturn());
   auto in = cruise(kClosedLoopHorizon);
   in.task = SpeedTask::Stop;
   in.stop_s = kFarStopS;
@@ -312,7 +303,7 @@ TEST(SpeedPlanner, StopLineFarDownTheRoadIsOutOfReachAndPlansLikeAnApproach) {
 // The stop task in a receding horizon: the car comes to rest at the line, never past it.
 TEST(SpeedPlanner, ClosedLoopStopRestsAtTheLine) {
   constexpr double kStopS = 130.0;
-  SpeedPlanner planner(uturn());
+  SpeedPlanner planner(fixtures::smoothed_uturn());
   auto in = cruise(kClosedLoopHorizon);
   in.task = SpeedTask::Stop;
   in.stop_s = kStopS;

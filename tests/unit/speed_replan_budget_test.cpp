@@ -12,7 +12,7 @@
 #include "planner/guide_line_smoother.hpp"
 #include "planner/speed_planner.hpp"
 #include "planner/speed_previous_plan.hpp"
-#include "tests/fixtures/uturn.hpp"
+#include "tests/fixtures/smoothed_uturn.hpp"
 #include "tests/unit/speed_plan_checks.hpp"
 
 namespace inlane {
@@ -21,15 +21,6 @@ namespace {
 constexpr double kDt = 0.1;
 constexpr double kHorizon = 8.0;
 constexpr double kTol = 1e-5;
-
-const GuideLine& uturn() {
-  static const GuideLine line = [] {
-    SmoothResult r = smooth_guide_line(fixtures::uturn_knots());
-    if (!r.ok()) throw std::runtime_error("U-turn smoothing failed: " + r.message);
-    return r.line;
-  }();
-  return line;
-}
 
 SpeedPlannerInput sport_cruise(MotionState start) {
   SpeedPlannerInput in;
@@ -49,7 +40,7 @@ MotionState after_one_step(const PlanResult& plan) {
 // A planner whose first (offline) plan is solved fully, then every replan is budgeted
 // and allowed only `iterations` Ipopt iterations.
 SpeedPlanner budgeted_planner(int iterations, PlanResult& first, const SpeedPlannerInput& in) {
-  SpeedPlanner planner(uturn());
+  SpeedPlanner planner(fixtures::smoothed_uturn());
   first = planner.plan(in);
   planner.settings().replan_budget_ms = 1000.0;
   planner.settings().ipopt.max_iterations = iterations;
@@ -58,7 +49,7 @@ SpeedPlanner budgeted_planner(int iterations, PlanResult& first, const SpeedPlan
 }
 
 void expect_within_limits(const PlanResult& r, const SpeedLimits& lim, const std::string& where) {
-  const auto w = testing::check_plan(r.trajectory, lim, curvature_of(uturn()));
+  const auto w = testing::check_plan(r.trajectory, lim, curvature_of(fixtures::smoothed_uturn()));
   EXPECT_LE(w.v_below_zero, kTol) << where << ": " << w.describe();
   EXPECT_LE(w.a_outside, kTol) << where << ": " << w.describe();
   EXPECT_LE(w.jerk_outside, kTol) << where << ": " << w.describe();
