@@ -43,12 +43,10 @@ void RunArtifacts::write_guide_line(const GuideLine& line, double route_offset_m
   for (int i = 0; i <= n; ++i) {
     const double s = std::min(length, i * sample_step_m);
     const double route_s = route_offset_m + s;
-    if (route_s <= covered_until_m_) continue;
     const GuidePoint p = line.evaluate(s);
     guide_ << builds_ << ',' << csv_number(route_s) << ',' << csv_number(p.x) << ',' << csv_number(p.y) << ','
            << csv_number(p.theta) << ',' << csv_number(p.kappa) << ',' << csv_number(p.dkappa) << '\n';
   }
-  covered_until_m_ = std::max(covered_until_m_, route_offset_m + length);
   guide_.flush();
 }
 

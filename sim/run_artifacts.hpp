@@ -1,8 +1,10 @@
 #pragma once
 // The files a report plots besides steps.csv (all CSV with a header, flushed as they grow):
 //   guide_line.csv  build,s,x,y,theta,kappa,dkappa   samples of each Phase I line; s is the
-//                   route distance (continuous across rebuilds); only road not already
-//                   covered by an earlier build is written
+//                   route distance (continuous across rebuilds); every build is written
+//                   whole, and a later build supersedes earlier ones from its first s on
+//                   (an earlier build's continuation beyond a turn it did not yet know of
+//                   is never driven)
 //   knots.csv       build,x,y                         the polyline points given to Phase I
 //   plans.csv       t0,t,s,v,a,jerk                   planned trajectories (t, s absolute:
 //                   SUMO time and route distance), one every snapshot period
@@ -34,7 +36,6 @@ class RunArtifacts {
   std::ofstream guide_, knots_, plans_, path_time_;
   std::string dir_;
   int builds_ = 0;
-  double covered_until_m_ = -1e300;
 };
 
 }  // namespace inlane::sim

@@ -62,6 +62,18 @@ def limits_of(summary):
     return limits
 
 
+def driven_builds(guide):
+    """The guide_line.csv rows of each Phase I build, each cut where the next build takes
+    over (a later build supersedes earlier ones from its first s on)."""
+    builds = sorted({r.get("build", 1.0) for r in guide})
+    starts = [min(r["s"] for r in guide if r.get("build", 1.0) == b) for b in builds]
+    parts = []
+    for i, build in enumerate(builds):
+        until = starts[i + 1] if i + 1 < len(builds) else math.inf
+        parts.append([r for r in guide if r.get("build", 1.0) == build and r["s"] <= until])
+    return parts
+
+
 def say_missing(ax, text):
     ax.text(0.5, 0.5, text, ha="center", va="center", transform=ax.transAxes, color="gray")
 
@@ -92,6 +104,7 @@ def plot_speed(scenario, runs, out):
                   if os.path.exists(os.path.join(r.dir, "guide_line.csv"))), [])
     if guide:
         ac_max = runs[0].limits["ac_max"]
+        guide = [r for part in driven_builds(guide) for r in part]
         s = column(guide, "s")
         curve = [math.sqrt(ac_max / abs(k)) if abs(k) > 1e-6 else math.nan for k in column(guide, "kappa")]
         ax.plot(s, curve, color="orange", lw=1, alpha=0.7, label="sqrt(ac_max/|κ|)")
@@ -216,17 +229,22 @@ def plot_guide_line(scenario, runs, out):
     else:
         guide = read_csv(os.path.join(run.dir, "guide_line.csv"))
         knots = read_csv(os.path.join(run.dir, "knots.csv"))
-        axes[0].plot(column(guide, "x"), column(guide, "y"), "g", label="guide line")
+        # One line per Phase I build (the loop rebuilds the line as the ego drives on);
+        # drawing them joined would invent segments between builds.
+        builds = driven_builds(guide)
+        for i, part in enumerate(builds):
+            label = "guide line" + (f"s ({len(builds)} builds)" if len(builds) > 1 else "")
+            axes[0].plot(column(part, "x"), column(part, "y"), "g", lw=1.2, label=label if i == 0 else None)
+            axes[1].plot(column(part, "s"), column(part, "theta"), lw=1)
+            axes[2].plot(column(part, "s"), column(part, "kappa"), lw=1)
         if knots:
-            axes[0].plot(column(knots, "x"), column(knots, "y"), "o", color="gold", ms=4, label="knots")
+            axes[0].plot(column(knots, "x"), column(knots, "y"), "o", color="gold", ms=3, label="knots")
         axes[0].set_aspect("equal", adjustable="datalim")
         axes[0].set_xlabel("x [m]")
         axes[0].set_ylabel("y [m]")
         axes[0].legend(fontsize=8)
-        axes[1].plot(column(guide, "s"), column(guide, "theta"))
         axes[1].set_xlabel("s [m]")
         axes[1].set_ylabel("θ [rad]")
-        axes[2].plot(column(guide, "s"), column(guide, "kappa"))
         axes[2].set_xlabel("s [m]")
         axes[2].set_ylabel("κ [1/m]")
     for ax in axes:
