@@ -24,31 +24,6 @@ double number_or_missing(const nlohmann::json& j, const char* key) {
   return it->get<double>();
 }
 
-// Min and max of the `a` column of a steps.csv (header row, comma separated).
-std::pair<double, double> acceleration_range(const std::filesystem::path& steps_csv) {
-  std::ifstream in(steps_csv);
-  std::string line;
-  if (!std::getline(in, line)) return {kMissing, kMissing};
-  int column = -1, index = 0;
-  std::stringstream header(line);
-  for (std::string name; std::getline(header, name, ','); ++index)
-    if (name == "a") column = index;
-  if (column < 0) return {kMissing, kMissing};
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    std::string cell;
-    for (int i = 0; i <= column && std::getline(row, cell, ','); ++i) {}
-    char* end = nullptr;
-    const double a = std::strtod(cell.c_str(), &end);
-    if (end == cell.c_str() || !std::isfinite(a)) continue;
-    lo = std::min(lo, a);
-    hi = std::max(hi, a);
-  }
-  if (lo > hi) return {kMissing, kMissing};
-  return {lo, hi};
-}
-
 std::string format(double value, int decimals = 2) {
   if (!std::isfinite(value)) return "";
   char buffer[64];
@@ -106,8 +81,6 @@ SuiteRow read_suite_row(const SuiteRun& run, const std::filesystem::path& suite_
   row.max_abs_jerk = number_or_missing(summary, "max_abs_jerk");
   row.max_a = number_or_missing(summary, "max_a");
   row.min_a = number_or_missing(summary, "min_a");
-  if (!std::isfinite(row.max_a) || !std::isfinite(row.min_a))
-    std::tie(row.min_a, row.max_a) = acceleration_range(run.dir / "steps.csv");
   row.min_gap_m = number_or_missing(summary, "min_gap_m");
   const double collisions = number_or_missing(summary, "collisions");
   row.collisions = std::isfinite(collisions) ? static_cast<int>(collisions) : 0;

@@ -25,7 +25,7 @@ struct SuiteRow {
   std::string run_dir;       // relative to the suite folder
 };
 
-// Reads run.dir/summary.json (and steps.csv for min/max a when the summary lacks them).
+// Reads run.dir/summary.json; metrics it lacks stay NaN.
 SuiteRow read_suite_row(const SuiteRun& run, const std::filesystem::path& suite_dir);
 
 std::string summary_csv(const std::vector<SuiteRow>& rows);
