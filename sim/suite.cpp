@@ -149,4 +149,11 @@ std::vector<SuiteRun> run_suite(const SuiteOptions& options) {
   return runs;
 }
 
+bool draw_report_plots(const SuiteOptions& options) {
+  bool timed_out = false;
+  const int code = run_process({"/usr/bin/python3", options.report_script.string(), options.out_dir.string()},
+                               options.out_dir / "report.log", options.run_timeout_s, timed_out);
+  return code == 0;
+}
+
 }  // namespace inlane::sim

@@ -40,4 +40,7 @@ void validate_suite_options(const SuiteOptions& options);
 // Runs everything; returns the runs with their outcome. Progress goes to stderr.
 std::vector<SuiteRun> run_suite(const SuiteOptions& options);
 
+// Runs options.report_script on out_dir (output in out_dir/report.log); true on success.
+bool draw_report_plots(const SuiteOptions& options);
+
 }  // namespace inlane::sim

@@ -76,12 +76,8 @@ int suite_command(int argc, char** argv) {
   sim::write_file_atomically(options.out_dir / "summary.csv", sim::summary_csv(rows));
   sim::write_file_atomically(options.out_dir / "report.md", sim::report_markdown(rows, context));
 
-  if (!options.report_script.empty()) {
-    const std::string plot = "/usr/bin/python3 '" + options.report_script.string() + "' '" +
-                             options.out_dir.string() + "' > '" + (options.out_dir / "report.log").string() + "' 2>&1";
-    if (std::system(plot.c_str()) != 0)
-      std::cerr << "inlane suite: plotting failed, see " << (options.out_dir / "report.log").string() << '\n';
-  }
+  if (!options.report_script.empty() && !sim::draw_report_plots(options))
+    std::cerr << "inlane suite: plotting failed, see " << (options.out_dir / "report.log").string() << '\n';
 
   int failed = 0;
   for (const auto& row : rows) failed += row.complete ? 0 : 1;
