@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <unistd.h>
@@ -22,8 +23,10 @@ using Ipopt::Number;
 // Thin TNLP over an NlpProblem; keeps the final point and multipliers.
 class TnlpAdapter : public Ipopt::TNLP {
  public:
-  TnlpAdapter(const NlpProblem& problem, const SolveResult* warm_start)
-      : problem_(problem), warm_start_(warm_start) {}
+  using Clock = std::chrono::steady_clock;
+  TnlpAdapter(const NlpProblem& problem, const SolveResult* warm_start,
+              std::optional<Clock::time_point> deadline = std::nullopt)
+      : problem_(problem), warm_start_(warm_start), deadline_(deadline) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
@@ -100,6 +103,13 @@ class TnlpAdapter : public Ipopt::TNLP {
     return true;
   }
 
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number, Number,
+                             Number, Number, Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    if (deadline_ && Clock::now() >= *deadline_) out_of_time = true;
+    return !out_of_time;
+  }
+
   void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* z_l,
                          const Number* z_u, Index m, const Number*, const Number* lambda,
                          Number obj_value, const Ipopt::IpoptData*,
@@ -112,10 +122,12 @@ class TnlpAdapter : public Ipopt::TNLP {
   }
 
   SolveResult result;
+  bool out_of_time = false;
 
  private:
   const NlpProblem& problem_;
   const SolveResult* warm_start_;
+  std::optional<Clock::time_point> deadline_;
 };
 
 const char* status_name(Ipopt::ApplicationReturnStatus status) {
@@ -165,7 +177,11 @@ SolveResult solve_ipopt(const NlpProblem& problem, const IpoptSettings& settings
   const auto started = std::chrono::steady_clock::now();
   const bool warm = warm_start != nullptr &&
                     static_cast<int>(warm_start->x.size()) == problem.num_variables();
-  Ipopt::SmartPtr<TnlpAdapter> tnlp = new TnlpAdapter(problem, warm ? warm_start : nullptr);
+  std::optional<std::chrono::steady_clock::time_point> deadline;
+  if (settings.max_wall_ms > 0.0)
+    deadline = started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                             std::chrono::duration<double, std::milli>(settings.max_wall_ms));
+  Ipopt::SmartPtr<TnlpAdapter> tnlp = new TnlpAdapter(problem, warm ? warm_start : nullptr, deadline);
   auto app = make_application(settings);
   if (warm && static_cast<int>(warm_start->lambda.size()) == problem.num_constraints() &&
       static_cast<int>(warm_start->z_lower.size()) == problem.num_variables()) {
@@ -177,7 +193,7 @@ SolveResult solve_ipopt(const NlpProblem& problem, const IpoptSettings& settings
   if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(tnlp);
   result = std::move(tnlp->result);
   result.solver = SolverKind::Ipopt;
-  result.status = status_name(status);
+  result.status = tnlp->out_of_time ? "Maximum_WallTime_Exceeded" : status_name(status);
   result.success = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
   if (Ipopt::IsValid(app->Statistics())) result.iterations = app->Statistics()->IterationCount();
   if (result.x.empty()) {  // Ipopt stopped before finalize_solution: report the start point

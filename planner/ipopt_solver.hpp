@@ -14,6 +14,10 @@ struct IpoptSettings {
   double tolerance = 1e-6;
   double acceptable_tolerance = 1e-4;
   double max_cpu_s = 1.0;
+  // Wall-clock deadline for the whole solve (0: none), checked after every iteration:
+  // Ipopt 3.11 knows only CPU time, which a preempted process does not spend. A solve
+  // stopped by it reports status "Maximum_WallTime_Exceeded" and its current iterate.
+  double max_wall_ms = 0.0;
   int print_level = 0;  // Ipopt's own output on stdout; 0 keeps stdout clean
   // Any other Ipopt option, applied after the ones above.
   std::vector<std::pair<std::string, std::string>> string_options;

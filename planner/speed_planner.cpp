@@ -138,7 +138,8 @@ constexpr double kFeasibleTolerance = 1e-6;
 
 // Ipopt stopped by its time or iteration limit (not by trouble with the problem).
 bool stopped_early(const SolveResult& r) {
-  return r.status == "Maximum_CpuTime_Exceeded" || r.status == "Maximum_Iterations_Exceeded";
+  return r.status == "Maximum_CpuTime_Exceeded" || r.status == "Maximum_WallTime_Exceeded" ||
+         r.status == "Maximum_Iterations_Exceeded";
 }
 
 double elapsed_ms(std::chrono::steady_clock::time_point since) {
@@ -394,12 +395,14 @@ PlanResult SpeedPlanner::solve(const SpeedPlannerInput& input, const std::vector
   };
 
   // Online replans may have a time budget: each solver gets what is left of it.
-  const bool budgeted = warm != nullptr && settings_.replan_budget_ms > 0.0;
+  bool budgeted = warm != nullptr && settings_.replan_budget_ms > 0.0;
   const auto budget_left_s = [&] {
     return std::max(kMinSolverTimeS, (settings_.replan_budget_ms - elapsed_ms(t_begin)) / 1000.0);
   };
 
   bool solved = false;
+  // A softened replan out of time whose candidates break the limits more than braking.
+  bool soft_deadline_braking = false;
   if (!start_admits_plan) {
     std::ostringstream why;
     why << "start v = " << input.start.v << " m/s, a = " << input.start.a
@@ -409,12 +412,12 @@ PlanResult SpeedPlanner::solve(const SpeedPlannerInput& input, const std::vector
     for (int attempt = 0; attempt < 2 && !solved; ++attempt) {
       SpeedProblem problem(def);
       std::optional<SolveResult> warm_start;
-      const int shift = static_cast<int>(std::lround(elapsed_s / input.dt_s));
+      const int shift = static_cast<int>(std::floor(elapsed_s / input.dt_s + 1e-6));
       // Slack variables have no per-interval layout: a softened problem reuses multipliers
       // only at the same size.
       const bool same_size = static_cast<int>(last_ipopt_ ? last_ipopt_->x.size() : 0) == problem.num_variables();
       if (warm && start_on_previous_plan && attempt == 0 && last_ipopt_ && last_soft_ == def.soft &&
-          (!def.soft || same_size) && std::abs(elapsed_s - shift * input.dt_s) < 1e-6) {
+          (!def.soft || same_size)) {
         SolveResult ws;
         ws.x.assign(problem.num_variables(), 0.0);
         problem.initial_point(ws.x.data());
@@ -435,47 +438,86 @@ PlanResult SpeedPlanner::solve(const SpeedPlannerInput& input, const std::vector
         if (mapped) warm_start = std::move(ws);
       }
       IpoptSettings ipopt = warm_start ? settings_.ipopt_warm : settings_.ipopt;
-      if (budgeted) ipopt.max_cpu_s = std::min(ipopt.max_cpu_s, budget_left_s());
+      if (budgeted) ipopt.max_wall_ms = budget_left_s() * 1000.0;
       const SolveResult r = solve_ipopt(problem, ipopt, warm_start ? &*warm_start : nullptr);
       result.solve_ms += r.solve_ms;
-      if (r.success) {
-        finish(problem, r.x, Rung::Ipopt, r.iterations);
-        last_ipopt_ = r;
+      const auto keep_for_warm_start = [&](const SolveResult& kept) {
+        last_ipopt_ = kept;
         last_ipopt_n_ = n;
         const BlockShape blocks = constraint_blocks(problem);
         last_ipopt_block_begin_ = blocks.begin;
         last_ipopt_block_rows_ = blocks.rows;
         last_soft_ = def.soft;
+      };
+      if (r.success) {
+        finish(problem, r.x, Rung::Ipopt, r.iterations);
+        keep_for_warm_start(r);
         solved = true;
       } else if (budgeted && stopped_early(r)) {
-        // Out of time: Ipopt's last iterate if it keeps every constraint, else the previous
-        // plan replayed from here if it does, else the next rung.
-        last_ipopt_.reset();
+        // Out of time: Ipopt's current iterate if it keeps every limit, else the previous
+        // plan replayed from here if it does. Both are rolled out from the measured start
+        // with their jerks (an interior-point iterate keeps the kinematic rows only to
+        // within its residual) and judged against the real limits, without the margins.
         notes << describe(r) << " (budget " << settings_.replan_budget_ms << " ms)";
-        if (!def.soft && r.max_violation <= kFeasibleTolerance) {
-          finish(problem, r.x, Rung::Ipopt, r.iterations);
-          result.status = PlanStatus::Feasible;
-          notes << ": its last iterate is feasible; ";
-          solved = true;
-        } else if (!def.soft) {
-          const double tail_decel = std::min(settings_.envelope.decel_mps2, -input.limits.a_min_mps2);
-          const auto replay =
-              replay_previous_plan(*warm, elapsed_s, input.start, input.limits, input.dt_s, n, tail_decel);
+        const double tail_decel = std::min(settings_.envelope.decel_mps2, -input.limits.a_min_mps2);
+        const auto finish_with = [&](const std::vector<TrajectoryPoint>& traj, Rung rung, int iterations) {
           std::vector<double> x(problem.num_variables(), 0.0);
-          const std::vector<double> states = states_of(replay);
+          const std::vector<double> states = states_of(traj);
           std::copy(states.begin(), states.end(), x.begin());
-          if (max_violation(problem, x) <= kFeasibleTolerance) {
-            finish(problem, x, Rung::PreviousPlan, 0);
-            result.status = PlanStatus::Feasible;
-            notes << ": its last iterate is infeasible, the previous plan replayed from here keeps every limit; ";
-            solved = true;
+          finish(problem, x, rung, iterations);
+          result.status = PlanStatus::Feasible;
+          solved = true;
+        };
+        last_ipopt_.reset();
+        std::vector<TrajectoryPoint> iterate;
+        if (r.iterations > 0)
+          iterate = replay_previous_plan(problem.trajectory(r.x.data()), 0.0, input.start, input.limits, input.dt_s,
+                                         n, tail_decel);
+        const auto replay = replay_previous_plan(*warm, elapsed_s, input.start, input.limits, input.dt_s, n, tail_decel);
+        const double iterate_violation = iterate.empty() ? kNlpInfinity : violation_of_hard_problem(def, iterate);
+        const double replay_violation = violation_of_hard_problem(def, replay);
+        if (iterate_violation <= kFeasibleTolerance) {
+          finish_with(iterate, Rung::Ipopt, r.iterations);
+          // The next replan goes on from this iterate and its multipliers (anytime: the
+          // iterations carry over from step to step).
+          keep_for_warm_start(r);
+          notes << ": its current iterate keeps every limit";
+        } else if (replay_violation <= kFeasibleTolerance) {
+          finish_with(replay, Rung::PreviousPlan, 0);
+          notes << ": the previous plan replayed from here keeps every limit";
+        } else if (def.soft) {
+          // No plan keeps every limit (that is why the problem is softened): the candidate
+          // that breaks them least, if it does no worse than braking.
+          const bool use_iterate = iterate_violation <= replay_violation;
+          const double violation = std::min(iterate_violation, replay_violation);
+          if (violation <= violation_of_hard_problem(def, brake) + kFeasibleTolerance) {
+            finish_with(use_iterate ? iterate : replay, use_iterate ? Rung::Ipopt : Rung::PreviousPlan,
+                        use_iterate ? r.iterations : 0);
+            result.status = PlanStatus::LeastViolation;
+            if (use_iterate) keep_for_warm_start(r);
+            notes << (use_iterate ? ": its current iterate" : ": the previous plan replayed from here")
+                  << " breaks the limits least (" << violation << ")";
           } else {
-            notes << ": neither its last iterate nor the previous plan keeps every limit; ";
+            notes << ": braking breaks the limits least; ";
+            soft_deadline_braking = true;
           }
-        } else {
-          notes << "; ";
         }
-        break;
+        if (solved || soft_deadline_braking) break;
+        // Nothing within the limits yet: a late plan beats the braking profile, and SLSQP
+        // cannot keep a deadline (one of its iterations on the softened problem takes
+        // longer than the budget). Ipopt goes on from where it stopped, without a budget.
+        notes << ": neither its current iterate nor the previous plan keeps every limit, solved on past the budget; ";
+        budgeted = false;
+        const SolveResult late = solve_ipopt(problem, settings_.ipopt_warm, &r);
+        result.solve_ms += late.solve_ms;
+        if (late.success) {
+          finish(problem, late.x, Rung::Ipopt, r.iterations + late.iterations);
+          keep_for_warm_start(late);
+          solved = true;
+          break;
+        }
+        notes << describe(late) << " (hard); ";
+        def.soft = true;  // as below: try the least-violation form
       } else {
         notes << describe(r) << (def.soft ? "" : " (hard)") << "; ";
         last_ipopt_.reset();
@@ -487,7 +529,7 @@ PlanResult SpeedPlanner::solve(const SpeedPlannerInput& input, const std::vector
     notes << "ipopt disabled; ";
   }
 
-  if (!start_admits_plan) {
+  if (!start_admits_plan || soft_deadline_braking) {
     // straight to the braking profile (it holds the car at rest where v would turn negative)
   } else if (!solved && settings_.use_slsqp) {
     SpeedProblem problem(def);

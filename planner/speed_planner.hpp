@@ -69,12 +69,13 @@ struct SpeedPlannerSettings {
   // stays under ac_max between grid points.
   double ac_margin_mps2 = 0.02;
   double slack_weight = 1e4;
-  // Online replans (replan() with a previous plan): wall-time budget for the whole call,
-  // 0 for none. When Ipopt runs out of it, the plan is its last iterate if that keeps
-  // every constraint, else the previous plan replayed from the current state if that
-  // does (Rung::PreviousPlan), both with PlanStatus::Feasible, else SLSQP with what is
-  // left, else braking. Ipopt's limit is CPU time, which equals wall time when not
-  // preempted.
+  // Online replans (replan() with a previous plan): wall-clock budget for the whole call,
+  // 0 for none. When Ipopt is still iterating at the deadline, the plan is its current
+  // iterate rolled out from the start if that keeps every limit (PlanStatus::Feasible;
+  // the next replan goes on from it), else the previous plan replayed from the current
+  // state if that does (Rung::PreviousPlan, Feasible). Else a softened problem takes
+  // whichever of the two and the braking profile breaks the limits least, and a hard one
+  // is solved on past the budget (a late plan beats braking; SLSQP cannot keep a deadline).
   double replan_budget_ms = 0.0;
   // LeastViolation: summed slack and the largest violation of the real limits (without
   // the between-grid margins) both above this.

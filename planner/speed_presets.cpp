@@ -32,10 +32,13 @@ SpeedWeights preset_weights(SpeedPreset preset) {
       w.ref_speed = 0.007;  // 121.2 m in 18 s on the paper's U-turn (paper: 121.83 m)
       break;
     case SpeedPreset::Sport:
-      // Lost speed dominates: uses the acceleration bounds to cover more ground.
-      w.accel = 0.01;
-      w.jerk = 0.01;
-      w.centripetal = 0.01;
+      // Lost speed dominates: uses the acceleration bounds to cover more ground. The
+      // comfort terms at a tenth of lost speed's weight: the paper's 15 s row moves by
+      // 2 cm (127.74 m; 127.76 m at 0.01), and closed-loop replans, less degenerate, need
+      // fewer interior-point iterations (mountain p99 44 -> 29 ms without a budget).
+      w.accel = 0.1;
+      w.jerk = 0.1;
+      w.centripetal = 0.1;
       w.ref_speed = 1.0;
       break;
   }

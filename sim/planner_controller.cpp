@@ -196,6 +196,10 @@ ControlOutput PlannerController::control(const ControlInput& input) {
     // Our own input is wrong (a bug, not solver trouble): stop the run with the message.
     throw std::runtime_error("planner input: " + invalid);
   }
+  if (options_.replan_budget_ms > 0.0) {
+    const double used_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    planner_->settings().replan_budget_ms = std::max(options_.replan_budget_ms - used_ms, 1.0);
+  }
   plan = have_plan_ ? planner_->replan(in, elapsed) : planner_->plan(in);
   have_plan_ = !plan.trajectory.empty();
   last_plan_time_s_ = input.world.time_s;

@@ -40,6 +40,12 @@ struct PlannerControllerOptions {
   // a plan (re-plans as traffic appears, a rebuilt guide line's slightly other kappa).
   double ac_margin_mps2 = 0.1;
   bool respect_pass_ahead = false;  // keep the path-time graph's lower bounds on s
+  // Wall-clock budget of a step's planning (predictions, path-time graph, Phase II), ms;
+  // 0 for none. Phase II gets what the rest left: when Ipopt is still iterating at the
+  // deadline, its current iterate is the plan if it keeps every limit (status feasible;
+  // the next step's solve goes on from it), else the previous plan replayed from the
+  // measured state (rung previous_plan), else SLSQP, else braking.
+  double replan_budget_ms = 20.0;
   double snapshot_period_s = 1.0;      // plans.csv / path_time.csv every this many seconds
   int speed_mode = kPlannerSpeedMode;
 };

@@ -66,6 +66,7 @@ int sim_command(int argc, char** argv) {
   std::string prediction = "constant-speed";
   double end_s = -1.0;
   double plan_dt_s = 0.1;
+  double replan_budget_ms = 20.0;
   po::options_description desc(kUsage);
   desc.add_options()
       ("help", "this text")
@@ -84,6 +85,9 @@ int sim_command(int argc, char** argv) {
       ("depart-timeout", po::value<double>(&options.depart_timeout_s)->default_value(300.0, "300"),
        "SUMO seconds to wait for the ego to depart")
       ("plan-dt", po::value<double>(&plan_dt_s)->default_value(0.1, "0.1"), "Phase II time grid step, s")
+      ("replan-budget", po::value<double>(&replan_budget_ms)->default_value(20.0, "20"),
+       "wall-clock budget of a step's planning, ms (0: none); at the deadline the plan is "
+       "Ipopt's current iterate if it keeps every limit, else the previous plan replayed")
       ("knot-spacing", po::value<double>(&options.phase_one.knot_spacing_m)->default_value(8.0, "8"),
        "Phase I knot spacing along the lanes, m")
       ("max-deviation", po::value<double>(&options.phase_one.max_deviation_m)->default_value(0.1, "0.1"),
@@ -128,6 +132,9 @@ int sim_command(int argc, char** argv) {
   // Finer knots only slow Phase I down (0.01 m: 90 000 knots on uturn, no end in sight).
   if (!std::isfinite(options.phase_one.knot_spacing_m) || options.phase_one.knot_spacing_m < kMinKnotSpacing_m)
     return usage_error("--knot-spacing: expected metres >= 0.5");
+  if (!(std::isfinite(replan_budget_ms) && replan_budget_ms >= 0.0))
+    return usage_error("--replan-budget: expected milliseconds >= 0 (0: no budget), got " +
+                       std::to_string(replan_budget_ms));
   if (!finite_positive(options.phase_one.max_deviation_m)) return usage_error("--max-deviation: expected metres > 0");
   sim::PlannerControllerOptions planner_options;
   try {
@@ -151,6 +158,7 @@ int sim_command(int argc, char** argv) {
   planner_options.preset = *parsed_preset;
   planner_options.horizon_s = options.horizon_s;
   planner_options.dt_s = plan_dt_s;
+  planner_options.replan_budget_ms = replan_budget_ms;
   planner_options.limits = options.limits;
   planner_options.predictor.horizon_s = options.horizon_s;
 

@@ -2,7 +2,9 @@
 // and the derivative checks on a problem with a deliberately wrong Hessian.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "planner/ipopt_solver.hpp"
 #include "planner/slsqp_solver.hpp"
@@ -107,6 +109,34 @@ TEST(IpoptAdapter, IterationLimitIsReportedNotThrown) {
   EXPECT_FALSE(result.success);
   EXPECT_EQ(result.status, "Maximum_Iterations_Exceeded");
   EXPECT_EQ(result.x.size(), 4u);
+}
+
+// HS071 whose every objective evaluation takes 5 ms: a 1 ms deadline has always passed
+// when Ipopt reports its first iteration.
+class SlowHs071 : public Hs071 {
+ public:
+  double objective(const double* x) const override {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    return Hs071::objective(x);
+  }
+};
+
+TEST(IpoptAdapter, WallClockDeadlineStopsWithTheCurrentIterateAndItsMultipliers) {
+  const SlowHs071 problem;
+  inlane::IpoptSettings settings;
+  settings.max_wall_ms = 1.0;
+  const auto stopped = inlane::solve_ipopt(problem, settings);
+  EXPECT_FALSE(stopped.success);
+  EXPECT_EQ(stopped.status, "Maximum_WallTime_Exceeded");
+  EXPECT_LE(stopped.iterations, 1);
+  ASSERT_EQ(stopped.x.size(), 4u);
+  EXPECT_EQ(stopped.lambda.size(), 2u);
+  EXPECT_EQ(stopped.z_lower.size(), 4u);
+  for (double xi : stopped.x) EXPECT_TRUE(xi >= 1.0 && xi <= 5.0) << xi;  // an interior iterate
+  settings.max_wall_ms = 0.0;  // none
+  const auto solved = inlane::solve_ipopt(problem, settings);
+  ASSERT_TRUE(solved.success) << solved.status;
+  EXPECT_NEAR(solved.objective, kHs071Optimum, 1e-5);
 }
 
 TEST(SlsqpAdapter, SolvesHs071) {

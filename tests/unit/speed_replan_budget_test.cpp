@@ -1,6 +1,7 @@
-// Online replans with a time budget: when Ipopt stops early, the plan is its last iterate
-// if feasible, else the previous plan replayed from the current state if feasible, else
-// the next rung; every such plan says so. Ipopt's iteration limit stands in for the
+// Online replans with a time budget: when Ipopt stops early, the plan is its current
+// iterate if it keeps every limit, else the previous plan replayed from the current state
+// if that does, else Ipopt solves on past the budget (a softened problem takes whichever
+// of the iterate, the replay and braking breaks the limits least); every such plan says so. Ipopt's iteration limit stands in for the
 // clock here (the same stop, but deterministic).
 #include <gtest/gtest.h>
 
@@ -105,7 +106,7 @@ TEST(SpeedReplanBudget, IterationLimitedReplansKeepEveryLimitAndSaySo) {
     } else {
       ++later_rung;
       std::printf("[ report ] %s\n", where.c_str());
-      EXPECT_NE(plan.message.find("neither its last iterate nor the previous plan"), std::string::npos) << where;
+      EXPECT_NE(plan.message.find("neither its current iterate nor the previous plan"), std::string::npos) << where;
       EXPECT_TRUE(plan.rung == Rung::Slsqp || plan.rung == Rung::Braking) << where;
       if (plan.rung == Rung::Braking) {
         EXPECT_EQ(plan.status, PlanStatus::Fallback) << where;
@@ -138,6 +139,56 @@ TEST(SpeedReplanBudget, PreviousPlanWhenTheIterateIsInfeasible) {
   expect_within_limits(r, in.limits, r.message);
   for (int i = 0; i + 2 < in.num_points(); ++i)
     EXPECT_NEAR(r.trajectory[i].jerk, first.trajectory[i + 1].jerk, 1e-6) << i;  // clamped into the bounds
+}
+
+// Out of time with nothing that keeps the limits (no iteration yet, and a car now
+// standing ahead cuts the previous plan): a late plan beats the braking profile, so Ipopt
+// goes on past the budget, and the plan says so.
+TEST(SpeedReplanBudget, SolvesOnPastTheBudgetWhenNoCandidateKeepsTheLimits) {
+  auto in = sport_cruise({0.0, 15.0, 0.0});
+  SpeedPlanner planner(fixtures::smoothed_uturn());
+  const PlanResult first = planner.plan(in);
+  ASSERT_EQ(first.status, PlanStatus::Optimal) << first.message;
+  planner.settings().replan_budget_ms = 1000.0;
+  planner.settings().ipopt.max_iterations = 0;  // the budgeted (cold: off the plan) solve
+  in.start = after_one_step(first);
+  in.start.v += 0.3;  // off the previous plan: its multipliers are not reused
+  constexpr double kStandingCar_m = 45.0;
+  ASSERT_GT(first.trajectory.back().s, kStandingCar_m);
+  in.s_max.assign(in.num_points(), kStandingCar_m);
+  const PlanResult r = planner.replan(in, kDt);
+  EXPECT_EQ(r.rung, Rung::Ipopt) << r.message;
+  EXPECT_EQ(r.status, PlanStatus::Optimal) << r.message;
+  EXPECT_NE(r.message.find("past the budget"), std::string::npos) << r.message;
+  expect_within_limits(r, in.limits, r.message);
+  for (const auto& p : r.trajectory) EXPECT_LE(p.s, kStandingCar_m + kTol) << p.t;
+}
+
+// A softened replan (a car already within the buffer ahead) out of time: whichever of
+// Ipopt's iterate, the previous plan and braking breaks the limits least, flagged; never
+// SLSQP, which cannot keep a deadline on the softened problem.
+TEST(SpeedReplanBudget, SoftenedReplanOutOfTimeTakesTheLeastViolatingCandidate) {
+  auto in = sport_cruise({0.0, 15.0, 0.0});
+  PlanResult first;
+  SpeedPlanner planner = budgeted_planner(2, first, in);
+  ASSERT_EQ(first.status, PlanStatus::Optimal) << first.message;
+  in.start = after_one_step(first);
+  in.s_max.assign(in.num_points(), in.start.s - 1.0);
+  const PlanResult r = planner.replan(in, kDt);
+  EXPECT_NE(r.message.find("budget"), std::string::npos) << r.message;
+  EXPECT_NE(r.rung, Rung::Slsqp) << r.message;
+  if (r.rung == Rung::Braking) {
+    EXPECT_EQ(r.status, PlanStatus::Fallback) << r.message;
+    EXPECT_NE(r.message.find("braking breaks the limits least"), std::string::npos) << r.message;
+  } else {
+    EXPECT_EQ(r.status, PlanStatus::LeastViolation) << r.message;
+  }
+  ASSERT_EQ(static_cast<int>(r.trajectory.size()), in.num_points());
+  EXPECT_EQ(r.trajectory[0].v, in.start.v);
+  const auto w = testing::check_plan(r.trajectory, in.limits, curvature_of(fixtures::smoothed_uturn()));
+  EXPECT_LE(w.jerk_outside, kTol) << w.describe();
+  EXPECT_LE(w.continuity, kTol) << w.describe();
+  EXPECT_LE(w.v_below_zero, kTol) << w.describe();
 }
 
 }  // namespace
