@@ -82,6 +82,8 @@ const char* to_string(DecisionReason reason) {
     case DecisionReason::CannotStopBehind: return "cannot_stop_behind";
     case DecisionReason::Unavoidable: return "unavoidable";
     case DecisionReason::Contradictory: return "contradictory";
+    case DecisionReason::HasRightOfWay: return "has_right_of_way";
+    case DecisionReason::GivesWay: return "gives_way";
   }
   return "unknown";
 }
@@ -287,7 +289,14 @@ PathTimeGraph build_path_time_graph(const LineProjector& projector, const EgoGeo
         if (front[blocked[b].time_index] > blocked[b].s_lo - extra[b].buffer_m) return false;
       return true;
     };
-    if (clears(gentle)) {
+    const RightOfWay right_of_way = predictions[j].right_of_way;
+    if (right_of_way == RightOfWay::Ego && blocked[r.begin].time_index > 0) {
+      record.decision = ObstacleDecision::Ignore;
+      record.reason = DecisionReason::GivesWay;
+    } else if (right_of_way == RightOfWay::Obstacle && stays_behind(braking)) {
+      record.decision = ObstacleDecision::Yield;
+      record.reason = DecisionReason::HasRightOfWay;
+    } else if (clears(gentle)) {
       record.decision = ObstacleDecision::PassAhead;
       record.reason = DecisionReason::CanPassAhead;
     } else if (stays_behind(braking)) {

@@ -47,7 +47,8 @@ struct PathTimeOptions {
 
 // Which side of an obstacle the ego's plan goes.
 enum class ObstacleDecision {
-  Ignore,     // never bounds s: outside the corridor, behind the ego, or already passed
+  Ignore,     // never bounds s: outside the corridor, behind the ego, already passed,
+              // or it gives way to the ego
   Follow,     // stay behind a vehicle ahead in the lane (or cutting in): upper bound on s
   Yield,      // pass behind a vehicle entering/crossing the path: upper bound on s
   PassAhead,  // pass in front of it (it enters the path behind the ego): lower bound on s
@@ -66,6 +67,8 @@ enum class DecisionReason {
   CannotStopBehind,  // the ego cannot stop behind it but clears it at full acceleration
   Unavoidable,       // neither is possible within the limits: yield (safety first)
   Contradictory,     // its lower bound crossed another obstacle's upper bound: yield
+  HasRightOfWay,     // crossing with the right of way over the ego, which can stop behind
+  GivesWay,          // crossing, but it gives way to the ego (RightOfWay::Ego)
 };
 const char* to_string(DecisionReason reason);
 
@@ -118,7 +121,10 @@ std::string validate_input(const EgoGeometry& ego, double ego_s_front0, double e
 //   ego's rear -> Ignore; wholly ahead of its front -> Follow (same direction) or Yield
 //   (oncoming); overlapping the ego -> resolved like a crossing vehicle;
 // - crossing: PassAhead if the ego clears it gently, else Yield if it can stop behind,
-//   else PassAhead at full acceleration, else Yield.
+//   else PassAhead at full acceleration, else Yield. A crossing vehicle with the right of
+//   way (RightOfWay::Obstacle) is yielded to whenever the ego can stop behind it; one
+//   that gives way (RightOfWay::Ego) is ignored unless it is already in the corridor
+//   at the first grid time.
 // Upper bounds (Follow, Yield): s <= s_lo - buffer at every blocked time. Lower bounds
 // (PassAhead): s >= s_hi + buffer + ego length while the obstacle crosses (and at its
 // first blocked time); once it runs along the lane behind the ego it is the follower's

@@ -15,6 +15,14 @@ struct PredictedPose {
   double heading = 0.0;  // rad, counter-clockwise from +x
 };
 
+// Who gives way where this vehicle's path crosses the ego's (the traffic rules at the
+// junction they both approach, when the caller knows them).
+enum class RightOfWay {
+  Unknown,   // the path-time graph decides from the dynamics alone
+  Obstacle,  // the ego must give way: never pass ahead of it if it can stop behind
+  Ego,       // it gives way to the ego: a crossing does not bound the ego's plan
+};
+
 // One predicted vehicle. poses are in strictly increasing t_s. Outside
 // [poses.front().t_s, poses.back().t_s] the vehicle is absent (not yet seen, or it has
 // left the scene): it blocks nothing then.
@@ -23,6 +31,7 @@ struct PredictedVehicle {
   double length = 5.0;  // m, bumper to bumper
   double width = 1.8;   // m
   std::vector<PredictedPose> poses;
+  RightOfWay right_of_way = RightOfWay::Unknown;
 };
 
 }  // namespace inlane

@@ -250,6 +250,49 @@ TEST(PathTimeGraph, CrossingVehicleTheEgoCannotStopForIsPassedAheadIfFullAcceler
   EXPECT_EQ(h.decisions[0].reason, DecisionReason::Unavoidable);
 }
 
+// The junction's rules, when known, take precedence over the dynamics: the ego gives
+// way to a car with the right of way even where it could pass ahead gently, and does
+// not brake for one that gives way to it. Only physics overrides them: a car the ego can
+// no longer stop for is still passed ahead at full acceleration.
+TEST(PathTimeGraph, RightOfWayDecidesACrossingWhereTheEgoCanStop) {
+  const GuideLine line = straight_line(200.0);
+  PredictedVehicle late = crossing_car("late", 6.5, 10.0);  // dynamics alone: pass ahead
+  late.right_of_way = RightOfWay::Obstacle;
+  const PathTimeGraph g = build_path_time_graph(line, {}, 0.0, 15.0, {late}, grid81());
+  expect_consistent(g);
+  EXPECT_EQ(g.decisions[0].decision, ObstacleDecision::Yield);
+  EXPECT_EQ(g.decisions[0].reason, DecisionReason::HasRightOfWay);
+  int bounded = 0;
+  for (int i = 0; i < kPoints; ++i) {
+    EXPECT_TRUE(free_below(g.s_min[i])) << i;
+    if (free_above(g.s_max[i])) continue;
+    ++bounded;
+    EXPECT_NEAR(g.s_max[i], 60.0 - 0.9 - kBuffer, 1e-6) << i;
+  }
+  EXPECT_GT(bounded, 3);
+
+  PredictedVehicle early = crossing_car("early", 2.95, 10.0);  // dynamics alone: yield
+  early.right_of_way = RightOfWay::Ego;
+  const PathTimeGraph h = build_path_time_graph(line, {}, 0.0, 15.0, {early}, grid81());
+  expect_consistent(h);
+  EXPECT_EQ(h.decisions[0].decision, ObstacleDecision::Ignore);
+  EXPECT_EQ(h.decisions[0].reason, DecisionReason::GivesWay);
+  for (int i = 0; i < kPoints; ++i) EXPECT_TRUE(free_above(h.s_max[i]) && free_below(h.s_min[i])) << i;
+
+  // Already across the ego's lane now: giving way is no longer possible for it.
+  PredictedVehicle inside = crossing_car("inside", 0.0, 1.0);
+  inside.right_of_way = RightOfWay::Ego;
+  const PathTimeGraph k = build_path_time_graph(line, {}, 20.0, 10.0, {inside}, grid81());
+  EXPECT_NE(k.decisions[0].reason, DecisionReason::GivesWay);
+  EXPECT_FALSE(free_above(k.s_max[0]));
+
+  PredictedVehicle tight = crossing_car("tight", 1.95, 10.0);  // cannot stop behind it
+  tight.right_of_way = RightOfWay::Obstacle;
+  const PathTimeGraph m = build_path_time_graph(line, {}, 28.4, 20.0, {tight}, grid81());
+  EXPECT_EQ(m.decisions[0].decision, ObstacleDecision::PassAhead);
+  EXPECT_EQ(m.decisions[0].reason, DecisionReason::CannotStopBehind);
+}
+
 TEST(PathTimeGraph, OncomingCarInTheOtherLaneOfACurvyRoadNeverBlocks) {
   for (const double radius : {15.0, 50.0}) {
     const GuideLine line = circle_arc(radius, kPi, 8);
@@ -554,6 +597,8 @@ TEST(PathTimeGraph, DecisionNamesAreStable) {
   EXPECT_STREQ(to_string(ObstacleDecision::PassAhead), "pass_ahead");
   EXPECT_STREQ(to_string(DecisionReason::BehindEgo), "behind_ego");
   EXPECT_STREQ(to_string(DecisionReason::Contradictory), "contradictory");
+  EXPECT_STREQ(to_string(DecisionReason::HasRightOfWay), "has_right_of_way");
+  EXPECT_STREQ(to_string(DecisionReason::GivesWay), "gives_way");
 }
 
 }  // namespace
