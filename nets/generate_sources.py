@@ -144,23 +144,38 @@ def signal():
 
 
 def mountain():
-    """A switchback climb: hairpins of radius 12-15 m between straights with mixed bends
-    of radius 25-80 m, 25 m/s speed limit, split into several edges."""
-    road = (Path(0, 0, 0)
-            .straight(150).arc(60, 30).arc(80, -30).straight(100)
-            .arc(12, 180).mark()                       # hairpin left, R = 12 m
-            .straight(80).arc(40, -45).arc(40, 45).straight(120)
-            .arc(15, -180).mark()                      # hairpin right, R = 15 m
-            .straight(60).arc(25, 60).arc(25, -60).straight(140)
-            .arc(13, 180).mark()                       # hairpin left, R = 13 m
-            .straight(100).arc(80, 25).arc(50, -50).arc(80, 25).straight(80)
-            .arc(14, -180).mark()                      # hairpin right, R = 14 m
-            .straight(120).arc(30, -40).arc(30, 80).arc(30, -40).straight(60)
-            .arc(12, 180).mark()                       # hairpin left, R = 12 m
-            .straight(150).arc(70, -35).arc(35, 70).arc(70, -35).straight(150)
-            .arc(45, 90).straight(120).arc(25, -120).arc(60, 30).straight(200))
+    """A switchback climb of about 5 km: ten hairpins of radius 12-15 m, alternately left
+    and right, join eleven legs that climb at +-tilt_deg to the contour, so that the two
+    legs of a hairpin part at 2 * tilt_deg (2R cos(tilt_deg) = 24-30 m apart at its ends,
+    more than 30 m within 24 m of them). Each leg has a straight and a group of bends of
+    radius 25-80 m; the last leg ends in a run of bends to the summit. 25 m/s speed limit;
+    one edge per leg, m0-m9 each ending with its hairpin, m10 the summit leg."""
+    tilt_deg = 8.0
+    turn = 180 - 2 * tilt_deg  # hairpin turn angle
+    road = (Path(0, 0, tilt_deg)
+            .straight(180).arc(60, 30).arc(80, -30).straight(150)
+            .arc(12, turn).mark()                      # hairpin 1, left, R = 12 m
+            .straight(150).arc(40, -45).arc(40, 45).straight(200)
+            .arc(15, -turn).mark()                     # hairpin 2, right, R = 15 m
+            .straight(130).arc(25, 60).arc(25, -60).straight(220)
+            .arc(13, turn).mark()                      # hairpin 3, left, R = 13 m
+            .straight(170).arc(80, 25).arc(50, -50).arc(80, 25).straight(120)
+            .arc(14, -turn).mark()                     # hairpin 4, right, R = 14 m
+            .straight(190).arc(30, -40).arc(30, 80).arc(30, -40).straight(100)
+            .arc(12, turn).mark()                      # hairpin 5, left, R = 12 m
+            .straight(180).arc(70, -35).arc(35, 70).arc(70, -35).straight(130)
+            .arc(15, -turn).mark()                     # hairpin 6, right, R = 15 m
+            .straight(150).arc(50, 40).arc(50, -40).straight(180)
+            .arc(13, turn).mark()                      # hairpin 7, left, R = 13 m
+            .straight(130).arc(60, -30).arc(30, 60).arc(60, -30).straight(150)
+            .arc(14, -turn).mark()                     # hairpin 8, right, R = 14 m
+            .straight(210).arc(45, 50).arc(45, -50).straight(120)
+            .arc(12, turn).mark()                      # hairpin 9, left, R = 12 m
+            .straight(160).arc(25, -45).arc(25, 45).straight(170)
+            .arc(15, -turn).mark()                     # hairpin 10, right, R = 15 m
+            .straight(150).arc(45, 90).straight(120).arc(25, -120).arc(60, 30).straight(200))
     pieces = road.split()
-    net = NetSource("mountain", f"Mountain road, {road.length():.0f} m: five hairpins "
+    net = NetSource("mountain", f"Mountain road, {road.length():.0f} m: ten hairpins "
                                 "(R 12-15 m) and bends of R 25-80 m, 25 m/s.")
     node_ids = ["foot"] + [f"bend{i}" for i in range(1, len(pieces))] + ["summit"]
     for i, node_id in enumerate(node_ids):
