@@ -230,6 +230,8 @@ PathTimeGraph build_path_time_graph(const LineProjector& projector, const EgoGeo
   const auto full = ramp_profile(ego_s_front0, ego_v0, options.ego_max_accel_mps2, jerk, v_max, grid);
   const auto braking = ramp_profile(ego_s_front0, ego_v0, -options.ego_max_decel_mps2, jerk, v_max, grid);
   const double ego_length = ego.length_m;
+  // Where a right-of-way yield waits, per obstacle (its yield line, if any).
+  std::vector<double> yield_cap(m, kNlpInfinity);
 
   // 3. One decision per obstacle, taken on its first blocked run (consecutive blocked
   // times) that is not behind the ego: a vehicle behind that leaves the corridor,
@@ -290,12 +292,20 @@ PathTimeGraph build_path_time_graph(const LineProjector& projector, const EgoGeo
       return true;
     };
     const RightOfWay right_of_way = predictions[j].right_of_way;
+    const auto& yield_line = predictions[j].yield_line_s;
+    const double wait_cap = yield_line && *yield_line >= ego_s_front0 ? *yield_line : kNlpInfinity;
+    auto waits_at_line = [&](const std::vector<double>& front) {
+      for (std::size_t b = r.begin; b < r.end; ++b)
+        if (front[blocked[b].time_index] > std::min(blocked[b].s_lo - extra[b].buffer_m, wait_cap)) return false;
+      return true;
+    };
     if (right_of_way == RightOfWay::Ego && blocked[r.begin].time_index > 0) {
       record.decision = ObstacleDecision::Ignore;
       record.reason = DecisionReason::GivesWay;
-    } else if (right_of_way == RightOfWay::Obstacle && stays_behind(braking)) {
+    } else if (right_of_way == RightOfWay::Obstacle && waits_at_line(braking)) {
       record.decision = ObstacleDecision::Yield;
       record.reason = DecisionReason::HasRightOfWay;
+      yield_cap[j] = wait_cap;
     } else if (clears(gentle)) {
       record.decision = ObstacleDecision::PassAhead;
       record.reason = DecisionReason::CanPassAhead;
@@ -320,7 +330,7 @@ PathTimeGraph build_path_time_graph(const LineProjector& projector, const EgoGeo
     for (std::size_t j = 0; j < m; ++j) {
       if (!is_upper(graph.decisions[j].decision)) continue;
       for (std::size_t b = ranges[j].begin; b < ranges[j].end; ++b) {
-        const double bound = blocked[b].s_lo - extra[b].buffer_m;
+        const double bound = std::min(blocked[b].s_lo - extra[b].buffer_m, yield_cap[j]);
         const int i = blocked[b].time_index;
         if (bound < graph.s_max[i]) {
           graph.s_max[i] = bound;

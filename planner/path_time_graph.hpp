@@ -122,7 +122,8 @@ std::string validate_input(const EgoGeometry& ego, double ego_s_front0, double e
 //   (oncoming); overlapping the ego -> resolved like a crossing vehicle;
 // - crossing: PassAhead if the ego clears it gently, else Yield if it can stop behind,
 //   else PassAhead at full acceleration, else Yield. A crossing vehicle with the right of
-//   way (RightOfWay::Obstacle) is yielded to whenever the ego can stop behind it; one
+//   way (RightOfWay::Obstacle) is yielded to whenever the ego can stop behind it (at its
+//   yield_line_s, when given and not yet passed: s <= that line while it crosses); one
 //   that gives way (RightOfWay::Ego) is ignored unless it is already in the corridor
 //   at the first grid time.
 // Upper bounds (Follow, Yield): s <= s_lo - buffer at every blocked time. Lower bounds

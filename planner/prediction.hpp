@@ -1,6 +1,7 @@
 #pragma once
 // Predicted trajectories of other vehicles, as the planner sees them: plain data.
 // The SUMO side fills these from libsumo; tests and the CLI build them directly.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,10 @@ struct PredictedVehicle {
   double width = 1.8;   // m
   std::vector<PredictedPose> poses;
   RightOfWay right_of_way = RightOfWay::Unknown;
+  // Where the ego waits when it gives way to this vehicle by right of way (a junction's
+  // stop line or a wait point inside it), as the guide-line s of the ego's front bumper;
+  // unset: just behind the conflict, by the buffer.
+  std::optional<double> yield_line_s;
 };
 
 }  // namespace inlane

@@ -395,7 +395,8 @@ PlanResult SpeedPlanner::solve(const SpeedPlannerInput& input, const std::vector
   };
 
   // Online replans may have a time budget: each solver gets what is left of it.
-  bool budgeted = warm != nullptr && settings_.replan_budget_ms > 0.0;
+  const bool timed = settings_.replan_budget_ms > 0.0;
+  bool budgeted = warm != nullptr && (timed || settings_.replan_budget_iterations > 0);
   const auto budget_left_s = [&] {
     return std::max(kMinSolverTimeS, (settings_.replan_budget_ms - elapsed_ms(t_begin)) / 1000.0);
   };
@@ -438,7 +439,9 @@ PlanResult SpeedPlanner::solve(const SpeedPlannerInput& input, const std::vector
         if (mapped) warm_start = std::move(ws);
       }
       IpoptSettings ipopt = warm_start ? settings_.ipopt_warm : settings_.ipopt;
-      if (budgeted) ipopt.max_wall_ms = budget_left_s() * 1000.0;
+      if (budgeted && timed) ipopt.max_wall_ms = budget_left_s() * 1000.0;
+      if (budgeted && settings_.replan_budget_iterations > 0)
+        ipopt.max_iterations = std::min(ipopt.max_iterations, settings_.replan_budget_iterations);
       const SolveResult r = solve_ipopt(problem, ipopt, warm_start ? &*warm_start : nullptr);
       result.solve_ms += r.solve_ms;
       const auto keep_for_warm_start = [&](const SolveResult& kept) {
@@ -458,7 +461,10 @@ PlanResult SpeedPlanner::solve(const SpeedPlannerInput& input, const std::vector
         // plan replayed from here if it does. Both are rolled out from the measured start
         // with their jerks (an interior-point iterate keeps the kinematic rows only to
         // within its residual) and judged against the real limits, without the margins.
-        notes << describe(r) << " (budget " << settings_.replan_budget_ms << " ms)";
+        notes << describe(r) << " (budget";
+        if (timed) notes << " " << settings_.replan_budget_ms << " ms";
+        if (settings_.replan_budget_iterations > 0) notes << " " << settings_.replan_budget_iterations << " iterations";
+        notes << ")";
         const double tail_decel = std::min(settings_.envelope.decel_mps2, -input.limits.a_min_mps2);
         const auto finish_with = [&](const std::vector<TrajectoryPoint>& traj, Rung rung, int iterations) {
           std::vector<double> x(problem.num_variables(), 0.0);
@@ -535,7 +541,7 @@ PlanResult SpeedPlanner::solve(const SpeedPlannerInput& input, const std::vector
     SpeedProblem problem(def);
     SpeedCondensedProblem condensed(problem);
     SlsqpSettings slsqp = settings_.slsqp;
-    if (budgeted) slsqp.max_time_s = std::min(slsqp.max_time_s, budget_left_s());
+    if (budgeted && timed) slsqp.max_time_s = std::min(slsqp.max_time_s, budget_left_s());
     const SolveResult r = solve_slsqp(condensed, slsqp);
     result.solve_ms += r.solve_ms;
     if (r.success) {

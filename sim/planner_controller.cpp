@@ -8,13 +8,12 @@
 #include <stdexcept>
 #include <utility>
 
+#include "sim/right_of_way.hpp"
 #include "sim/run_artifacts.hpp"
 
 namespace inlane::sim {
 namespace {
 
-// Below this speed a yellow light is always stopped for.
-constexpr double kComfortDecelForYellow_mps2 = 3.0;
 
 // State of a plan at time t (grid times from 0), linear between grid points.
 TrajectoryPoint plan_at(const std::vector<TrajectoryPoint>& trajectory, double t) {
@@ -51,11 +50,27 @@ void PlannerController::on_departure(const std::string& ego_id) {
     }
   }
   limits_.v_max_mps = std::min(limits_.v_max_mps, libsumo::Vehicle::getMaxSpeed(ego_id));
+  yellow_decel_mps2_ = libsumo::Vehicle::getDecel(ego_id);
 }
 
 std::vector<PredictedVehicle> PlannerController::predict_neighbours(const ControlInput& input) const {
   std::vector<PredictedVehicle> out;
   out.reserve(input.world.neighbours.size());
+  // The ego's next junction and its link there, for the right of way.
+  std::optional<JunctionEntry> ego_entry;
+  if (options_.respect_right_of_way && !input.world.neighbours.empty()) {
+    const auto& ego = input.world.ego;
+    const double reach = ego.lane_pos_m + limits_.v_max_mps * options_.horizon_s;
+    const LaneChain ego_chain = chain_lanes(ego.lane_id, ego.continuation_lanes, input.lanes, ego.route_edges_ahead, reach);
+    ego_entry = next_junction_entry(ego_chain.lane_ids, sumo_link_priority);
+  }
+  // SUMO makes a yielding car wait at the end of the lane before the link (the stop line,
+  // or a wait point inside the junction for a left turn).
+  std::optional<double> yield_line_s;
+  if (ego_entry) {
+    const auto end = input.guide.s_of(ego_entry->from_lane, input.lanes(ego_entry->from_lane).length_m);
+    if (end) yield_line_s = *end - options_.stop_margin_m;
+  }
   for (const auto& n : input.world.neighbours) {
     const double wanted = predicted_travel_m(n, options_.predictor) + n.length_m + 5.0;
     const LaneChain chain =
@@ -65,6 +80,10 @@ std::vector<PredictedVehicle> PlannerController::predict_neighbours(const Contro
     // scene; where only our knowledge ends (a lane change it must make) it waits.
     const PathEnd end = chain.reaches_route_end ? PathEnd::Leaves : PathEnd::Holds;
     out.push_back(predict_along_path(n, lanes.path, end, options_.predictor, n.red_light_ahead_m));
+    if (ego_entry) {
+      out.back().right_of_way = right_of_way(ego_entry, next_junction_entry(chain.lane_ids, sumo_link_priority));
+      if (out.back().right_of_way == RightOfWay::Obstacle) out.back().yield_line_s = yield_line_s;
+    }
   }
   return out;
 }
@@ -79,9 +98,11 @@ std::optional<double> PlannerController::stop_target(const ControlInput& input) 
         std::find(passing_signals_.begin(), passing_signals_.end(), signal.tls_id) != passing_signals_.end();
     const bool yellow = signal.state == 'y' || signal.state == 'Y';
     const double braking_needed = ego.speed_mps * ego.speed_mps / (2.0 * std::max(signal.distance_m, 0.1));
-    // A yellow light too close to stop comfortably is passed, and stays passed when it
+    // A yellow light is stopped for whenever SUMO would stop for it (it can brake in time
+    // with its vType's decel; speed mode keeps that check on, so passing would only get
+    // us braked by SUMO, at once and unplanned). Closer, it is passed, and stays passed when it
     // turns red before we are through.
-    if (committed || (yellow && braking_needed > kComfortDecelForYellow_mps2)) {
+    if (committed || (yellow && braking_needed > yellow_decel_mps2_)) {
       still_passing.push_back(signal.tls_id);
       continue;
     }
@@ -196,6 +217,7 @@ ControlOutput PlannerController::control(const ControlInput& input) {
     // Our own input is wrong (a bug, not solver trouble): stop the run with the message.
     throw std::runtime_error("planner input: " + invalid);
   }
+  planner_->settings().replan_budget_iterations = options_.replan_budget_iterations;
   if (options_.replan_budget_ms > 0.0) {
     const double used_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     planner_->settings().replan_budget_ms = std::max(options_.replan_budget_ms - used_ms, 1.0);

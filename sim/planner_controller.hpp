@@ -29,7 +29,7 @@ struct PlannerControllerOptions {
   PredictorOptions predictor;
   PathTimeOptions path_time;
   double default_v_ref_mps = -1.0;     // when the ego has no inlane.vref param: the lane limit
-  double stop_margin_m = 0.5;          // rest this far before a signal's stop line
+  double stop_margin_m = 0.2;          // rest this far before a signal's stop line (SUMO: at it)
   // A stop ahead becomes a slow zone of the planner's envelope (its braking pass then
   // slows the car early enough, beyond the horizon); zones must be > 0 m/s.
   double stop_zone_speed_mps = 0.3;
@@ -40,12 +40,20 @@ struct PlannerControllerOptions {
   // a plan (re-plans as traffic appears, a rebuilt guide line's slightly other kappa).
   double ac_margin_mps2 = 0.1;
   bool respect_pass_ahead = false;  // keep the path-time graph's lower bounds on s
-  // Wall-clock budget of a step's planning (predictions, path-time graph, Phase II), ms;
-  // 0 for none. Phase II gets what the rest left: when Ipopt is still iterating at the
-  // deadline, its current iterate is the plan if it keeps every limit (status feasible;
-  // the next step's solve goes on from it), else the previous plan replayed from the
-  // measured state (rung previous_plan), else SLSQP, else braking.
-  double replan_budget_ms = 20.0;
+  // Give the path-time graph the right of way at the ego's next junction (SUMO's link
+  // priorities): the ego yields where SUMO would make it, and does not brake for
+  // crossing traffic that must wait for it.
+  bool respect_right_of_way = true;
+  // Budget of a step's Phase II solve, in Ipopt iterations (0: none). When Ipopt is still
+  // iterating at the budget, its current iterate is the plan if it keeps every limit
+  // (status feasible; the next step's solve goes on from it), else the previous plan
+  // replayed from the measured state (rung previous_plan), else Ipopt solves on. Counted
+  // in iterations, not milliseconds, so that runs are reproducible on a loaded machine
+  // (about 1.2 ms per iteration on an 8 s horizon here: 15 keeps p99 under 25 ms).
+  int replan_budget_iterations = 15;
+  // Optional wall-clock budget of a step's planning (predictions, path-time graph,
+  // Phase II), ms; 0: none. Same fallbacks; runs then depend on the machine's speed.
+  double replan_budget_ms = 0.0;
   double snapshot_period_s = 1.0;      // plans.csv / path_time.csv every this many seconds
   int speed_mode = kPlannerSpeedMode;
 };
@@ -72,6 +80,7 @@ class PlannerController final : public Controller {
   // (sampling it took as long as the graph itself, every step).
   std::optional<LineProjector> projector_;
   std::vector<std::string> passing_signals_;  // yellow lights we were too close to stop for
+  double yellow_decel_mps2_ = 4.0;  // the ego vType's decel: SUMO stops for yellow if that suffices
   PlanResult last_plan_;
   bool have_plan_ = false;
   double last_plan_time_s_ = 0.0;

@@ -66,7 +66,8 @@ int sim_command(int argc, char** argv) {
   std::string prediction = "constant-speed";
   double end_s = -1.0;
   double plan_dt_s = 0.1;
-  double replan_budget_ms = 20.0;
+  double replan_budget_ms = 0.0;
+  int replan_budget_iterations = 15;
   po::options_description desc(kUsage);
   desc.add_options()
       ("help", "this text")
@@ -85,9 +86,12 @@ int sim_command(int argc, char** argv) {
       ("depart-timeout", po::value<double>(&options.depart_timeout_s)->default_value(300.0, "300"),
        "SUMO seconds to wait for the ego to depart")
       ("plan-dt", po::value<double>(&plan_dt_s)->default_value(0.1, "0.1"), "Phase II time grid step, s")
-      ("replan-budget", po::value<double>(&replan_budget_ms)->default_value(20.0, "20"),
-       "wall-clock budget of a step's planning, ms (0: none); at the deadline the plan is "
-       "Ipopt's current iterate if it keeps every limit, else the previous plan replayed")
+      ("replan-iterations", po::value<int>(&replan_budget_iterations)->default_value(15),
+       "Ipopt iterations a step's replan may take (0: no limit); then the plan is Ipopt's "
+       "current iterate if it keeps every limit, else the previous plan replayed, else "
+       "Ipopt solves on (reproducible, unlike --replan-budget)")
+      ("replan-budget", po::value<double>(&replan_budget_ms)->default_value(0.0, "0"),
+       "wall-clock budget of a step's planning, ms (0: none), with the same fallbacks")
       ("knot-spacing", po::value<double>(&options.phase_one.knot_spacing_m)->default_value(8.0, "8"),
        "Phase I knot spacing along the lanes, m")
       ("max-deviation", po::value<double>(&options.phase_one.max_deviation_m)->default_value(0.1, "0.1"),
@@ -132,6 +136,9 @@ int sim_command(int argc, char** argv) {
   // Finer knots only slow Phase I down (0.01 m: 90 000 knots on uturn, no end in sight).
   if (!std::isfinite(options.phase_one.knot_spacing_m) || options.phase_one.knot_spacing_m < kMinKnotSpacing_m)
     return usage_error("--knot-spacing: expected metres >= 0.5");
+  if (replan_budget_iterations < 0)
+    return usage_error("--replan-iterations: expected a count >= 0 (0: no limit), got " +
+                       std::to_string(replan_budget_iterations));
   if (!(std::isfinite(replan_budget_ms) && replan_budget_ms >= 0.0))
     return usage_error("--replan-budget: expected milliseconds >= 0 (0: no budget), got " +
                        std::to_string(replan_budget_ms));
@@ -159,6 +166,7 @@ int sim_command(int argc, char** argv) {
   planner_options.horizon_s = options.horizon_s;
   planner_options.dt_s = plan_dt_s;
   planner_options.replan_budget_ms = replan_budget_ms;
+  planner_options.replan_budget_iterations = replan_budget_iterations;
   planner_options.limits = options.limits;
   planner_options.predictor.horizon_s = options.horizon_s;
 

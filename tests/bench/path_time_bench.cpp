@@ -58,7 +58,7 @@ std::vector<PredictedVehicle> traffic(const GuideLine& line, int points = kPoint
     const int kind = j % 10;  // 0-2 ego lane, 3-4 right lane, 5-7 oncoming, 8 cut-in, 9 crossing
     const double s0 = s_start(rng);
     const double v = speed(rng);
-    PredictedVehicle p{"v" + std::to_string(j), 4.5, 1.8, {}};
+    PredictedVehicle p{"v" + std::to_string(j), 4.5, 1.8, {}, RightOfWay::Unknown, std::nullopt};
     for (int i = 0; i < points; ++i) {
       const double t = i * kDt;
       double s = s0 + v * t;

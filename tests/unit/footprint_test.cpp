@@ -57,7 +57,7 @@ TEST(OrientedBox, CornersAreCounterClockwiseFromFrontLeft) {
 }
 
 TEST(Snapshot, InterpolatesPositionHeadingAndVelocityAndIsAbsentOutsideItsSpan) {
-  PredictedVehicle v{"a", 4.0, 1.6, {{1.0, 0.0, 0.0, 3.0}, {2.0, 10.0, 2.0, -3.0}, {3.0, 30.0, 2.0, -3.0}}};
+  PredictedVehicle v{"a", 4.0, 1.6, {{1.0, 0.0, 0.0, 3.0}, {2.0, 10.0, 2.0, -3.0}, {3.0, 30.0, 2.0, -3.0}}, RightOfWay::Unknown, std::nullopt};
   std::size_t cursor = 0;
   EXPECT_FALSE(snapshot_at(v, 0.99, cursor));
   const auto mid = snapshot_at(v, 1.5, cursor);
@@ -80,7 +80,7 @@ TEST(Snapshot, InterpolatesPositionHeadingAndVelocityAndIsAbsentOutsideItsSpan) 
   EXPECT_TRUE(snapshot_at(v, 3.0, cursor));
   EXPECT_FALSE(snapshot_at(v, 3.01, cursor));
 
-  const PredictedVehicle single{"b", 5.0, 1.8, {{2.0, 1.0, 1.0, 0.0}}};
+  const PredictedVehicle single{"b", 5.0, 1.8, {{2.0, 1.0, 1.0, 0.0}}, RightOfWay::Unknown, std::nullopt};
   EXPECT_TRUE(snapshot_at(single, 2.0));
   EXPECT_FALSE(snapshot_at(single, 2.1));
   EXPECT_FALSE(snapshot_at(PredictedVehicle{}, 0.0));

@@ -31,7 +31,7 @@ TimeGrid grid81() { return TimeGrid{0.0, kDt, kPoints}; }
 // d(t), heading along the line (reversed when oncoming), sampled every kDt over 8 s.
 PredictedVehicle along_line(const GuideLine& line, const std::string& id, const std::function<double(double)>& centre_s,
                             const std::function<double(double)>& d, bool oncoming = false, double t_end = 8.0) {
-  PredictedVehicle v{id, 5.0, 1.8, {}};
+  PredictedVehicle v{id, 5.0, 1.8, {}, RightOfWay::Unknown, std::nullopt};
   for (int i = 0; static_cast<double>(i) * kDt <= t_end + 1e-9; ++i) {
     const double t = i * kDt;
     const GuidePoint p = line.evaluate(centre_s(t));
@@ -182,7 +182,7 @@ TEST(PathTimeGraph, CutInFromTheAdjacentLaneBlocksFromTheMomentItsCornerEntersTh
 // Straight road along +x, a crossing road along +y at x = 60.
 PredictedVehicle crossing_car(const std::string& id, double arrival_s, double speed) {
   // Its front reaches the ego's corridor (y = -0.9) at arrival_s.
-  PredictedVehicle v{id, 5.0, 1.8, {}};
+  PredictedVehicle v{id, 5.0, 1.8, {}, RightOfWay::Unknown, std::nullopt};
   for (int i = 0; i < kPoints; ++i) {
     const double t = i * kDt;
     v.poses.push_back({t, 60.0, -0.9 - 2.5 + speed * (t - arrival_s), kPi / 2});
@@ -286,6 +286,25 @@ TEST(PathTimeGraph, RightOfWayDecidesACrossingWhereTheEgoCanStop) {
   EXPECT_NE(k.decisions[0].reason, DecisionReason::GivesWay);
   EXPECT_FALSE(free_above(k.s_max[0]));
 
+  // With a yield line (a stop line 10 m before the crossing) the ego waits there instead.
+  late.yield_line_s = 50.0;
+  const PathTimeGraph w = build_path_time_graph(line, {}, 0.0, 15.0, {late}, grid81());
+  EXPECT_EQ(w.decisions[0].reason, DecisionReason::HasRightOfWay);
+  for (int i = 0; i < kPoints; ++i) {
+    if (free_above(g.s_max[i])) continue;
+    EXPECT_DOUBLE_EQ(w.s_max[i], 50.0) << i;
+  }
+  // A yield line the ego is already past does not pull it back.
+  const PathTimeGraph past = build_path_time_graph(line, {}, 51.0, 3.0, {late}, grid81());
+  EXPECT_EQ(past.decisions[0].reason, DecisionReason::HasRightOfWay);
+  int past_bounded = 0;
+  for (int i = 0; i < kPoints; ++i)
+    if (!free_above(past.s_max[i])) {
+      ++past_bounded;
+      EXPECT_NEAR(past.s_max[i], 60.0 - 0.9 - kBuffer, 1e-6) << i;
+    }
+  EXPECT_GT(past_bounded, 3);
+
   PredictedVehicle tight = crossing_car("tight", 1.95, 10.0);  // cannot stop behind it
   tight.right_of_way = RightOfWay::Obstacle;
   const PathTimeGraph m = build_path_time_graph(line, {}, 28.4, 20.0, {tight}, grid81());
@@ -322,7 +341,7 @@ TEST(PathTimeGraph, VehicleCrossingBothLegsOfAHairpinBlocksBoth) {
   const GuideLine line = hairpin_line(40.0, 30.0);
   const double gap = line.knots()[3].y;  // between the legs
   ASSERT_GT(gap, 10.0);
-  PredictedVehicle car{"across", 4.0, 1.8, {}};
+  PredictedVehicle car{"across", 4.0, 1.8, {}, RightOfWay::Unknown, std::nullopt};
   for (int i = 0; i < kPoints; ++i) car.poses.push_back({i * kDt, 20.0, -6.0 + 4.0 * i * kDt, kPi / 2});
   const PathTimeGraph g = build_path_time_graph(line, {}, 0.0, 5.0, {car}, grid81());
   expect_consistent(g);
@@ -425,7 +444,7 @@ TEST(PathTimeGraph, PassingAheadThatWouldCrossAFollowBoundGivesWayToSafety) {
   const GuideLine line = straight_line(200.0);
   // A stopped car at 40 m (ego must stay <= 35 m) and a crossing car at x = 60 that the
   // ego alone would pass ahead of.
-  PredictedVehicle stopped{"stopped", 5.0, 1.8, {{0.0, 42.5, 0.0, 0.0}, {8.0, 42.5, 0.0, 0.0}}};
+  PredictedVehicle stopped{"stopped", 5.0, 1.8, {{0.0, 42.5, 0.0, 0.0}, {8.0, 42.5, 0.0, 0.0}}, RightOfWay::Unknown, std::nullopt};
   const PredictedVehicle late = crossing_car("late", 6.5, 10.0);
   const PathTimeGraph g = build_path_time_graph(line, {}, 0.0, 15.0, {stopped, late}, grid81());
   expect_consistent(g);
@@ -456,7 +475,7 @@ TEST(PathTimeGraph, RandomTrafficKeepsEveryBoundConsistentWithItsDecisions) {
     for (int j = 0; j < 30; ++j) {
       const double s = s_start(rng), d = lateral(rng), v = speed(rng), yaw = turn(rng);
       const bool aligned = j % 3 != 0;  // two thirds follow the road, the rest go anywhere
-      PredictedVehicle p{"v" + std::to_string(j), 4.0 + j % 4, 1.7 + 0.1 * (j % 3), {}};
+      PredictedVehicle p{"v" + std::to_string(j), 4.0 + j % 4, 1.7 + 0.1 * (j % 3), {}, RightOfWay::Unknown, std::nullopt};
       for (int i = 0; i < kPoints; ++i) {
         const double t = i * kDt;
         if (aligned) {
@@ -574,7 +593,7 @@ TEST(PathTimeGraph, RejectsBadInputNamingTheField) {
     }
     return std::string("no error");
   };
-  const PredictedVehicle ok{"ok", 5.0, 1.8, {{0.0, 20.0, 0.0, 0.0}}};
+  const PredictedVehicle ok{"ok", 5.0, 1.8, {{0.0, 20.0, 0.0, 0.0}}, RightOfWay::Unknown, std::nullopt};
   EXPECT_NE(message({5.0, -1.0}, 10.0, {}, grid81(), {}).find("ego.width_m"), std::string::npos);
   EXPECT_NE(message({}, -1.0, {}, grid81(), {}).find("ego_v0"), std::string::npos);
   EXPECT_NE(message({}, 10.0, {}, {0.0, 0.0, 81}, {}).find("grid.dt_s"), std::string::npos);
@@ -582,11 +601,11 @@ TEST(PathTimeGraph, RejectsBadInputNamingTheField) {
   PathTimeOptions bad;
   bad.standstill_buffer_m = std::nan("");
   EXPECT_NE(message({}, 10.0, {}, grid81(), bad).find("options.standstill_buffer_m"), std::string::npos);
-  PredictedVehicle unordered{"u7", 5.0, 1.8, {{0.0, 0, 0, 0}, {1.0, 1, 0, 0}, {0.5, 2, 0, 0}}};
+  PredictedVehicle unordered{"u7", 5.0, 1.8, {{0.0, 0, 0, 0}, {1.0, 1, 0, 0}, {0.5, 2, 0, 0}}, RightOfWay::Unknown, std::nullopt};
   EXPECT_NE(message({}, 10.0, {ok, unordered}, grid81(), {}).find("predictions[1] ('u7').poses[2].t_s"), std::string::npos);
-  PredictedVehicle thin{"thin", 5.0, 0.0, {{0.0, 0, 0, 0}}};
+  PredictedVehicle thin{"thin", 5.0, 0.0, {{0.0, 0, 0, 0}}, RightOfWay::Unknown, std::nullopt};
   EXPECT_NE(message({}, 10.0, {thin}, grid81(), {}).find("predictions[0] ('thin').width"), std::string::npos);
-  PredictedVehicle empty{"empty", 5.0, 1.8, {}};
+  PredictedVehicle empty{"empty", 5.0, 1.8, {}, RightOfWay::Unknown, std::nullopt};
   EXPECT_NE(message({}, 10.0, {empty}, grid81(), {}).find("poses"), std::string::npos);
   EXPECT_THROW(build_path_time_graph(GuideLine{}, {}, 0.0, 10.0, {}, grid81()), std::invalid_argument);
   EXPECT_EQ(validate_input({}, 0.0, 10.0, {ok}, grid81(), {}), "");
