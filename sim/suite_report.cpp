@@ -84,7 +84,19 @@ SuiteRow read_suite_row(const SuiteRun& run, const std::filesystem::path& suite_
   row.min_gap_m = number_or_missing(summary, "min_gap_m");
   const double collisions = number_or_missing(summary, "collisions");
   row.collisions = std::isfinite(collisions) ? static_cast<int>(collisions) : 0;
+  row.solve_ms_p50 = number_or_missing(summary, "solve_ms_p50");
   row.solve_ms_p99 = number_or_missing(summary, "solve_ms_p99");
+  if (summary.contains("status_counts") && summary["status_counts"].is_object()) {
+    double planned = 0.0, optimal = 0.0;
+    for (const auto& [status, count] : summary["status_counts"].items()) {
+      if (!count.is_number()) continue;
+      planned += count.get<double>();
+      if (status == "optimal") optimal += count.get<double>();
+    }
+    if (planned > 0.0) row.not_optimal_pct = 100.0 * (planned - optimal) / planned;
+  }
+  const double clipped = number_or_missing(summary, "sumo_clipped_steps");
+  row.sumo_clipped_steps = std::isfinite(clipped) ? static_cast<int>(clipped) : 0;
   row.realtime_factor = number_or_missing(summary, "realtime_factor");
   return row;
 }
@@ -93,7 +105,7 @@ std::string summary_csv(const std::vector<SuiteRow>& rows) {
   std::ostringstream out;
   out << "scenario,controller,preset,complete,reason,travel_time_s,distance_m,max_abs_ac,"
          "seconds_over_ac,rms_jerk,max_abs_jerk,max_a,min_a,min_gap_m,collisions,"
-         "solve_ms_p99,realtime_factor,run_dir\n";
+         "solve_ms_p50,solve_ms_p99,not_optimal_pct,sumo_clipped_steps,realtime_factor,run_dir\n";
   for (const auto& r : rows) {
     std::string reason = r.reason;
     std::replace(reason.begin(), reason.end(), ',', ';');
@@ -103,8 +115,9 @@ std::string summary_csv(const std::vector<SuiteRow>& rows) {
         << format(r.max_abs_ac, 3) << ',' << format(r.seconds_over_ac) << ',' << format(r.rms_jerk, 3)
         << ',' << format(r.max_abs_jerk, 3) << ',' << format(r.max_a, 3) << ',' << format(r.min_a, 3)
         << ',' << format(r.min_gap_m) << ',' << (r.has_metrics ? std::to_string(r.collisions) : "")
-        << ',' << format(r.solve_ms_p99, 3) << ',' << format(r.realtime_factor, 1) << ','
-        << r.run_dir << '\n';
+        << ',' << format(r.solve_ms_p50, 3) << ',' << format(r.solve_ms_p99, 3) << ','
+        << format(r.not_optimal_pct, 2) << ',' << (r.has_metrics ? std::to_string(r.sumo_clipped_steps) : "")
+        << ',' << format(r.realtime_factor, 1) << ',' << r.run_dir << '\n';
   }
   return out.str();
 }
@@ -135,7 +148,10 @@ std::string report_markdown(const std::vector<SuiteRow>& rows, const ReportConte
       << " m/s²; physics metrics are deterministic (fixed seeds), timings are this machine's.\n\n"
       << "Columns: travel time; max |a_c| = max |v²κ| on the smoothed guide line; seconds "
          "with |a_c| over the limit; RMS and max |jerk|; max and min longitudinal a; min gap "
-         "to the leader (bumper to bumper); SUMO collisions; planner solve time p99 per step; "
+         "to the leader (bumper to bumper); SUMO collisions; planner solve time p50 / p99 per "
+         "step; planned steps whose plan is not Ipopt's optimum (a budget stop's feasible "
+         "iterate, the previous plan, SLSQP, least violation, braking); steps where SUMO drove "
+         "another speed than commanded (its safe-speed, right-of-way and signal checks); "
          "real-time factor (simulated s per wall s).\n";
 
   std::vector<std::string> scenarios;
@@ -146,19 +162,24 @@ std::string report_markdown(const std::vector<SuiteRow>& rows, const ReportConte
     out << "\n## " << scenario << "\n\n"
         << "| controller | preset | travel time [s] | max \\|ac\\| [m/s²] | over limit [s] | "
            "RMS jerk [m/s³] | max \\|jerk\\| [m/s³] | max a [m/s²] | min a [m/s²] | "
-           "min gap [m] | collisions | solve p99 [ms] | real-time factor | status |\n"
-        << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+           "min gap [m] | collisions | solve p50 / p99 [ms] | not optimal [%] | SUMO clipped [steps] | "
+           "real-time factor | status |\n"
+        << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& r : rows) {
       if (r.scenario != scenario) continue;
       std::string status = r.complete ? "complete" : "FAILED: " + (r.reason.empty() ? "incomplete" : r.reason);
       std::replace(status.begin(), status.end(), '|', '/');
       std::replace(status.begin(), status.end(), '\n', ' ');
+      const bool planner = r.controller != "sumo";
       out << "| [" << r.controller << "](" << r.run_dir << ") | " << (r.preset.empty() ? "–" : r.preset)
           << " | " << cell(r.travel_time_s, 1) << " | " << cell(r.max_abs_ac) << " | "
           << cell(r.seconds_over_ac, 1) << " | " << cell(r.rms_jerk) << " | " << cell(r.max_abs_jerk)
           << " | " << cell(r.max_a) << " | " << cell(r.min_a) << " | " << cell(r.min_gap_m, 1) << " | "
-          << (r.has_metrics ? std::to_string(r.collisions) : "–") << " | " << cell(r.solve_ms_p99)
-          << " | " << cell(r.realtime_factor, 1) << " | " << status << " |\n";
+          << (r.has_metrics ? std::to_string(r.collisions) : "–") << " | "
+          << (planner && std::isfinite(r.solve_ms_p99) ? cell(r.solve_ms_p50, 1) + " / " + cell(r.solve_ms_p99, 1) : "–")
+          << " | " << (planner ? cell(r.not_optimal_pct, 1) : "–") << " | "
+          << (r.has_metrics && planner ? std::to_string(r.sumo_clipped_steps) : "–") << " | "
+          << cell(r.realtime_factor, 1) << " | " << status << " |\n";
     }
     out << "\nPlots: ![speed over distance](plots/" << scenario << "_speed.png) "
         << "![a, jerk, ac over time](plots/" << scenario << "_dynamics.png) "

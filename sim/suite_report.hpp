@@ -20,7 +20,12 @@ struct SuiteRow {
   double travel_time_s = kNone, distance_m = kNone, max_abs_ac = kNone, seconds_over_ac = kNone;
   double rms_jerk = kNone, max_abs_jerk = kNone, max_a = kNone, min_a = kNone, min_gap_m = kNone;
   int collisions = 0;
-  double solve_ms_p99 = kNone, realtime_factor = kNone;
+  double solve_ms_p50 = kNone, solve_ms_p99 = kNone, realtime_factor = kNone;
+  // Planner steps whose plan is not Ipopt's optimum (a budget stop's iterate, the previous
+  // plan, SLSQP, least violation, braking), % of the planned steps; steps where SUMO
+  // drove another speed than commanded (its safety checks).
+  double not_optimal_pct = kNone;
+  int sumo_clipped_steps = 0;
   bool has_metrics = false;  // false when the run left no readable summary.json
   std::string run_dir;       // relative to the suite folder
 };

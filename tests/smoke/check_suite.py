@@ -61,6 +61,12 @@ def main(exe, source_dir, work):
                     fail(f"{r['run_dir']}/{name} is empty")
             if not r["max_abs_ac"]:
                 fail(f"{r['run_dir']}: no max_abs_ac in summary.csv")
+            if r["controller"] == "planner":
+                p50, p99 = float(r["solve_ms_p50"]), float(r["solve_ms_p99"])
+                if not 0 < p50 <= p99:
+                    fail(f"{r['run_dir']}: solve p50 {p50} / p99 {p99} in summary.csv")
+                if not 0 <= float(r["not_optimal_pct"]) <= 100 or int(r["sumo_clipped_steps"]) < 0:
+                    fail(f"{r['run_dir']}: not_optimal_pct / sumo_clipped_steps out of range")
 
     report = open(os.path.join(out, "report.md")).read()
     for heading in ("## uturn", "## broken", "FAILED"):
