@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <stdexcept>
 
@@ -100,6 +101,8 @@ std::string validate_input(const EgoGeometry& ego, double ego_s_front0, double e
   if (grid.num_points < 1) return "grid.num_points: expected >= 1";
   if (!finite_non_negative(options.standstill_buffer_m)) return "options.standstill_buffer_m: expected a finite value >= 0";
   if (!finite_non_negative(options.time_gap_s)) return "options.time_gap_s: expected a finite value >= 0";
+  if (!finite_non_negative(options.right_of_way_stop_tolerance_m))
+    return "options.right_of_way_stop_tolerance_m: expected a finite value >= 0";
   if (!finite_non_negative(options.lateral_margin_m)) return "options.lateral_margin_m: expected a finite value >= 0";
   if (!finite_positive(options.max_lateral_m) || options.max_lateral_m <= 0.5 * ego.width_m + options.lateral_margin_m)
     return "options.max_lateral_m: expected a finite value > ego.width_m / 2 + options.lateral_margin_m";
@@ -229,6 +232,10 @@ PathTimeGraph build_path_time_graph(const LineProjector& projector, const EgoGeo
   const auto gentle = ramp_profile(ego_s_front0, ego_v0, options.pass_ahead_accel_mps2, jerk, v_max, grid);
   const auto full = ramp_profile(ego_s_front0, ego_v0, options.ego_max_accel_mps2, jerk, v_max, grid);
   const auto braking = ramp_profile(ego_s_front0, ego_v0, -options.ego_max_decel_mps2, jerk, v_max, grid);
+  // Full braking at once (no jerk ramp): the test a junction's right of way is enforced
+  // by (SUMO makes a car give way whenever its deceleration limit stops it in time).
+  const auto hard_stop = ramp_profile(ego_s_front0, ego_v0, -options.ego_max_decel_mps2,
+                                      std::numeric_limits<double>::infinity(), v_max, grid);
   const double ego_length = ego.length_m;
   // Where a right-of-way yield waits, per obstacle (its yield line, if any).
   std::vector<double> yield_cap(m, kNlpInfinity);
@@ -294,15 +301,19 @@ PathTimeGraph build_path_time_graph(const LineProjector& projector, const EgoGeo
     const RightOfWay right_of_way = predictions[j].right_of_way;
     const auto& yield_line = predictions[j].yield_line_s;
     const double wait_cap = yield_line && *yield_line >= ego_s_front0 ? *yield_line : kNlpInfinity;
+    // Waiting at the yield line replaces the buffer (it is where the rules put the car).
+    auto wait_bound = [&](std::size_t b) {
+      return wait_cap < kNlpInfinity ? std::min(wait_cap, blocked[b].s_lo) : blocked[b].s_lo - extra[b].buffer_m;
+    };
     auto waits_at_line = [&](const std::vector<double>& front) {
       for (std::size_t b = r.begin; b < r.end; ++b)
-        if (front[blocked[b].time_index] > std::min(blocked[b].s_lo - extra[b].buffer_m, wait_cap)) return false;
+        if (front[blocked[b].time_index] > wait_bound(b) + options.right_of_way_stop_tolerance_m) return false;
       return true;
     };
     if (right_of_way == RightOfWay::Ego && blocked[r.begin].time_index > 0) {
       record.decision = ObstacleDecision::Ignore;
       record.reason = DecisionReason::GivesWay;
-    } else if (right_of_way == RightOfWay::Obstacle && waits_at_line(braking)) {
+    } else if (right_of_way == RightOfWay::Obstacle && waits_at_line(hard_stop)) {
       record.decision = ObstacleDecision::Yield;
       record.reason = DecisionReason::HasRightOfWay;
       yield_cap[j] = wait_cap;
@@ -330,7 +341,8 @@ PathTimeGraph build_path_time_graph(const LineProjector& projector, const EgoGeo
     for (std::size_t j = 0; j < m; ++j) {
       if (!is_upper(graph.decisions[j].decision)) continue;
       for (std::size_t b = ranges[j].begin; b < ranges[j].end; ++b) {
-        const double bound = std::min(blocked[b].s_lo - extra[b].buffer_m, yield_cap[j]);
+        const double bound = yield_cap[j] < kNlpInfinity ? std::min(yield_cap[j], blocked[b].s_lo)
+                                                         : blocked[b].s_lo - extra[b].buffer_m;
         const int i = blocked[b].time_index;
         if (bound < graph.s_max[i]) {
           graph.s_max[i] = bound;

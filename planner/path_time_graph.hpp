@@ -43,6 +43,11 @@ struct PathTimeOptions {
   // it by the buffer) with no more than this acceleration; otherwise it yields if it can
   // still stop behind, and only if it cannot, passes ahead with its full acceleration.
   double pass_ahead_accel_mps2 = 1.0;
+  // A yield by right of way holds while full braking stops the ego within this much past
+  // its bound: the bound sits a margin before where the rules stop the car, and a yield
+  // that turned into passing ahead at the last moment would meet the other driver's
+  // right of way (in SUMO, its junction model brakes the ego anyway).
+  double right_of_way_stop_tolerance_m = 1.0;
 };
 
 // Which side of an obstacle the ego's plan goes.
@@ -68,6 +73,7 @@ enum class DecisionReason {
   Unavoidable,       // neither is possible within the limits: yield (safety first)
   Contradictory,     // its lower bound crossed another obstacle's upper bound: yield
   HasRightOfWay,     // crossing with the right of way over the ego, which can stop behind
+                     // it at full braking
   GivesWay,          // crossing, but it gives way to the ego (RightOfWay::Ego)
 };
 const char* to_string(DecisionReason reason);
@@ -122,8 +128,11 @@ std::string validate_input(const EgoGeometry& ego, double ego_s_front0, double e
 //   (oncoming); overlapping the ego -> resolved like a crossing vehicle;
 // - crossing: PassAhead if the ego clears it gently, else Yield if it can stop behind,
 //   else PassAhead at full acceleration, else Yield. A crossing vehicle with the right of
-//   way (RightOfWay::Obstacle) is yielded to whenever the ego can stop behind it (at its
-//   yield_line_s, when given and not yet passed: s <= that line while it crosses); one
+//   way (RightOfWay::Obstacle) is yielded to whenever full braking (no jerk ramp: the
+//   rule's own test) stops the ego behind it (at its yield_line_s, when given and not
+//   yet passed: s <= that line, instead of the buffer, while it crosses), even where the
+//   jerk limit cannot (Phase
+//   II's slack then brakes as hard as allowed); one
 //   that gives way (RightOfWay::Ego) is ignored unless it is already in the corridor
 //   at the first grid time.
 // Upper bounds (Follow, Yield): s <= s_lo - buffer at every blocked time. Lower bounds

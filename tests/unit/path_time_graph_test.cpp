@@ -305,6 +305,19 @@ TEST(PathTimeGraph, RightOfWayDecidesACrossingWhereTheEgoCanStop) {
     }
   EXPECT_GT(past_bounded, 3);
 
+  // The rule's own test is full braking, without the jerk ramp: at 10 m/s the ego stops in
+  // 12.5 m that way (17.3 m ramping at 4 m/s^3); a line 14 m ahead is still yielded at, and
+  // so is one 12 m ahead (within the 1 m tolerance), but not one 11 m ahead.
+  for (const auto& [line_m, yields] : {std::pair{14.0, true}, {12.0, true}, {11.0, false}}) {
+    PredictedVehicle near = crossing_car("near", 3.0, 10.0);
+    near.right_of_way = RightOfWay::Obstacle;
+    near.yield_line_s = 40.0 + line_m;
+    const PathTimeGraph y = build_path_time_graph(line, {}, 40.0, 10.0, {near}, grid81());
+    EXPECT_EQ(y.decisions[0].reason == DecisionReason::HasRightOfWay, yields) << line_m;
+    if (!yields) continue;
+    EXPECT_DOUBLE_EQ(y.s_max[y.decisions[0].first_blocked_index], 40.0 + line_m) << line_m;
+  }
+
   PredictedVehicle tight = crossing_car("tight", 1.95, 10.0);  // cannot stop behind it
   tight.right_of_way = RightOfWay::Obstacle;
   const PathTimeGraph m = build_path_time_graph(line, {}, 28.4, 20.0, {tight}, grid81());
