@@ -8,6 +8,7 @@
 
 #include "planner/braking_profile.hpp"
 #include "planner/speed_condensed_problem.hpp"
+#include "planner/speed_deadline.hpp"
 #include "planner/speed_previous_plan.hpp"
 #include "planner/speed_problem_guess.hpp"
 
@@ -457,62 +458,47 @@ PlanResult SpeedPlanner::solve(const SpeedPlannerInput& input, const std::vector
         keep_for_warm_start(r);
         solved = true;
       } else if (budgeted && stopped_early(r)) {
-        // Out of time: Ipopt's current iterate if it keeps every limit, else the previous
-        // plan replayed from here if it does. Both are rolled out from the measured start
-        // with their jerks (an interior-point iterate keeps the kinematic rows only to
-        // within its residual) and judged against the real limits, without the margins.
+        // Out of time (or iterations): see planner/speed_deadline.hpp.
         notes << describe(r) << " (budget";
         if (timed) notes << " " << settings_.replan_budget_ms << " ms";
         if (settings_.replan_budget_iterations > 0) notes << " " << settings_.replan_budget_iterations << " iterations";
         notes << ")";
-        const double tail_decel = std::min(settings_.envelope.decel_mps2, -input.limits.a_min_mps2);
-        const auto finish_with = [&](const std::vector<TrajectoryPoint>& traj, Rung rung, int iterations) {
-          std::vector<double> x(problem.num_variables(), 0.0);
-          const std::vector<double> states = states_of(traj);
-          std::copy(states.begin(), states.end(), x.begin());
-          finish(problem, x, rung, iterations);
-          result.status = PlanStatus::Feasible;
-          solved = true;
-        };
         last_ipopt_.reset();
-        std::vector<TrajectoryPoint> iterate;
+        const double tail_decel = std::min(settings_.envelope.decel_mps2, -input.limits.a_min_mps2);
+        DeadlineCandidates candidates;
         if (r.iterations > 0)
-          iterate = replay_previous_plan(problem.trajectory(r.x.data()), 0.0, input.start, input.limits, input.dt_s,
-                                         n, tail_decel);
-        const auto replay = replay_previous_plan(*warm, elapsed_s, input.start, input.limits, input.dt_s, n, tail_decel);
-        const double iterate_violation = iterate.empty() ? kNlpInfinity : violation_of_hard_problem(def, iterate);
-        const double replay_violation = violation_of_hard_problem(def, replay);
-        if (iterate_violation <= kFeasibleTolerance) {
-          finish_with(iterate, Rung::Ipopt, r.iterations);
+          candidates.iterate = replay_previous_plan(problem.trajectory(r.x.data()), 0.0, input.start, input.limits,
+                                                    input.dt_s, n, tail_decel);
+        candidates.replay = replay_previous_plan(*warm, elapsed_s, input.start, input.limits, input.dt_s, n, tail_decel);
+        candidates.braking = brake;
+        const DeadlineChoice choice = choose_at_deadline(
+            candidates, def.soft, [&](const auto& traj) { return violation_of_hard_problem(def, traj); },
+            kFeasibleTolerance);
+        notes << choice.note;
+        if (choice.answer == DeadlineAnswer::Braking) {
+          notes << "; ";
+          soft_deadline_braking = true;
+          break;
+        }
+        if (choice.answer != DeadlineAnswer::SolveOn) {
+          const bool from_iterate =
+              choice.answer == DeadlineAnswer::Iterate || choice.answer == DeadlineAnswer::LeastViolatingIterate;
+          std::vector<double> x(problem.num_variables(), 0.0);
+          const std::vector<double> states = states_of(*choice.trajectory);
+          std::copy(states.begin(), states.end(), x.begin());
+          finish(problem, x, from_iterate ? Rung::Ipopt : Rung::PreviousPlan, from_iterate ? r.iterations : 0);
+          const bool least = choice.answer == DeadlineAnswer::LeastViolatingIterate ||
+                             choice.answer == DeadlineAnswer::LeastViolatingReplay;
+          result.status = least ? PlanStatus::LeastViolation : PlanStatus::Feasible;
           // The next replan goes on from this iterate and its multipliers (anytime: the
           // iterations carry over from step to step).
-          keep_for_warm_start(r);
-          notes << ": its current iterate keeps every limit";
-        } else if (replay_violation <= kFeasibleTolerance) {
-          finish_with(replay, Rung::PreviousPlan, 0);
-          notes << ": the previous plan replayed from here keeps every limit";
-        } else if (def.soft) {
-          // No plan keeps every limit (that is why the problem is softened): the candidate
-          // that breaks them least, if it does no worse than braking.
-          const bool use_iterate = iterate_violation <= replay_violation;
-          const double violation = std::min(iterate_violation, replay_violation);
-          if (violation <= violation_of_hard_problem(def, brake) + kFeasibleTolerance) {
-            finish_with(use_iterate ? iterate : replay, use_iterate ? Rung::Ipopt : Rung::PreviousPlan,
-                        use_iterate ? r.iterations : 0);
-            result.status = PlanStatus::LeastViolation;
-            if (use_iterate) keep_for_warm_start(r);
-            notes << (use_iterate ? ": its current iterate" : ": the previous plan replayed from here")
-                  << " breaks the limits least (" << violation << ")";
-          } else {
-            notes << ": braking breaks the limits least; ";
-            soft_deadline_braking = true;
-          }
+          if (from_iterate) keep_for_warm_start(r);
+          solved = true;
+          break;
         }
-        if (solved || soft_deadline_braking) break;
-        // Nothing within the limits yet: a late plan beats the braking profile, and SLSQP
-        // cannot keep a deadline (one of its iterations on the softened problem takes
-        // longer than the budget). Ipopt goes on from where it stopped, without a budget.
-        notes << ": neither its current iterate nor the previous plan keeps every limit, solved on past the budget; ";
+        // A late plan beats the braking profile, and SLSQP cannot keep a deadline (one of
+        // its iterations on the softened problem takes longer than the budget).
+        notes << "; ";
         budgeted = false;
         const SolveResult late = solve_ipopt(problem, settings_.ipopt_warm, &r);
         result.solve_ms += late.solve_ms;

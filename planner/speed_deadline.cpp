@@ -1,0 +1,40 @@
+#include "planner/speed_deadline.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+#include "planner/nlp.hpp"
+
+namespace inlane {
+
+DeadlineChoice choose_at_deadline(const DeadlineCandidates& c, bool softened,
+                                  const std::function<double(const std::vector<TrajectoryPoint>&)>& violation,
+                                  double feasible_tolerance) {
+  DeadlineChoice choice;
+  const double iterate = c.iterate.empty() ? kNlpInfinity : violation(c.iterate);
+  const double replay = c.replay.empty() ? kNlpInfinity : violation(c.replay);
+  if (iterate <= feasible_tolerance) {
+    choice = {DeadlineAnswer::Iterate, iterate, ": its current iterate keeps every limit", &c.iterate};
+  } else if (replay <= feasible_tolerance) {
+    choice = {DeadlineAnswer::PreviousPlan, replay, ": the previous plan replayed from here keeps every limit",
+              &c.replay};
+  } else if (softened) {
+    const bool use_iterate = iterate <= replay;
+    const double least = std::min(iterate, replay);
+    const double braking = violation(c.braking);
+    if (least <= braking + feasible_tolerance) {
+      std::ostringstream note;
+      note << (use_iterate ? ": its current iterate" : ": the previous plan replayed from here")
+           << " breaks the limits least (" << least << ")";
+      choice = {use_iterate ? DeadlineAnswer::LeastViolatingIterate : DeadlineAnswer::LeastViolatingReplay, least,
+                note.str(), use_iterate ? &c.iterate : &c.replay};
+    } else {
+      choice = {DeadlineAnswer::Braking, braking, ": braking breaks the limits least", &c.braking};
+    }
+  } else {
+    choice.note = ": neither its current iterate nor the previous plan keeps every limit, solved on past the budget";
+  }
+  return choice;
+}
+
+}  // namespace inlane
