@@ -63,6 +63,7 @@ RunSummary run_closed_loop(const ClosedLoopOptions& options, Controller& control
   summary.controller = options.controller_name;
   summary.preset = options.preset_name;
   summary.config = options.sumo.config_path;
+  summary.command = options.command_line;
   summary.ego_id = options.ego_id;
   summary.horizon_s = options.horizon_s;
   summary.ac_limit_mps2 = options.limits.ac_max_mps2;

@@ -24,6 +24,7 @@ struct ClosedLoopOptions {
   std::string ego_id = "ego";
   std::string controller_name = "planner";  // for the summary
   std::string preset_name = "comfort";
+  std::string command_line;  // how the run was started, for the summary
   double horizon_s = 8.0;
   double end_s = -1.0;               // stop at this SUMO time; negative: the config's end
   double depart_timeout_s = 300.0;    // SUMO seconds to wait for the ego to appear

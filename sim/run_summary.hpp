@@ -13,6 +13,7 @@ struct RunSummary {
   std::string controller;    // planner | sumo
   std::string preset;        // comfort | sport
   std::string config;        // the .sumocfg
+  std::string command;  // the command line that started the run
   std::string ego_id;
   double horizon_s = 0.0;
   double ac_limit_mps2 = 0.0;  // a_c,max of the preset (seconds_over_ac is against it)

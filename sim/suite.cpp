@@ -43,6 +43,7 @@ std::vector<std::string> sim_arguments(const SuiteOptions& options, const SuiteR
                                    "--controller", run.controller, "--out", run.dir.string()};
   if (!run.preset.empty()) args.insert(args.end(), {"--preset", run.preset});
   if (options.end_s > 0) args.insert(args.end(), {"--end", std::to_string(options.end_s)});
+  if (run.controller == "planner") args.insert(args.end(), options.planner_args.begin(), options.planner_args.end());
   args.insert(args.end(), {"--", "--seed", std::to_string(options.seed)});
   return args;
 }

@@ -17,6 +17,8 @@ struct SuiteOptions {
   std::filesystem::path report_script; // tools/report.py; empty: no plots
   double run_timeout_s = 900.0;        // a run still going after this is killed and reported
   int seed = 42;
+  // Extra `inlane sim` options for every planner run (e.g. --replan-budget 20).
+  std::vector<std::string> planner_args;
 };
 
 // One run of the suite, as planned and as it ended.

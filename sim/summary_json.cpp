@@ -25,6 +25,7 @@ nlohmann::json to_json(const RunSummary& s) {
   j["controller"] = s.controller;
   j["preset"] = s.preset;
   j["config"] = s.config;
+  j["command"] = s.command;
   j["ego"] = s.ego_id;
   j["horizon_s"] = finite(s.horizon_s);
   j["ac_limit_mps2"] = finite(s.ac_limit_mps2);

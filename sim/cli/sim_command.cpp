@@ -160,6 +160,8 @@ int sim_command(int argc, char** argv) {
   }
 
   options.end_s = end_s;
+  options.command_line = "inlane sim";
+  for (int i = 1; i < argc; ++i) options.command_line += std::string(" ") + argv[i];
   options.controller_name = controller;
   options.preset_name = preset;
   planner_options.preset = *parsed_preset;

@@ -28,6 +28,7 @@ std::vector<std::string> split_list(const std::string& text) {
 
 int suite_command(int argc, char** argv) {
   std::string scenarios, presets = "comfort,sport", out, routes_dir = std::string(INLANE_SOURCE_DIR) + "/routes";
+  std::string planner_options;
   sim::SuiteOptions options;
   po::options_description desc(
       "usage: inlane suite [options] --out DIR\n\n"
@@ -44,10 +45,18 @@ int suite_command(int argc, char** argv) {
       ("routes-dir", po::value(&routes_dir)->default_value(routes_dir), "where the scenarios' .sumocfg files are")
       ("seed", po::value(&options.seed)->default_value(options.seed), "SUMO --seed for every run")
       ("run-timeout", po::value(&options.run_timeout_s)->default_value(options.run_timeout_s), "wall seconds after which a run is killed")
+      ("planner-options", po::value(&planner_options),
+       "extra `inlane sim` options for every planner run, space-separated, e.g. "
+       "\"--replan-budget 20 --replan-iterations 0\"")
       ("no-plots", "skip tools/report.py");
   po::variables_map vm;
-  po::store(po::parse_command_line(argc, argv, desc), vm);
-  po::notify(vm);
+  try {
+    po::store(po::parse_command_line(argc, argv, desc), vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    std::cerr << "inlane suite: " << e.what() << " (see inlane suite --help)\n";
+    return 2;
+  }
   if (vm.count("help")) {
     std::cout << desc << '\n';
     return 0;
@@ -58,6 +67,10 @@ int suite_command(int argc, char** argv) {
   }
   options.scenarios = split_list(scenarios);
   options.presets = split_list(presets);
+  {
+    std::istringstream words(planner_options);
+    for (std::string word; words >> word;) options.planner_args.push_back(word);
+  }
   options.out_dir = fs::absolute(out);
   options.routes_dir = fs::absolute(routes_dir);
   options.inlane_exe = fs::read_symlink("/proc/self/exe");

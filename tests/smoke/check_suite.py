@@ -10,6 +10,7 @@ one row per scenario x controller x preset, report.md has a table per scenario, 
 report script wrote non-empty PNG files.
 """
 import csv
+import json
 import os
 import shutil
 import subprocess
@@ -39,7 +40,8 @@ def main(exe, source_dir, work):
 
     out = os.path.join(work, "suite")
     result = subprocess.run([exe, "suite", "--routes-dir", routes, "--scenarios", "uturn,broken",
-                             "--presets", "comfort,sport", "--end", "8", "--out", out],
+                             "--presets", "comfort,sport", "--end", "8", "--out", out,
+                             "--planner-options=--replan-iterations 7"],
                             stdin=subprocess.DEVNULL, capture_output=True, text=True, timeout=600)
     if result.returncode != 3:
         fail(f"expected exit 3 (one scenario broken), got {result.returncode}: {result.stderr[-500:]}")
@@ -61,6 +63,10 @@ def main(exe, source_dir, work):
                     fail(f"{r['run_dir']}/{name} is empty")
             if not r["max_abs_ac"]:
                 fail(f"{r['run_dir']}: no max_abs_ac in summary.csv")
+            with open(os.path.join(out, r["run_dir"], "summary.json")) as f:
+                command = json.load(f)["command"]
+            if ("--replan-iterations 7" in command) != (r["controller"] == "planner"):
+                fail(f"{r['run_dir']}: --planner-options not passed to planner runs only: {command}")
             if r["controller"] == "planner":
                 p50, p99 = float(r["solve_ms_p50"]), float(r["solve_ms_p99"])
                 if not 0 < p50 <= p99:
