@@ -112,7 +112,9 @@ TEST_F(SimCli, BadOptionValuesNameTheOption) {
                                  std::string("--horizon -1"), std::string("--end -5"),
                                  std::string("--prediction psychic"), std::string("--horizon abc"),
                                  std::string("--plan-dt 0.00001"), std::string("--knot-spacing 0.01"),
-                                 std::string("--end nan"), std::string("--neighbour-radius -1")}) {
+                                 std::string("--end nan"), std::string("--neighbour-radius -1"),
+                                 std::string("--replan-iterations -3"), std::string("--replan-budget -5"),
+                                 std::string("--replan-budget inf")}) {
     const Result r = run("--config routes/uturn.sumocfg --out " + out_dir() + " " + bad);
     EXPECT_EQ(r.exit_code, 2) << bad;
     const std::string option = bad.substr(0, bad.find(' '));
@@ -133,6 +135,8 @@ TEST_F(SimCli, ShortBaselineRunWritesEveryFile) {
   EXPECT_EQ(summary["steps"].get<int>(), 50);
   EXPECT_EQ(summary["rung_counts"]["sumo"].get<int>(), 50);
   EXPECT_GT(summary["realtime_factor"].get<double>(), 0.0);
+  EXPECT_EQ(summary["command"].get<std::string>().rfind("inlane sim --config routes/uturn.sumocfg --controller sumo", 0), 0u)
+      << summary["command"];
   // No progress line when stderr is not a terminal.
   EXPECT_EQ(r.err.find("inlane sim: t "), std::string::npos);
 }
