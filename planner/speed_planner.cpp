@@ -318,6 +318,33 @@ SpeedProblemDefinition SpeedPlanner::make_definition(const SpeedPlannerInput& in
   return def;
 }
 
+std::optional<SolveResult> SpeedPlanner::shifted_multipliers(const SpeedProblem& problem, int shift) const {
+  const SpeedProblemDefinition& def = problem.definition();
+  // Slack variables have no per-interval layout: a softened problem reuses multipliers
+  // only at the same size.
+  const bool same_size = static_cast<int>(last_ipopt_ ? last_ipopt_->x.size() : 0) == problem.num_variables();
+  if (!last_ipopt_ || last_soft_ != def.soft || (def.soft && !same_size)) return std::nullopt;
+  const int n = def.num_points, old_n = last_ipopt_n_;
+  SolveResult ws;
+  ws.x.assign(problem.num_variables(), 0.0);
+  problem.initial_point(ws.x.data());
+  const bool mapped =
+      shift_blocks(last_ipopt_->lambda, {last_ipopt_block_begin_, last_ipopt_block_rows_}, old_n - 1,
+                   constraint_blocks(problem), n - 1, shift, ws.lambda) &&
+      shift_blocks(last_ipopt_->z_lower, state_blocks(old_n), old_n, state_blocks(n), n, shift, ws.z_lower) &&
+      shift_blocks(last_ipopt_->z_upper, state_blocks(old_n), old_n, state_blocks(n), n, shift, ws.z_upper);
+  if (!mapped) return std::nullopt;
+  if (def.soft) {  // same size: the slacks' bound multipliers as they were
+    ws.z_lower.resize(problem.num_variables());
+    ws.z_upper.resize(problem.num_variables());
+    for (int k = problem.slack_begin(); k < problem.num_variables(); ++k) {
+      ws.z_lower[k] = last_ipopt_->z_lower[k];
+      ws.z_upper[k] = last_ipopt_->z_upper[k];
+    }
+  }
+  return ws;
+}
+
 PlanResult SpeedPlanner::plan(const SpeedPlannerInput& input) { return solve(input, nullptr, 0.0); }
 
 PlanResult SpeedPlanner::replan(const SpeedPlannerInput& input, double elapsed_s) {
@@ -414,31 +441,8 @@ PlanResult SpeedPlanner::solve(const SpeedPlannerInput& input, const std::vector
     for (int attempt = 0; attempt < 2 && !solved; ++attempt) {
       SpeedProblem problem(def);
       std::optional<SolveResult> warm_start;
-      const int shift = static_cast<int>(std::floor(elapsed_s / input.dt_s + 1e-6));
-      // Slack variables have no per-interval layout: a softened problem reuses multipliers
-      // only at the same size.
-      const bool same_size = static_cast<int>(last_ipopt_ ? last_ipopt_->x.size() : 0) == problem.num_variables();
-      if (warm && start_on_previous_plan && attempt == 0 && last_ipopt_ && last_soft_ == def.soft &&
-          (!def.soft || same_size)) {
-        SolveResult ws;
-        ws.x.assign(problem.num_variables(), 0.0);
-        problem.initial_point(ws.x.data());
-        const int old_n = last_ipopt_n_;
-        const bool mapped =
-            shift_blocks(last_ipopt_->lambda, {last_ipopt_block_begin_, last_ipopt_block_rows_}, old_n - 1,
-                         constraint_blocks(problem), n - 1, shift, ws.lambda) &&
-            shift_blocks(last_ipopt_->z_lower, state_blocks(old_n), old_n, state_blocks(n), n, shift, ws.z_lower) &&
-            shift_blocks(last_ipopt_->z_upper, state_blocks(old_n), old_n, state_blocks(n), n, shift, ws.z_upper);
-        if (mapped && def.soft) {  // same size: the slacks' bound multipliers as they were
-          ws.z_lower.resize(problem.num_variables());
-          ws.z_upper.resize(problem.num_variables());
-          for (int k = problem.slack_begin(); k < problem.num_variables(); ++k) {
-            ws.z_lower[k] = last_ipopt_->z_lower[k];
-            ws.z_upper[k] = last_ipopt_->z_upper[k];
-          }
-        }
-        if (mapped) warm_start = std::move(ws);
-      }
+      if (warm && start_on_previous_plan && attempt == 0)
+        warm_start = shifted_multipliers(problem, static_cast<int>(std::floor(elapsed_s / input.dt_s + 1e-6)));
       IpoptSettings ipopt = warm_start ? settings_.ipopt_warm : settings_.ipopt;
       if (budgeted && timed) ipopt.max_wall_ms = budget_left_s() * 1000.0;
       if (budgeted && settings_.replan_budget_iterations > 0)

@@ -117,6 +117,9 @@ class SpeedPlanner {
                    double elapsed_s);
   SpeedProblemDefinition make_definition(const SpeedPlannerInput& input);
   void ensure_envelopes(const SpeedLimits& limits, double dt_s);
+  // The last Ipopt solve's multipliers moved `shift` grid points earlier onto `problem`
+  // (warm_start_init_point), or nullopt when they do not correspond.
+  std::optional<SolveResult> shifted_multipliers(const SpeedProblem& problem, int shift) const;
 
   CurvatureFunction curvature_;
   double road_length_m_ = 0.0;
