@@ -53,6 +53,12 @@ std::vector<double> ramp_profile(double s0, double v0, double target_accel, doub
   return out;
 }
 
+// Upper bound on the ego's front from one blocked region: the buffer behind it, or the
+// yield line (where the rules make the car wait) when that lies before the region.
+double upper_bound_from(double s_lo, double buffer_m, double yield_line_s) {
+  return yield_line_s <= s_lo ? yield_line_s : s_lo - buffer_m;
+}
+
 std::string name_of(const std::vector<PredictedVehicle>& predictions, std::size_t j) {
   return "predictions[" + std::to_string(j) + "] ('" + predictions[j].id + "')";
 }
@@ -301,16 +307,18 @@ PathTimeGraph build_path_time_graph(const LineProjector& projector, const EgoGeo
     const RightOfWay right_of_way = predictions[j].right_of_way;
     const auto& yield_line = predictions[j].yield_line_s;
     const double wait_cap = yield_line && *yield_line >= ego_s_front0 ? *yield_line : kNlpInfinity;
-    // Waiting at the yield line replaces the buffer (it is where the rules put the car).
-    auto wait_bound = [&](std::size_t b) {
-      return wait_cap < kNlpInfinity ? std::min(wait_cap, blocked[b].s_lo) : blocked[b].s_lo - extra[b].buffer_m;
-    };
     auto waits_at_line = [&](const std::vector<double>& front) {
       for (std::size_t b = r.begin; b < r.end; ++b)
-        if (front[blocked[b].time_index] > wait_bound(b) + options.right_of_way_stop_tolerance_m) return false;
+        if (front[blocked[b].time_index] >
+            upper_bound_from(blocked[b].s_lo, extra[b].buffer_m, wait_cap) + options.right_of_way_stop_tolerance_m)
+          return false;
       return true;
     };
-    if (right_of_way == RightOfWay::Ego && blocked[r.begin].time_index > 0) {
+    // Only a crossing car gives way (one alongside is resolved by the dynamics), and only
+    // one not yet across the ego's lane.
+    const bool gives_way = right_of_way == RightOfWay::Ego && blocked[r.begin].time_index > 0 &&
+                           is_crossing(extra[r.begin].cos_relative_heading);
+    if (gives_way) {
       record.decision = ObstacleDecision::Ignore;
       record.reason = DecisionReason::GivesWay;
     } else if (right_of_way == RightOfWay::Obstacle && waits_at_line(hard_stop)) {
@@ -341,8 +349,7 @@ PathTimeGraph build_path_time_graph(const LineProjector& projector, const EgoGeo
     for (std::size_t j = 0; j < m; ++j) {
       if (!is_upper(graph.decisions[j].decision)) continue;
       for (std::size_t b = ranges[j].begin; b < ranges[j].end; ++b) {
-        const double bound = yield_cap[j] < kNlpInfinity ? std::min(yield_cap[j], blocked[b].s_lo)
-                                                         : blocked[b].s_lo - extra[b].buffer_m;
+        const double bound = upper_bound_from(blocked[b].s_lo, extra[b].buffer_m, yield_cap[j]);
         const int i = blocked[b].time_index;
         if (bound < graph.s_max[i]) {
           graph.s_max[i] = bound;

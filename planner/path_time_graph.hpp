@@ -129,12 +129,11 @@ std::string validate_input(const EgoGeometry& ego, double ego_s_front0, double e
 // - crossing: PassAhead if the ego clears it gently, else Yield if it can stop behind,
 //   else PassAhead at full acceleration, else Yield. A crossing vehicle with the right of
 //   way (RightOfWay::Obstacle) is yielded to whenever full braking (no jerk ramp: the
-//   rule's own test) stops the ego behind it (at its yield_line_s, when given and not
-//   yet passed: s <= that line, instead of the buffer, while it crosses), even where the
-//   jerk limit cannot (Phase
-//   II's slack then brakes as hard as allowed); one
-//   that gives way (RightOfWay::Ego) is ignored unless it is already in the corridor
-//   at the first grid time.
+//   rule's own test) stops the ego behind it, within right_of_way_stop_tolerance_m, even
+//   where the jerk limit cannot (Phase II's slack then brakes as hard as allowed); the
+//   bound is its yield_line_s instead of the buffer when that line is not yet passed and
+//   lies before the vehicle. A crossing vehicle that gives way (RightOfWay::Ego) is
+//   ignored unless it is already in the corridor at the first grid time.
 // Upper bounds (Follow, Yield): s <= s_lo - buffer at every blocked time. Lower bounds
 // (PassAhead): s >= s_hi + buffer + ego length while the obstacle crosses (and at its
 // first blocked time); once it runs along the lane behind the ego it is the follower's

@@ -62,6 +62,7 @@ struct PlanResult {
   double max_violation = 0.0;  // largest constraint violation of the plan (slack included)
   double slack_used = 0.0;     // sum of slack variables (> 0 only for LeastViolation)
   std::string message;         // why this rung (earlier rungs' failures), or the input error
+  bool past_budget = false;    // an online replan solved on past its budget (nothing else kept the limits)
   std::vector<TrajectoryPoint> trajectory;
 
   bool ok() const { return status != PlanStatus::InvalidInput; }

@@ -1,6 +1,7 @@
 #include "planner/speed_deadline.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "planner/nlp.hpp"
@@ -11,8 +12,13 @@ DeadlineChoice choose_at_deadline(const DeadlineCandidates& c, bool softened,
                                   const std::function<double(const std::vector<TrajectoryPoint>&)>& violation,
                                   double feasible_tolerance) {
   DeadlineChoice choice;
-  const double iterate = c.iterate.empty() ? kNlpInfinity : violation(c.iterate);
-  const double replay = c.replay.empty() ? kNlpInfinity : violation(c.replay);
+  // A violation that is not a number counts as the worst.
+  const auto judged = [&](const std::vector<TrajectoryPoint>& t) {
+    const double v = t.empty() ? kNlpInfinity : violation(t);
+    return std::isfinite(v) ? v : kNlpInfinity;
+  };
+  const double iterate = judged(c.iterate);
+  const double replay = judged(c.replay);
   if (iterate <= feasible_tolerance) {
     choice = {DeadlineAnswer::Iterate, iterate, ": its current iterate keeps every limit", &c.iterate};
   } else if (replay <= feasible_tolerance) {
@@ -20,8 +26,8 @@ DeadlineChoice choose_at_deadline(const DeadlineCandidates& c, bool softened,
               &c.replay};
   } else if (softened) {
     const bool use_iterate = iterate <= replay;
-    const double least = std::min(iterate, replay);
-    const double braking = violation(c.braking);
+    const double least = use_iterate ? iterate : replay;
+    const double braking = judged(c.braking);
     if (least <= braking + feasible_tolerance) {
       std::ostringstream note;
       note << (use_iterate ? ": its current iterate" : ": the previous plan replayed from here")

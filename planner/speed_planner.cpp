@@ -441,8 +441,10 @@ PlanResult SpeedPlanner::solve(const SpeedPlannerInput& input, const std::vector
     for (int attempt = 0; attempt < 2 && !solved; ++attempt) {
       SpeedProblem problem(def);
       std::optional<SolveResult> warm_start;
-      if (warm && start_on_previous_plan && attempt == 0)
-        warm_start = shifted_multipliers(problem, static_cast<int>(std::floor(elapsed_s / input.dt_s + 1e-6)));
+      // Multipliers move by whole grid steps only: half a step off they would mislead.
+      const double steps = elapsed_s / input.dt_s;
+      if (warm && start_on_previous_plan && attempt == 0 && std::abs(steps - std::round(steps)) < 1e-6)
+        warm_start = shifted_multipliers(problem, static_cast<int>(std::lround(steps)));
       IpoptSettings ipopt = warm_start ? settings_.ipopt_warm : settings_.ipopt;
       if (budgeted && timed) ipopt.max_wall_ms = budget_left_s() * 1000.0;
       if (budgeted && settings_.replan_budget_iterations > 0)
@@ -506,6 +508,7 @@ PlanResult SpeedPlanner::solve(const SpeedPlannerInput& input, const std::vector
         budgeted = false;
         const SolveResult late = solve_ipopt(problem, settings_.ipopt_warm, &r);
         result.solve_ms += late.solve_ms;
+        result.past_budget = true;
         if (late.success) {
           finish(problem, late.x, Rung::Ipopt, r.iterations + late.iterations);
           keep_for_warm_start(late);

@@ -70,13 +70,13 @@ struct SpeedPlannerSettings {
   double ac_margin_mps2 = 0.02;
   double slack_weight = 1e4;
   // Online replans (replan() with a previous plan): wall-clock budget for the whole call,
-  // 0 for none. When Ipopt is still iterating at the deadline (or at the iteration
-  // budget below), the plan is its current
-  // iterate rolled out from the start if that keeps every limit (PlanStatus::Feasible;
-  // the next replan goes on from it), else the previous plan replayed from the current
-  // state if that does (Rung::PreviousPlan, Feasible). Else a softened problem takes
-  // whichever of the two and the braking profile breaks the limits least, and a hard one
-  // is solved on past the budget (a late plan beats braking; SLSQP cannot keep a deadline).
+  // 0 for none. When Ipopt is still iterating at the deadline (or at the iteration budget
+  // below), the plan is its current iterate rolled out from the start if that keeps every
+  // limit (PlanStatus::Feasible; the next replan goes on from it), else the previous plan
+  // replayed from the current state if that does (Rung::PreviousPlan, Feasible). Else a
+  // softened problem takes whichever of the two and the braking profile breaks the limits
+  // least, and a hard one is solved on past the budget (PlanResult::past_budget; a late
+  // plan beats braking, and SLSQP cannot keep a deadline). See planner/speed_deadline.hpp.
   double replan_budget_ms = 0.0;
   // The same, counted in Ipopt iterations (0 for none): deterministic, unlike the clock,
   // so that a closed-loop run does not depend on the machine's load.

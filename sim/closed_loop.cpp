@@ -187,6 +187,7 @@ RunSummary run_closed_loop(const ClosedLoopOptions& options, Controller& control
       if (command.speed_mps) {
         metrics->add_solver_ms(command.solver_ms);
         metrics->add_status(command.status);
+        if (command.past_budget) metrics->add_budget_overrun();
       }
       steps.write(done);
       const double odometer = libsumo::Vehicle::getDistance(options.ego_id);

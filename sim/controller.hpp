@@ -27,6 +27,7 @@ struct ControlOutput {
   double solve_ms = 0.0;   // the whole planning step: predictions, path-time graph, Phase II
   double solver_ms = 0.0;  // Phase II's solver calls alone (PlanResult::solve_ms)
   std::string status;      // Phase II's PlanStatus (optimal, least_violation, ...)
+  bool past_budget = false;  // Phase II solved on past its replan budget
 };
 
 class Controller {

@@ -77,6 +77,7 @@ RunMetrics MetricsAccumulator::summary() const {
   m.min_ttc_s = min_ttc_;
   m.rung_counts = rung_counts_;
   m.status_counts = status_counts_;
+  m.budget_overruns = budget_overruns_;
   m.solve_ms_p50 = percentile(solve_ms_, 50.0);
   m.solve_ms_p99 = percentile(solve_ms_, 99.0);
   m.solve_ms_max = solve_ms_.empty() ? 0.0 : *std::max_element(solve_ms_.begin(), solve_ms_.end());

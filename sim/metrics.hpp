@@ -27,6 +27,7 @@ struct RunMetrics {
   std::optional<double> min_ttc_s;  // none: never closing in on a leader
   std::map<std::string, int> rung_counts;
   std::map<std::string, int> status_counts;  // Phase II plan status per planned step
+  int budget_overruns = 0;  // planned steps that solved on past the replan budget
   double solve_ms_p50 = 0.0;
   double solve_ms_p99 = 0.0;
   double solve_ms_max = 0.0;
@@ -44,6 +45,7 @@ class MetricsAccumulator {
   StepRow add(StepRow row);
   void add_solver_ms(double ms) { solver_ms_.push_back(ms); }
   void add_status(const std::string& status) { ++status_counts_[status]; }
+  void add_budget_overrun() { ++budget_overruns_; }
   void add_distance(double metres) { distance_m_ += metres; }
 
   RunMetrics summary() const;
@@ -57,6 +59,7 @@ class MetricsAccumulator {
   std::optional<double> min_gap_, min_ttc_;
   std::map<std::string, int> rung_counts_;
   std::map<std::string, int> status_counts_;
+  int budget_overruns_ = 0;
   double first_t_ = 0.0;
   double last_t_ = 0.0;
 };

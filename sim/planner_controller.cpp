@@ -14,7 +14,6 @@
 namespace inlane::sim {
 namespace {
 
-
 // State of a plan at time t (grid times from 0), linear between grid points.
 TrajectoryPoint plan_at(const std::vector<TrajectoryPoint>& trajectory, double t) {
   if (trajectory.empty()) return {};
@@ -230,6 +229,7 @@ ControlOutput PlannerController::control(const ControlInput& input) {
   out.rung = to_string(plan.rung);
   out.solver_ms = plan.solve_ms;
   out.status = to_string(plan.status);
+  out.past_budget = plan.past_budget;
   out.speed_mps = std::max(0.0, plan_at(plan.trajectory, input.step_s).v);
   out.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 

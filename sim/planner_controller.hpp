@@ -47,9 +47,11 @@ struct PlannerControllerOptions {
   // Budget of a step's Phase II solve, in Ipopt iterations (0: none). When Ipopt is still
   // iterating at the budget, its current iterate is the plan if it keeps every limit
   // (status feasible; the next step's solve goes on from it), else the previous plan
-  // replayed from the measured state (rung previous_plan), else Ipopt solves on. Counted
-  // in iterations, not milliseconds, so that runs are reproducible on a loaded machine
-  // (about 1.2 ms per iteration on an 8 s horizon here: 15 keeps p99 under 25 ms).
+  // replayed from the measured state (rung previous_plan); a softened problem takes the
+  // least-violating of those and braking, a hard one is solved on past the budget
+  // (planner/speed_deadline.hpp). Counted in iterations, not milliseconds, so that runs
+  // are reproducible on a loaded machine (an iteration on an 8 s horizon takes 1.2 ms
+  // here, up to 3 ms where Ipopt corrects the Hessian's inertia).
   int replan_budget_iterations = 15;
   // Optional wall-clock budget of a step's planning (predictions, path-time graph,
   // Phase II), ms; 0: none. Same fallbacks; runs then depend on the machine's speed.

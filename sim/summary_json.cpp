@@ -49,6 +49,7 @@ nlohmann::json to_json(const RunSummary& s) {
   j["collisions"] = s.collisions;
   j["rung_counts"] = m.rung_counts;
   j["status_counts"] = m.status_counts;
+  j["budget_overruns"] = m.budget_overruns;
   j["solve_ms_p50"] = finite(m.solve_ms_p50);
   j["solve_ms_p99"] = finite(m.solve_ms_p99);
   j["solve_ms_max"] = finite(m.solve_ms_max);

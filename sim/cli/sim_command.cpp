@@ -89,7 +89,8 @@ int sim_command(int argc, char** argv) {
       ("replan-iterations", po::value<int>(&replan_budget_iterations)->default_value(15),
        "Ipopt iterations a step's replan may take (0: no limit); then the plan is Ipopt's "
        "current iterate if it keeps every limit, else the previous plan replayed, else "
-       "Ipopt solves on (reproducible, unlike --replan-budget)")
+       "(softened) the least-violating of those and braking, else Ipopt solves on "
+       "(reproducible, unlike --replan-budget)")
       ("replan-budget", po::value<double>(&replan_budget_ms)->default_value(0.0, "0"),
        "wall-clock budget of a step's planning, ms (0: none), with the same fallbacks")
       ("knot-spacing", po::value<double>(&options.phase_one.knot_spacing_m)->default_value(8.0, "8"),

@@ -47,7 +47,8 @@ int suite_command(int argc, char** argv) {
       ("run-timeout", po::value(&options.run_timeout_s)->default_value(options.run_timeout_s), "wall seconds after which a run is killed")
       ("planner-options", po::value(&planner_options),
        "extra `inlane sim` options for every planner run, space-separated, e.g. "
-       "\"--replan-budget 20 --replan-iterations 0\"")
+       "--planner-options=\"--replan-budget 20 --replan-iterations 0\" (not checked here: "
+       "a bad one fails every planner run, its sim.log says why)")
       ("no-plots", "skip tools/report.py");
   po::variables_map vm;
   try {

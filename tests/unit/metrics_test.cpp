@@ -145,7 +145,7 @@ TEST_F(WriterTest, SummaryJsonHasTheIssueKeysAndNullsForMissingValues) {
   for (const char* key : {"complete", "reason", "travel_time_s", "distance_m", "max_abs_a", "rms_a",
                           "max_abs_jerk", "rms_jerk", "max_abs_ac", "rms_ac", "seconds_over_ac", "min_gap_m",
                           "min_ttc_s", "collisions", "rung_counts", "solve_ms_p50", "solve_ms_p99", "solve_ms_max",
-                          "steps", "wall_s", "realtime_factor"})
+                          "steps", "wall_s", "realtime_factor", "status_counts", "budget_overruns"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_FALSE(j["complete"].get<bool>());
   EXPECT_EQ(j["reason"], "ego vanished");

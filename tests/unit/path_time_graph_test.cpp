@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <functional>
 #include <map>
 #include <random>
@@ -251,10 +252,8 @@ TEST(PathTimeGraph, CrossingVehicleTheEgoCannotStopForIsPassedAheadIfFullAcceler
 }
 
 // The junction's rules, when known, take precedence over the dynamics: the ego gives
-// way to a car with the right of way even where it could pass ahead gently, and does
-// not brake for one that gives way to it. Only physics overrides them: a car the ego can
-// no longer stop for is still passed ahead at full acceleration.
-TEST(PathTimeGraph, RightOfWayDecidesACrossingWhereTheEgoCanStop) {
+// way to a car with the right of way even where it could pass ahead gently...
+TEST(PathTimeGraph, RightOfWayMakesTheEgoYieldWhereItCouldPassAhead) {
   const GuideLine line = straight_line(200.0);
   PredictedVehicle late = crossing_car("late", 6.5, 10.0);  // dynamics alone: pass ahead
   late.right_of_way = RightOfWay::Obstacle;
@@ -270,7 +269,12 @@ TEST(PathTimeGraph, RightOfWayDecidesACrossingWhereTheEgoCanStop) {
     EXPECT_NEAR(g.s_max[i], 60.0 - 0.9 - kBuffer, 1e-6) << i;
   }
   EXPECT_GT(bounded, 3);
+}
 
+// ...and does not brake for one that gives way to it, unless that one is already across
+// the ego's lane.
+TEST(PathTimeGraph, ACrossingCarThatGivesWayIsIgnoredUnlessAlreadyAcross) {
+  const GuideLine line = straight_line(200.0);
   PredictedVehicle early = crossing_car("early", 2.95, 10.0);  // dynamics alone: yield
   early.right_of_way = RightOfWay::Ego;
   const PathTimeGraph h = build_path_time_graph(line, {}, 0.0, 15.0, {early}, grid81());
@@ -279,35 +283,40 @@ TEST(PathTimeGraph, RightOfWayDecidesACrossingWhereTheEgoCanStop) {
   EXPECT_EQ(h.decisions[0].reason, DecisionReason::GivesWay);
   for (int i = 0; i < kPoints; ++i) EXPECT_TRUE(free_above(h.s_max[i]) && free_below(h.s_min[i])) << i;
 
-  // Already across the ego's lane now: giving way is no longer possible for it.
   PredictedVehicle inside = crossing_car("inside", 0.0, 1.0);
   inside.right_of_way = RightOfWay::Ego;
   const PathTimeGraph k = build_path_time_graph(line, {}, 20.0, 10.0, {inside}, grid81());
   EXPECT_NE(k.decisions[0].reason, DecisionReason::GivesWay);
   EXPECT_FALSE(free_above(k.s_max[0]));
+}
 
-  // With a yield line (a stop line 10 m before the crossing) the ego waits there instead.
-  late.yield_line_s = 50.0;
-  const PathTimeGraph w = build_path_time_graph(line, {}, 0.0, 15.0, {late}, grid81());
-  EXPECT_EQ(w.decisions[0].reason, DecisionReason::HasRightOfWay);
-  for (int i = 0; i < kPoints; ++i) {
-    if (free_above(g.s_max[i])) continue;
-    EXPECT_DOUBLE_EQ(w.s_max[i], 50.0) << i;
-  }
-  // A yield line the ego is already past does not pull it back.
-  const PathTimeGraph past = build_path_time_graph(line, {}, 51.0, 3.0, {late}, grid81());
-  EXPECT_EQ(past.decisions[0].reason, DecisionReason::HasRightOfWay);
-  int past_bounded = 0;
-  for (int i = 0; i < kPoints; ++i)
-    if (!free_above(past.s_max[i])) {
-      ++past_bounded;
-      EXPECT_NEAR(past.s_max[i], 60.0 - 0.9 - kBuffer, 1e-6) << i;
-    }
-  EXPECT_GT(past_bounded, 3);
+// A yield line (a stop line, a wait point inside the junction) replaces the buffer when
+// it lies before the car and the ego has not passed it; otherwise the buffer holds.
+TEST(PathTimeGraph, ARightOfWayYieldWaitsAtItsYieldLine) {
+  const GuideLine line = straight_line(200.0);
+  PredictedVehicle late = crossing_car("late", 6.5, 10.0);
+  late.right_of_way = RightOfWay::Obstacle;
+  const auto bounds = [&](double ego_s, double ego_v, std::optional<double> yield_line) {
+    late.yield_line_s = yield_line;
+    const PathTimeGraph g = build_path_time_graph(line, {}, ego_s, ego_v, {late}, grid81());
+    EXPECT_EQ(g.decisions[0].reason, DecisionReason::HasRightOfWay);
+    std::vector<double> bounded;
+    for (int i = 0; i < kPoints; ++i)
+      if (!free_above(g.s_max[i])) bounded.push_back(g.s_max[i]);
+    EXPECT_GT(bounded.size(), 3u);
+    return bounded;
+  };
+  for (double b : bounds(0.0, 15.0, 50.0)) EXPECT_DOUBLE_EQ(b, 50.0);  // 10 m before the car
+  for (double b : bounds(0.0, 15.0, 62.0)) EXPECT_NEAR(b, 60.0 - 0.9 - kBuffer, 1e-6);  // beyond its side
+  for (double b : bounds(51.0, 3.0, 50.0)) EXPECT_NEAR(b, 60.0 - 0.9 - kBuffer, 1e-6);  // already passed
+}
 
-  // The rule's own test is full braking, without the jerk ramp: at 10 m/s the ego stops in
-  // 12.5 m that way (17.3 m ramping at 4 m/s^3); a line 14 m ahead is still yielded at, and
-  // so is one 12 m ahead (within the 1 m tolerance), but not one 11 m ahead.
+// The rule's own test is full braking, without the jerk ramp: at 10 m/s the ego stops in
+// 12.5 m that way (17.3 m ramping at 4 m/s^3); a line 14 m ahead is still yielded at, and
+// so is one 12 m ahead (within the 1 m tolerance), but not one 11 m ahead. Physics
+// overrides the rule: a car the ego can no longer stop for is passed ahead.
+TEST(PathTimeGraph, ARightOfWayYieldNeedsFullBrakingToStopInTime) {
+  const GuideLine line = straight_line(200.0);
   for (const auto& [line_m, yields] : {std::pair{14.0, true}, {12.0, true}, {11.0, false}}) {
     PredictedVehicle near = crossing_car("near", 3.0, 10.0);
     near.right_of_way = RightOfWay::Obstacle;
@@ -317,8 +326,7 @@ TEST(PathTimeGraph, RightOfWayDecidesACrossingWhereTheEgoCanStop) {
     if (!yields) continue;
     EXPECT_DOUBLE_EQ(y.s_max[y.decisions[0].first_blocked_index], 40.0 + line_m) << line_m;
   }
-
-  PredictedVehicle tight = crossing_car("tight", 1.95, 10.0);  // cannot stop behind it
+  PredictedVehicle tight = crossing_car("tight", 1.95, 10.0);
   tight.right_of_way = RightOfWay::Obstacle;
   const PathTimeGraph m = build_path_time_graph(line, {}, 28.4, 20.0, {tight}, grid81());
   EXPECT_EQ(m.decisions[0].decision, ObstacleDecision::PassAhead);

@@ -2,6 +2,7 @@
 // is carried in their first point's speed (the rule, not the rollouts, is under test).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 #include "planner/speed_deadline.hpp"
@@ -55,6 +56,10 @@ TEST(SpeedDeadline, ASoftenedProblemTakesWhatBreaksTheLimitsLeastNoWorseThanBrak
   const DeadlineChoice braking = choose_at_deadline(b, true, violation, kTol);
   EXPECT_EQ(braking.answer, DeadlineAnswer::Braking);
   EXPECT_EQ(braking.trajectory, &b.braking);
+  // A candidate whose violation is not a number is never taken.
+  const DeadlineChoice nan = choose_at_deadline(candidates(0.3, std::nan(""), 0.35), true, violation, kTol);
+  EXPECT_EQ(nan.answer, DeadlineAnswer::LeastViolatingIterate);
+  EXPECT_DOUBLE_EQ(nan.violation, 0.3);
   // A softened problem whose iterate happens to keep every limit: that iterate, as usual.
   EXPECT_EQ(choose_at_deadline(candidates(0.0, 0.4, 0.25), true, violation, kTol).answer, DeadlineAnswer::Iterate);
 }

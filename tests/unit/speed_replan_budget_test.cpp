@@ -1,8 +1,9 @@
 // Online replans with a time budget: when Ipopt stops early, the plan is its current
 // iterate if it keeps every limit, else the previous plan replayed from the current state
 // if that does, else Ipopt solves on past the budget (a softened problem takes whichever
-// of the iterate, the replay and braking breaks the limits least); every such plan says so. Ipopt's iteration limit stands in for the
-// clock here (the same stop, but deterministic).
+// of the iterate, the replay and braking breaks the limits least); every such plan says
+// so. Ipopt's iteration limit stands in for the clock here (the same stop, but
+// deterministic).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -81,47 +82,43 @@ TEST(SpeedReplanBudget, ReplayFollowsThePreviousJerksFromTheNewStart) {
 }
 
 // Four iterations per replan along the U-turn in sport: every replan is optimal, or
-// flagged feasible (Ipopt's last iterate or the previous plan) and keeps every limit, or
-// comes from a later rung that says why.
+// flagged feasible (Ipopt's current iterate or the previous plan) and keeps every limit, or
+// was solved on past the budget (optimal, and says so).
 TEST(SpeedReplanBudget, IterationLimitedReplansKeepEveryLimitAndSaySo) {
   auto in = sport_cruise({0.0, 15.0, 0.0});
   PlanResult plan;
   SpeedPlanner planner = budgeted_planner(4, plan, in);
   ASSERT_EQ(plan.status, PlanStatus::Optimal) << plan.message;
-  int feasible_iterate = 0, previous_plan = 0, optimal = 0, later_rung = 0;
+  int feasible_iterate = 0, previous_plan = 0, optimal = 0, past_budget = 0;
   for (int step = 0; step < 120; ++step) {
     in.start = after_one_step(plan);
     plan = planner.replan(in, kDt);
     const std::string where = "step " + std::to_string(step) + ": " + plan.message;
+    expect_within_limits(plan, in.limits, where);
+    if (plan.past_budget) {
+      ++past_budget;
+      EXPECT_EQ(plan.status, PlanStatus::Optimal) << where;
+      EXPECT_NE(plan.message.find("past the budget"), std::string::npos) << where;
+      continue;
+    }
     if (plan.status == PlanStatus::Optimal) {
       ++optimal;
       continue;
     }
     EXPECT_NE(plan.message.find("budget"), std::string::npos) << where;
-    if (plan.status == PlanStatus::Feasible) {
-      EXPECT_TRUE(plan.rung == Rung::Ipopt || plan.rung == Rung::PreviousPlan) << where;
-      (plan.rung == Rung::Ipopt ? feasible_iterate : previous_plan) += 1;
-      expect_within_limits(plan, in.limits, where);
-      EXPECT_LE(plan.max_violation, kTol) << where;
-    } else {
-      ++later_rung;
-      std::printf("[ report ] %s\n", where.c_str());
-      EXPECT_NE(plan.message.find("neither its current iterate nor the previous plan"), std::string::npos) << where;
-      EXPECT_TRUE(plan.rung == Rung::Slsqp || plan.rung == Rung::Braking) << where;
-      if (plan.rung == Rung::Braking) {
-        EXPECT_EQ(plan.status, PlanStatus::Fallback) << where;
-      }
-    }
+    ASSERT_EQ(plan.status, PlanStatus::Feasible) << where;
+    EXPECT_TRUE(plan.rung == Rung::Ipopt || plan.rung == Rung::PreviousPlan) << where;
+    (plan.rung == Rung::Ipopt ? feasible_iterate : previous_plan) += 1;
+    EXPECT_LE(plan.max_violation, kTol) << where;
   }
-  std::printf("[ report ] 4-iteration replans: %d optimal, %d feasible iterates, %d previous plans, %d later rungs\n",
-              optimal, feasible_iterate, previous_plan, later_rung);
+  std::printf("[ report ] 4-iteration replans: %d optimal, %d feasible iterates, %d previous plans, %d past the budget\n",
+              optimal, feasible_iterate, previous_plan, past_budget);
   EXPECT_GT(feasible_iterate + previous_plan, 0);  // the limit did bite
   EXPECT_GT(in.start.s, fixtures::uturn_line().arc_end_s() - 40.0);  // and the car kept going
 }
 
-// No Ipopt iteration at all, from a start 0.01 m/s slower than planned: the iterate
-// (the shifted plan with the measured start) breaks continuity, the previous plan
-// replayed from the start keeps every limit.
+// No Ipopt iteration at all, from a start 0.01 m/s slower than planned: there is no
+// iterate to take, the previous plan replayed from the start keeps every limit.
 TEST(SpeedReplanBudget, PreviousPlanWhenTheIterateIsInfeasible) {
   auto in = sport_cruise({0.0, 15.0, 0.0});
   PlanResult first;
@@ -160,14 +157,15 @@ TEST(SpeedReplanBudget, SolvesOnPastTheBudgetWhenNoCandidateKeepsTheLimits) {
   EXPECT_EQ(r.rung, Rung::Ipopt) << r.message;
   EXPECT_EQ(r.status, PlanStatus::Optimal) << r.message;
   EXPECT_NE(r.message.find("past the budget"), std::string::npos) << r.message;
+  EXPECT_TRUE(r.past_budget);
   expect_within_limits(r, in.limits, r.message);
   for (const auto& p : r.trajectory) EXPECT_LE(p.s, kStandingCar_m + kTol) << p.t;
 }
 
-// A softened replan (a car already within the buffer ahead) out of time: whichever of
-// Ipopt's iterate, the previous plan and braking breaks the limits least, flagged; never
-// SLSQP, which cannot keep a deadline on the softened problem.
-TEST(SpeedReplanBudget, SoftenedReplanOutOfTimeTakesTheLeastViolatingCandidate) {
+// A softened replan (a car already 1 m behind the ego's front: no plan keeps s_max) out
+// of time: braking breaks the limit least here (the choice among the candidates is
+// tested in speed_deadline_test); never SLSQP, which cannot keep a deadline.
+TEST(SpeedReplanBudget, SoftenedReplanOutOfTimeBrakesWhenThatBreaksTheLimitsLeast) {
   auto in = sport_cruise({0.0, 15.0, 0.0});
   PlanResult first;
   SpeedPlanner planner = budgeted_planner(2, first, in);
@@ -176,13 +174,10 @@ TEST(SpeedReplanBudget, SoftenedReplanOutOfTimeTakesTheLeastViolatingCandidate) 
   in.s_max.assign(in.num_points(), in.start.s - 1.0);
   const PlanResult r = planner.replan(in, kDt);
   EXPECT_NE(r.message.find("budget"), std::string::npos) << r.message;
-  EXPECT_NE(r.rung, Rung::Slsqp) << r.message;
-  if (r.rung == Rung::Braking) {
-    EXPECT_EQ(r.status, PlanStatus::Fallback) << r.message;
-    EXPECT_NE(r.message.find("braking breaks the limits least"), std::string::npos) << r.message;
-  } else {
-    EXPECT_EQ(r.status, PlanStatus::LeastViolation) << r.message;
-  }
+  EXPECT_EQ(r.rung, Rung::Braking) << r.message;
+  EXPECT_EQ(r.status, PlanStatus::Fallback) << r.message;
+  EXPECT_NE(r.message.find("braking breaks the limits least"), std::string::npos) << r.message;
+  EXPECT_FALSE(r.past_budget);
   ASSERT_EQ(static_cast<int>(r.trajectory.size()), in.num_points());
   EXPECT_EQ(r.trajectory[0].v, in.start.v);
   const auto w = testing::check_plan(r.trajectory, in.limits, curvature_of(fixtures::smoothed_uturn()));
