@@ -87,6 +87,14 @@ BlockShape constraint_blocks(const SpeedProblem& problem) {
 
 BlockShape state_blocks(int n) { return {{0, n, 2 * n}, {n, n, n}}; }
 
+// The problem's variables for a trajectory: its states, no slack.
+std::vector<double> point_of(const SpeedProblem& problem, const std::vector<TrajectoryPoint>& trajectory) {
+  std::vector<double> x(problem.num_variables(), 0.0);
+  const std::vector<double> states = states_of(trajectory);
+  std::copy(states.begin(), states.end(), x.begin());
+  return x;
+}
+
 double violation_of_hard_problem(const SpeedProblemDefinition& def, const std::vector<TrajectoryPoint>& traj) {
   SpeedProblemDefinition hard = def;
   hard.soft = false;
@@ -489,10 +497,8 @@ PlanResult SpeedPlanner::solve(const SpeedPlannerInput& input, const std::vector
         if (choice.answer != DeadlineAnswer::SolveOn) {
           const bool from_iterate =
               choice.answer == DeadlineAnswer::Iterate || choice.answer == DeadlineAnswer::LeastViolatingIterate;
-          std::vector<double> x(problem.num_variables(), 0.0);
-          const std::vector<double> states = states_of(*choice.trajectory);
-          std::copy(states.begin(), states.end(), x.begin());
-          finish(problem, x, from_iterate ? Rung::Ipopt : Rung::PreviousPlan, from_iterate ? r.iterations : 0);
+          finish(problem, point_of(problem, *choice.trajectory), from_iterate ? Rung::Ipopt : Rung::PreviousPlan,
+                 from_iterate ? r.iterations : 0);
           const bool least = choice.answer == DeadlineAnswer::LeastViolatingIterate ||
                              choice.answer == DeadlineAnswer::LeastViolatingReplay;
           result.status = least ? PlanStatus::LeastViolation : PlanStatus::Feasible;
@@ -553,9 +559,7 @@ PlanResult SpeedPlanner::solve(const SpeedPlannerInput& input, const std::vector
     result.trajectory = brake;
     result.iterations = 0;
     SpeedProblem problem(def);
-    std::vector<double> x(problem.num_variables(), 0.0);
-    const std::vector<double> states = states_of(brake);
-    std::copy(states.begin(), states.end(), x.begin());
+    const std::vector<double> x = point_of(problem, brake);
     result.objective = problem.objective_without_slack(x.data());
     result.max_violation = violation_of_hard_problem(def, brake);
     notes << "braking profile";
