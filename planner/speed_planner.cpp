@@ -95,12 +95,13 @@ std::vector<double> point_of(const SpeedProblem& problem, const std::vector<Traj
   return x;
 }
 
-double violation_of_hard_problem(const SpeedProblemDefinition& def, const std::vector<TrajectoryPoint>& traj) {
-  SpeedProblemDefinition hard = def;
-  hard.soft = false;
-  hard.ac_margin_mps2 = hard.v_margin_mps = hard.s_margin_m = 0.0;  // judged against the real limits
-  SpeedProblem problem(std::move(hard));
-  return max_violation(problem, states_of(traj));
+// The real limits every answer is judged by: the problem hard and without the
+// between-grid margins. Built once per solve (a SpeedProblem's set-up is not free, and a
+// budget stop judges up to three candidates).
+SpeedProblem real_limits_problem(SpeedProblemDefinition def) {
+  def.soft = false;
+  def.ac_margin_mps2 = def.v_margin_mps = def.s_margin_m = 0.0;
+  return SpeedProblem(std::move(def));
 }
 
 std::string describe(const SolveResult& r) {
@@ -416,6 +417,11 @@ PlanResult SpeedPlanner::solve(const SpeedPlannerInput& input, const std::vector
     def.soft = max_violation(hard, states_of(brake)) > 1e-7;
   }
 
+  const SpeedProblem real_limits = real_limits_problem(def);  // the attempts below change only def.soft
+  const auto violation_of_limits = [&](const std::vector<TrajectoryPoint>& traj) {
+    return max_violation(real_limits, states_of(traj));
+  };
+
   std::ostringstream notes;
   const auto finish = [&](const SpeedProblem& problem, const std::vector<double>& x, Rung rung, int iterations) {
     result.rung = rung;
@@ -423,7 +429,7 @@ PlanResult SpeedPlanner::solve(const SpeedPlannerInput& input, const std::vector
     result.iterations = iterations;
     result.objective = problem.objective_without_slack(x.data());
     result.slack_used = problem.slack_sum(x.data());
-    result.max_violation = violation_of_hard_problem(problem.definition(), result.trajectory);
+    result.max_violation = violation_of_limits(result.trajectory);
     // Slack that only ate into the between-grid margins is no violation of the limits.
     result.status = result.slack_used > settings_.slack_tolerance && result.max_violation > settings_.slack_tolerance
                         ? PlanStatus::LeastViolation
@@ -486,7 +492,7 @@ PlanResult SpeedPlanner::solve(const SpeedPlannerInput& input, const std::vector
         candidates.replay = replay_previous_plan(*warm, elapsed_s, input.start, input.limits, input.dt_s, n, tail_decel);
         candidates.braking = brake;
         const DeadlineChoice choice = choose_at_deadline(
-            candidates, def.soft, [&](const auto& traj) { return violation_of_hard_problem(def, traj); },
+            candidates, def.soft, violation_of_limits,
             kFeasibleTolerance);
         notes << choice.note;
         if (choice.answer == DeadlineAnswer::Braking) {
@@ -561,7 +567,7 @@ PlanResult SpeedPlanner::solve(const SpeedPlannerInput& input, const std::vector
     SpeedProblem problem(def);
     const std::vector<double> x = point_of(problem, brake);
     result.objective = problem.objective_without_slack(x.data());
-    result.max_violation = violation_of_hard_problem(def, brake);
+    result.max_violation = violation_of_limits(brake);
     notes << "braking profile";
     last_ipopt_.reset();
   }
