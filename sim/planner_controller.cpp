@@ -80,7 +80,8 @@ std::vector<PredictedVehicle> PlannerController::predict_neighbours(const Contro
     const PathEnd end = chain.reaches_route_end ? PathEnd::Leaves : PathEnd::Holds;
     out.push_back(predict_along_path(n, lanes.path, end, options_.predictor, n.red_light_ahead_m));
     if (ego_entry) {
-      out.back().right_of_way = right_of_way(ego_entry, next_junction_entry(chain.lane_ids, sumo_link_priority));
+      out.back().right_of_way =
+          right_of_way(ego_entry, next_junction_entry(chain.lane_ids, sumo_link_priority, ego_entry->junction_id));
       if (out.back().right_of_way == RightOfWay::Obstacle) out.back().yield_line_s = yield_line_s;
     }
   }

@@ -15,10 +15,11 @@ std::string junction_of_lane(const std::string& lane_id) {
 }
 
 std::optional<JunctionEntry> next_junction_entry(const std::vector<std::string>& lane_ids,
-                                                 const LinkPriority& priority) {
+                                                 const LinkPriority& priority, const std::string& only_junction) {
   for (size_t i = 0; i + 1 < lane_ids.size(); ++i) {
     const std::string junction = junction_of_lane(lane_ids[i + 1]);
     if (junction.empty()) continue;
+    if (!only_junction.empty() && junction != only_junction) return std::nullopt;
     const std::optional<bool> has_priority = priority(lane_ids[i], lane_ids[i + 1]);
     if (!has_priority) continue;  // not a link SUMO knows (e.g. within one internal edge)
     return JunctionEntry{junction, lane_ids[i], lane_ids[i + 1], *has_priority};

@@ -28,9 +28,12 @@ std::string junction_of_lane(const std::string& lane_id);
 using LinkPriority = std::function<std::optional<bool>(const std::string& from_lane, const std::string& via_lane)>;
 
 // The first link into a junction along lane_ids (consecutive lanes, the next one
-// internal), or nullopt when the lanes enter none.
+// internal), or nullopt when the lanes enter none. With only_junction set, also nullopt
+// when the first junction they enter is another one, without asking `priority` (a
+// libsumo call per neighbour and step otherwise).
 std::optional<JunctionEntry> next_junction_entry(const std::vector<std::string>& lane_ids,
-                                                 const LinkPriority& priority);
+                                                 const LinkPriority& priority,
+                                                 const std::string& only_junction = {});
 
 // Right of way of a neighbour over the ego at the ego's next junction: decided only when
 // both enter that junction through links of different priority; Unknown otherwise (no

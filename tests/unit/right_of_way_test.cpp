@@ -48,6 +48,21 @@ TEST(RightOfWay, TheFirstLinkIntoAJunctionAlongTheLanesIsFound) {
   EXPECT_FALSE(next_junction_entry({"a_0", "b_0"}, table()));  // no junction on the way
 }
 
+TEST(RightOfWay, AnotherJunctionFirstIsNotAskedAbout) {
+  int asked = 0;
+  const LinkPriority counting = [&](const std::string& from, const std::string& via) {
+    ++asked;
+    return table()(from, via);
+  };
+  const std::vector<std::string> lanes = {"north_in_0", ":c_4_0", "south_out_0"};
+  EXPECT_FALSE(next_junction_entry(lanes, counting, "d"));
+  EXPECT_EQ(asked, 0);
+  const auto same = next_junction_entry(lanes, counting, "c");
+  ASSERT_TRUE(same);
+  EXPECT_TRUE(same->has_priority);
+  EXPECT_EQ(asked, 1);
+}
+
 TEST(RightOfWay, DifferentPrioritiesAtTheSameJunctionDecide) {
   const auto ego = next_junction_entry({"south_in_0", ":c_11_0", "west_out_0"}, table());
   const auto oncoming = next_junction_entry({"north_in_0", ":c_4_0", "south_out_0"}, table());
