@@ -68,6 +68,7 @@ int sim_command(int argc, char** argv) {
   double plan_dt_s = 0.1;
   double replan_budget_ms = 0.0;
   int replan_budget_iterations = 15;
+  bool right_of_way = true;
   po::options_description desc(kUsage);
   desc.add_options()
       ("help", "this text")
@@ -97,6 +98,9 @@ int sim_command(int argc, char** argv) {
        "Phase I knot spacing along the lanes, m")
       ("max-deviation", po::value<double>(&options.phase_one.max_deviation_m)->default_value(0.1, "0.1"),
        "Phase I: how far a knot may move, m")
+      ("right-of-way", po::value<bool>(&right_of_way)->default_value(true),
+       "give way by SUMO's link priorities at the next junction (false: the path-time "
+       "graph's dynamics alone decide crossings)")
       ("progress", po::value<bool>(&options.progress)->default_value(true),
        "progress line on stderr (only when stderr is a terminal)");
 
@@ -170,6 +174,7 @@ int sim_command(int argc, char** argv) {
   planner_options.dt_s = plan_dt_s;
   planner_options.replan_budget_ms = replan_budget_ms;
   planner_options.replan_budget_iterations = replan_budget_iterations;
+  planner_options.respect_right_of_way = right_of_way;
   planner_options.limits = options.limits;
   planner_options.predictor.horizon_s = options.horizon_s;
 

@@ -114,7 +114,7 @@ TEST_F(SimCli, BadOptionValuesNameTheOption) {
                                  std::string("--plan-dt 0.00001"), std::string("--knot-spacing 0.01"),
                                  std::string("--end nan"), std::string("--neighbour-radius -1"),
                                  std::string("--replan-iterations -3"), std::string("--replan-budget -5"),
-                                 std::string("--replan-budget inf")}) {
+                                 std::string("--replan-budget inf"), std::string("--right-of-way maybe")}) {
     const Result r = run("--config routes/uturn.sumocfg --out " + out_dir() + " " + bad);
     EXPECT_EQ(r.exit_code, 2) << bad;
     const std::string option = bad.substr(0, bad.find(' '));
