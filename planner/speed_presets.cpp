@@ -34,8 +34,9 @@ SpeedWeights preset_weights(SpeedPreset preset) {
     case SpeedPreset::Sport:
       // Lost speed dominates: uses the acceleration bounds to cover more ground. The
       // comfort terms at a tenth of lost speed's weight: the paper's 15 s row moves by
-      // 2 cm (127.74 m; 127.76 m at 0.01), and closed-loop replans, less degenerate, need
-      // fewer interior-point iterations (mountain p99 44 -> 29 ms without a budget).
+      // 3 cm (127.73 m; 127.76 m at 0.01), and closed-loop replans, less degenerate, need
+      // fewer interior-point iterations (speed_bench BM_IpoptClosedLoopReplanSport: mean
+      // 8.2 -> 6.6, max 15 -> 12).
       w.accel = 0.1;
       w.jerk = 0.1;
       w.centripetal = 0.1;

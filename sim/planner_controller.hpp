@@ -50,8 +50,8 @@ struct PlannerControllerOptions {
   // replayed from the measured state (rung previous_plan); a softened problem takes the
   // least-violating of those and braking, a hard one is solved on past the budget
   // (planner/speed_deadline.hpp). Counted in iterations, not milliseconds, so that runs
-  // are reproducible on a loaded machine (an iteration on an 8 s horizon takes 1.2 ms
-  // here, up to 3 ms where Ipopt corrects the Hessian's inertia).
+  // are reproducible on a loaded machine (what an iteration costs varies with the
+  // problem: README "Results" gives the resulting solve times).
   int replan_budget_iterations = 15;
   // Optional wall-clock budget of a step's planning (predictions, path-time graph,
   // Phase II), ms; 0: none. Same fallbacks; runs then depend on the machine's speed.
