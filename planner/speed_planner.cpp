@@ -1,16 +1,10 @@
 #include "planner/speed_planner.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <sstream>
 #include <utility>
 
-#include "planner/braking_profile.hpp"
-#include "planner/speed_condensed_problem.hpp"
-#include "planner/speed_deadline.hpp"
-#include "planner/speed_previous_plan.hpp"
-#include "planner/speed_problem_guess.hpp"
 
 namespace inlane {
 namespace {
@@ -18,32 +12,6 @@ namespace {
 constexpr int kMaxPoints = 20001;
 
 bool finite(double x) { return std::isfinite(x); }
-
-// The previous plan's constant-jerk motion at time t; beyond its end the last speed is
-// held.
-MotionState previous_plan_at(const std::vector<TrajectoryPoint>& prev, double t, double dt) {
-  const double prev_dt = prev.size() > 1 ? prev[1].t - prev[0].t : dt;
-  const int m = static_cast<int>(std::floor(t / prev_dt + 1e-9));
-  if (m + 1 < static_cast<int>(prev.size())) {
-    const TrajectoryPoint& p = prev[std::max(0, m)];
-    return step_constant_jerk({p.s, p.v, p.a}, p.jerk, t - p.t);
-  }
-  const TrajectoryPoint& p = prev.back();
-  return {p.s + p.v * (t - p.t), p.v, 0.0};
-}
-
-// The previous plan sampled at elapsed + i dt. Point 0 is replaced by the measured state.
-std::vector<TrajectoryPoint> shifted(const std::vector<TrajectoryPoint>& prev, double elapsed_s,
-                                     const MotionState& start, double dt, int n) {
-  std::vector<TrajectoryPoint> out(n);
-  for (int i = 0; i < n; ++i) {
-    const MotionState x = previous_plan_at(prev, elapsed_s + i * dt, dt);
-    out[i] = {i * dt, x.s, std::max(0.0, x.v), x.a, 0.0};
-  }
-  out[0] = {0.0, start.s, start.v, start.a, 0.0};
-  for (int i = 0; i + 1 < n; ++i) out[i].jerk = (out[i + 1].a - out[i].a) / dt;
-  return out;
-}
 
 // Multipliers of an earlier solve moved `shift` grid points earlier, onto a problem with
 // the same constraint sets but possibly another number of intervals (the stop task's
@@ -87,29 +55,6 @@ BlockShape constraint_blocks(const SpeedProblem& problem) {
 
 BlockShape state_blocks(int n) { return {{0, n, 2 * n}, {n, n, n}}; }
 
-// The problem's variables for a trajectory: its states, no slack.
-std::vector<double> point_of(const SpeedProblem& problem, const std::vector<TrajectoryPoint>& trajectory) {
-  std::vector<double> x(problem.num_variables(), 0.0);
-  const std::vector<double> states = states_of(trajectory);
-  std::copy(states.begin(), states.end(), x.begin());
-  return x;
-}
-
-// The real limits every answer is judged by: the problem hard and without the
-// between-grid margins. Built once per solve (a SpeedProblem's set-up is not free, and a
-// budget stop judges up to three candidates).
-SpeedProblem real_limits_problem(SpeedProblemDefinition def) {
-  def.soft = false;
-  def.ac_margin_mps2 = def.v_margin_mps = def.s_margin_m = 0.0;
-  return SpeedProblem(std::move(def));
-}
-
-std::string describe(const SolveResult& r) {
-  std::ostringstream out;
-  out << to_string(r.solver) << ": " << r.status << " after " << r.iterations << " iterations";
-  return out.str();
-}
-
 // Lower bound on the time to reach stop_s and rest there (jerk ignored), on an s grid:
 // under the speed and centripetal limits, braking at a_min into the line (backward
 // pass) and accelerating at a_max from the start (forward pass).
@@ -138,22 +83,6 @@ double fastest_arrival_s(const SpeedPlannerInput& in, const CurvatureFunction& c
     t += ds / v_mean;
   }
   return t;
-}
-
-// A budgeted solver still gets this long (its set-up alone takes about a millisecond).
-constexpr double kMinSolverTimeS = 1e-3;
-// Largest violation of a plan that was stopped early and is still called feasible
-// (Ipopt's constr_viol_tol).
-constexpr double kFeasibleTolerance = 1e-6;
-
-// Ipopt stopped by its time or iteration limit (not by trouble with the problem).
-bool stopped_early(const SolveResult& r) {
-  return r.status == "Maximum_CpuTime_Exceeded" || r.status == "Maximum_WallTime_Exceeded" ||
-         r.status == "Maximum_Iterations_Exceeded";
-}
-
-double elapsed_ms(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
 }
 
 }  // namespace
@@ -362,222 +291,13 @@ PlanResult SpeedPlanner::replan(const SpeedPlannerInput& input, double elapsed_s
   return solve(input, &previous, elapsed_s);
 }
 
-PlanResult SpeedPlanner::solve(const SpeedPlannerInput& input, const std::vector<TrajectoryPoint>* warm,
-                               double elapsed_s) {
-  const auto t_begin = std::chrono::steady_clock::now();
-  PlanResult result;
-  if (std::string error = validate_input(input); !error.empty()) {
-    result.status = PlanStatus::InvalidInput;
-    result.message = error;
-    return result;
-  }
-  SpeedProblemDefinition def = make_definition(input);
-  const int n = def.num_points;
-
-  // Starting point: the previous plan shifted, or the envelope followed.
-  // A start off the previous plan (SUMO clipped the command, a measured acceleration)
-  // makes its multipliers mislead: from them the monotone barrier needs up to ~150
-  // iterations. Then only the shifted states are reused, with the cold settings.
-  bool start_on_previous_plan = false;
-  if (warm) {
-    const MotionState predicted = previous_plan_at(*warm, elapsed_s, input.dt_s);
-    start_on_previous_plan = std::abs(predicted.s - input.start.s) <= settings_.warm_start_tolerance.s_m &&
-                             std::abs(predicted.v - input.start.v) <= settings_.warm_start_tolerance.v_mps &&
-                             std::abs(predicted.a - input.start.a) <= settings_.warm_start_tolerance.a_mps2;
-  }
-  std::vector<TrajectoryPoint> guess;
-  if (warm) {
-    guess = shifted(*warm, elapsed_s, input.start, input.dt_s, n);
-  } else {
-    GuessInput g;
-    g.start = input.start;
-    g.v_ref_mps = input.v_ref_mps;
-    g.limits = input.limits;
-    g.envelope = &envelope_;
-    g.s_max = def.s_max;
-    g.follow_decel_mps2 = settings_.envelope.decel_mps2;
-    g.dt_s = input.dt_s;
-    g.num_points = n;
-    guess = envelope_following_guess(g);
-  }
-  def.initial_states = states_of(guess);
-
-  // v >= 0 is a hard bound (never softened): from a start that cannot release its
-  // braking in time (e.g. SUMO braked harder than planned, just before standstill) no
-  // solver can succeed, and proving infeasibility costs them hundreds of milliseconds.
-  const bool start_admits_plan = can_release_brake_in_time(input.start, input.limits, input.dt_s);
-
-  // Braking is the slowest motion: if even it breaks a constraint, the start is
-  // infeasible and the problem is solved softened (least violation).
-  const auto brake = braking_profile(input.start, input.limits, input.dt_s, n);
-  {
-    SpeedProblemDefinition check = def;
-    check.soft = false;
-    SpeedProblem hard(std::move(check));
-    def.soft = max_violation(hard, states_of(brake)) > 1e-7;
-  }
-
-  const SpeedProblem real_limits = real_limits_problem(def);  // the attempts below change only def.soft
-  const auto violation_of_limits = [&](const std::vector<TrajectoryPoint>& traj) {
-    return max_violation(real_limits, states_of(traj));
-  };
-
-  std::ostringstream notes;
-  const auto finish = [&](const SpeedProblem& problem, const std::vector<double>& x, Rung rung, int iterations) {
-    result.rung = rung;
-    result.trajectory = problem.trajectory(x.data());
-    result.iterations = iterations;
-    result.objective = problem.objective_without_slack(x.data());
-    result.slack_used = problem.slack_sum(x.data());
-    result.max_violation = violation_of_limits(result.trajectory);
-    // Slack that only ate into the between-grid margins is no violation of the limits.
-    result.status = result.slack_used > settings_.slack_tolerance && result.max_violation > settings_.slack_tolerance
-                        ? PlanStatus::LeastViolation
-                        : PlanStatus::Optimal;
-  };
-
-  // Online replans may have a time budget: each solver gets what is left of it.
-  const bool timed = settings_.replan_budget_ms > 0.0;
-  bool budgeted = warm != nullptr && (timed || settings_.replan_budget_iterations > 0);
-  const auto budget_left_s = [&] {
-    return std::max(kMinSolverTimeS, (settings_.replan_budget_ms - elapsed_ms(t_begin)) / 1000.0);
-  };
-
-  bool solved = false;
-  // A softened replan out of time whose candidates break the limits more than braking.
-  bool soft_deadline_braking = false;
-  if (!start_admits_plan) {
-    std::ostringstream why;
-    why << "start v = " << input.start.v << " m/s, a = " << input.start.a
-        << " m/s^2 cannot release its braking within the jerk limit before v < 0: no plan within the limits; ";
-    notes << why.str();
-  } else if (settings_.use_ipopt) {
-    for (int attempt = 0; attempt < 2 && !solved; ++attempt) {
-      SpeedProblem problem(def);
-      std::optional<SolveResult> warm_start;
-      // Multipliers move by whole grid steps only: half a step off they would mislead.
-      const double steps = elapsed_s / input.dt_s;
-      if (warm && start_on_previous_plan && attempt == 0 && std::abs(steps - std::round(steps)) < 1e-6)
-        warm_start = shifted_multipliers(problem, static_cast<int>(std::lround(steps)));
-      IpoptSettings ipopt = warm_start ? settings_.ipopt_warm : settings_.ipopt;
-      if (budgeted && timed) ipopt.max_wall_ms = budget_left_s() * 1000.0;
-      if (budgeted && settings_.replan_budget_iterations > 0)
-        ipopt.max_iterations = std::min(ipopt.max_iterations, settings_.replan_budget_iterations);
-      const SolveResult r = solve_ipopt(problem, ipopt, warm_start ? &*warm_start : nullptr);
-      result.solve_ms += r.solve_ms;
-      const auto keep_for_warm_start = [&](const SolveResult& kept) {
-        last_ipopt_ = kept;
-        last_ipopt_n_ = n;
-        const BlockShape blocks = constraint_blocks(problem);
-        last_ipopt_block_begin_ = blocks.begin;
-        last_ipopt_block_rows_ = blocks.rows;
-        last_soft_ = def.soft;
-      };
-      if (r.success) {
-        finish(problem, r.x, Rung::Ipopt, r.iterations);
-        keep_for_warm_start(r);
-        solved = true;
-      } else if (budgeted && stopped_early(r)) {
-        // Out of time (or iterations): see planner/speed_deadline.hpp.
-        notes << describe(r) << " (budget";
-        if (timed) notes << " " << settings_.replan_budget_ms << " ms";
-        if (settings_.replan_budget_iterations > 0) notes << " " << settings_.replan_budget_iterations << " iterations";
-        notes << ")";
-        last_ipopt_.reset();
-        const double tail_decel = std::min(settings_.envelope.decel_mps2, -input.limits.a_min_mps2);
-        DeadlineCandidates candidates;
-        if (r.iterations > 0)
-          candidates.iterate = replay_previous_plan(problem.trajectory(r.x.data()), 0.0, input.start, input.limits,
-                                                    input.dt_s, n, tail_decel);
-        candidates.replay = replay_previous_plan(*warm, elapsed_s, input.start, input.limits, input.dt_s, n, tail_decel);
-        candidates.braking = brake;
-        const DeadlineChoice choice = choose_at_deadline(
-            candidates, def.soft, violation_of_limits,
-            kFeasibleTolerance);
-        notes << choice.note;
-        if (choice.answer == DeadlineAnswer::Braking) {
-          notes << "; ";
-          soft_deadline_braking = true;
-          break;
-        }
-        if (choice.answer != DeadlineAnswer::SolveOn) {
-          const bool from_iterate =
-              choice.answer == DeadlineAnswer::Iterate || choice.answer == DeadlineAnswer::LeastViolatingIterate;
-          finish(problem, point_of(problem, *choice.trajectory), from_iterate ? Rung::Ipopt : Rung::PreviousPlan,
-                 from_iterate ? r.iterations : 0);
-          const bool least = choice.answer == DeadlineAnswer::LeastViolatingIterate ||
-                             choice.answer == DeadlineAnswer::LeastViolatingReplay;
-          result.status = least ? PlanStatus::LeastViolation : PlanStatus::Feasible;
-          // The next replan goes on from this iterate and its multipliers (anytime: the
-          // iterations carry over from step to step).
-          if (from_iterate) keep_for_warm_start(r);
-          solved = true;
-          break;
-        }
-        // A late plan beats the braking profile, and SLSQP cannot keep a deadline (one of
-        // its iterations on the softened problem takes longer than the budget).
-        notes << "; ";
-        budgeted = false;
-        const SolveResult late = solve_ipopt(problem, settings_.ipopt_warm, &r);
-        result.solve_ms += late.solve_ms;
-        result.past_budget = true;
-        if (late.success) {
-          finish(problem, late.x, Rung::Ipopt, r.iterations + late.iterations);
-          keep_for_warm_start(late);
-          solved = true;
-          break;
-        }
-        notes << describe(late) << " (hard); ";
-        def.soft = true;  // as below: try the least-violation form
-      } else {
-        notes << describe(r) << (def.soft ? "" : " (hard)") << "; ";
-        last_ipopt_.reset();
-        if (def.soft) break;
-        def.soft = true;  // the hard problem failed: try its least-violation form
-      }
-    }
-  } else {
-    notes << "ipopt disabled; ";
-  }
-
-  if (!start_admits_plan || soft_deadline_braking) {
-    // straight to the braking profile (it holds the car at rest where v would turn negative)
-  } else if (!solved && settings_.use_slsqp) {
-    SpeedProblem problem(def);
-    SpeedCondensedProblem condensed(problem);
-    SlsqpSettings slsqp = settings_.slsqp;
-    if (budgeted && timed) slsqp.max_time_s = std::min(slsqp.max_time_s, budget_left_s());
-    const SolveResult r = solve_slsqp(condensed, slsqp);
-    result.solve_ms += r.solve_ms;
-    if (r.success) {
-      finish(problem, condensed.full_point(r.x.data()), Rung::Slsqp, r.iterations);
-      solved = true;
-    } else {
-      notes << describe(r) << "; ";
-    }
-  } else if (!solved) {
-    notes << "slsqp disabled; ";
-  }
-
-  if (!solved) {
-    result.rung = Rung::Braking;
-    result.status = PlanStatus::Fallback;
-    result.trajectory = brake;
-    result.iterations = 0;
-    SpeedProblem problem(def);
-    const std::vector<double> x = point_of(problem, brake);
-    result.objective = problem.objective_without_slack(x.data());
-    result.max_violation = violation_of_limits(brake);
-    notes << "braking profile";
-    last_ipopt_.reset();
-  }
-  result.message = notes.str();
-  if (result.message.size() >= 2 && result.message.compare(result.message.size() - 2, 2, "; ") == 0)
-    result.message.resize(result.message.size() - 2);
-  result.total_ms = elapsed_ms(t_begin);
-  last_trajectory_ = result.trajectory;
-  last_definition_ = def;
-  return result;
+void SpeedPlanner::remember_ipopt(const SpeedProblem& problem, const SolveResult& solved) {
+  last_ipopt_ = solved;
+  last_ipopt_n_ = problem.definition().num_points;
+  const BlockShape blocks = constraint_blocks(problem);
+  last_ipopt_block_begin_ = blocks.begin;
+  last_ipopt_block_rows_ = blocks.rows;
+  last_soft_ = problem.definition().soft;
 }
 
 }  // namespace inlane

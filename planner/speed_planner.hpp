@@ -113,6 +113,7 @@ class SpeedPlanner {
   const std::optional<SpeedProblemDefinition>& last_definition() const { return last_definition_; }
 
  private:
+  class Solve;  // one plan() / replan() call, rung by rung (planner/speed_planner_solve.cpp)
   PlanResult solve(const SpeedPlannerInput& input, const std::vector<TrajectoryPoint>* warm_trajectory,
                    double elapsed_s);
   SpeedProblemDefinition make_definition(const SpeedPlannerInput& input);
@@ -120,6 +121,8 @@ class SpeedPlanner {
   // The last Ipopt solve's multipliers moved `shift` grid points earlier onto `problem`
   // (warm_start_init_point), or nullopt when they do not correspond.
   std::optional<SolveResult> shifted_multipliers(const SpeedProblem& problem, int shift) const;
+  // Keeps a solve's iterate and multipliers for the next replan's warm start.
+  void remember_ipopt(const SpeedProblem& problem, const SolveResult& solved);
 
   CurvatureFunction curvature_;
   double road_length_m_ = 0.0;
