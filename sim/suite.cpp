@@ -1,19 +1,14 @@
 #include "sim/suite.hpp"
 
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <stdexcept>
-#include <thread>
 
-extern char** environ;
+#include "sim/process_pool.hpp"
+#include "sim/suite_progress.hpp"
 
 namespace inlane::sim {
 namespace {
@@ -48,36 +43,6 @@ std::vector<std::string> sim_arguments(const SuiteOptions& options, const SuiteR
   return args;
 }
 
-// Runs argv with stdout and stderr into log; returns the exit code, or -1 after a
-// timeout (the process is killed) or when it could not start.
-int run_process(const std::vector<std::string>& argv, const fs::path& log, double timeout_s, bool& timed_out) {
-  std::vector<char*> raw;
-  for (const auto& a : argv) raw.push_back(const_cast<char*>(a.c_str()));
-  raw.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  pid_t pid = 0;
-  const int spawned = posix_spawn(&pid, raw[0], &actions, nullptr, raw.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (spawned != 0) return -1;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  int status = 0;
-  while (waitpid(pid, &status, WNOHANG) == 0) {
-    if (std::chrono::steady_clock::now() > deadline) {
-      kill(pid, SIGKILL);
-      waitpid(pid, &status, 0);
-      timed_out = true;
-      return -1;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-}
-
 // The last non-empty line a failed run printed: usually its one-line reason.
 std::string last_line(const fs::path& log) {
   FILE* file = std::fopen(log.c_str(), "r");
@@ -91,17 +56,6 @@ std::string last_line(const fs::path& log) {
   }
   std::fclose(file);
   return last.substr(0, 200);
-}
-
-void show_progress(size_t done, size_t total, const std::string& current, bool terminal) {
-  constexpr int kWidth = 30;
-  const int filled = total == 0 ? kWidth : static_cast<int>(kWidth * done / total);
-  std::string bar(filled, '#');
-  bar += std::string(kWidth - filled, '.');
-  if (terminal)
-    std::cerr << "\r\033[K[" << bar << "] " << done << '/' << total << ' ' << current << std::flush;
-  else
-    std::cerr << '[' << bar << "] " << done << '/' << total << ' ' << current << '\n';
 }
 
 }  // namespace
@@ -127,6 +81,7 @@ void validate_suite_options(const SuiteOptions& options) {
       throw std::invalid_argument("--presets: '" + preset + "' is not comfort or sport");
   if (options.end_s < 0) throw std::invalid_argument("--end: expected seconds >= 0");
   if (!(options.run_timeout_s > 0)) throw std::invalid_argument("--run-timeout: expected seconds > 0");
+  if (options.jobs < 1) throw std::invalid_argument("--jobs: expected a number of runs at once >= 1");
 }
 
 std::vector<SuiteRun> run_suite(const SuiteOptions& options) {
@@ -134,27 +89,49 @@ std::vector<SuiteRun> run_suite(const SuiteOptions& options) {
   const auto scenarios = options.scenarios.empty() ? discover_scenarios(options.routes_dir) : options.scenarios;
   if (scenarios.empty()) throw std::invalid_argument("--routes-dir: no .sumocfg in " + options.routes_dir.string());
   auto runs = plan_runs(options, scenarios);
-  const bool terminal = isatty(STDERR_FILENO) != 0;
-  for (size_t i = 0; i < runs.size(); ++i) {
-    auto& run = runs[i];
-    show_progress(i, runs.size(), run.scenario + " " + run.label(), terminal);
+  std::vector<ProcessJob> jobs;
+  for (auto& run : runs) {
     fs::create_directories(run.dir);
-    run.exit_code = run_process(sim_arguments(options, run), run.dir / "sim.log", options.run_timeout_s, run.timed_out);
-    if (run.timed_out)
-      run.failure = "killed after " + std::to_string(static_cast<int>(options.run_timeout_s)) + " s";
-    else if (run.exit_code != 0)
-      run.failure = "exit " + std::to_string(run.exit_code) + ": " + last_line(run.dir / "sim.log");
+    jobs.push_back({sim_arguments(options, run), run.dir / "sim.log", options.run_timeout_s});
   }
-  show_progress(runs.size(), runs.size(), "done", terminal);
-  if (terminal) std::cerr << '\n';
+  const int parallel = static_cast<int>(std::min<std::size_t>(options.jobs, std::max<std::size_t>(runs.size(), 1)));
+  SuiteProgress progress(std::cerr, isatty(STDERR_FILENO) != 0, runs.size(), parallel);
+  auto label = [&](std::size_t i) { return runs[i].scenario + " " + runs[i].label(); };
+  run_processes(
+      jobs, parallel, [&](std::size_t i) { progress.started(label(i)); },
+      [&](std::size_t i, const ProcessOutcome& outcome) {
+        auto& run = runs[i];
+        run.exit_code = outcome.exit_code;
+        run.timed_out = outcome.timed_out;
+        run.wall_s = outcome.wall_s;
+        run.jobs = parallel;
+        if (run.timed_out)
+          run.failure = "killed after " + std::to_string(static_cast<int>(options.run_timeout_s)) + " s";
+        else if (run.exit_code != 0)
+          run.failure = "exit " + std::to_string(run.exit_code) + ": " + last_line(run.dir / "sim.log");
+        progress.finished(label(i), run.wall_s, run.failure);
+      });
+  progress.close();
   return runs;
 }
 
-bool draw_report_plots(const SuiteOptions& options) {
-  bool timed_out = false;
-  const int code = run_process({"/usr/bin/python3", options.report_script.string(), options.out_dir.string()},
-                               options.out_dir / "report.log", options.run_timeout_s, timed_out);
-  return code == 0;
+std::vector<fs::path> draw_report_plots(const SuiteOptions& options, const std::vector<SuiteRun>& runs) {
+  std::vector<std::string> scenarios;
+  for (const auto& run : runs)
+    if (std::find(scenarios.begin(), scenarios.end(), run.scenario) == scenarios.end()) scenarios.push_back(run.scenario);
+  const fs::path plots = options.out_dir / "plots";
+  fs::create_directories(plots);
+  std::vector<ProcessJob> jobs;
+  for (const auto& scenario : scenarios)
+    jobs.push_back({{"/usr/bin/python3", options.report_script.string(), options.out_dir.string(), scenario},
+                    plots / (scenario + ".log"), options.run_timeout_s});
+  std::cerr << "suite: plotting " << scenarios.size() << " scenarios, " << std::min<std::size_t>(options.jobs, jobs.size())
+            << " at once\n";
+  const auto outcomes = run_processes(jobs, options.jobs);
+  std::vector<fs::path> failed;
+  for (std::size_t i = 0; i < jobs.size(); ++i)
+    if (outcomes[i].exit_code != 0) failed.push_back(jobs[i].log);
+  return failed;
 }
 
 }  // namespace inlane::sim

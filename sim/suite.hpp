@@ -17,6 +17,7 @@ struct SuiteOptions {
   std::filesystem::path report_script; // tools/report.py; empty: no plots
   double run_timeout_s = 900.0;        // a run still going after this is killed and reported
   int seed = 42;
+  int jobs = 1;                        // runs at once (they share the cores: timings with it)
   // Extra `inlane sim` options for every planner run (e.g. --replan-budget 20).
   std::vector<std::string> planner_args;
 };
@@ -30,6 +31,8 @@ struct SuiteRun {
   std::filesystem::path dir;
   int exit_code = -1;
   bool timed_out = false;
+  double wall_s = 0.0;
+  int jobs = 1;            // runs the suite had going at once (its timings depend on it)
   std::string failure;     // empty when the run completed
 };
 
@@ -42,7 +45,8 @@ void validate_suite_options(const SuiteOptions& options);
 // Runs everything; returns the runs with their outcome. Progress goes to stderr.
 std::vector<SuiteRun> run_suite(const SuiteOptions& options);
 
-// Runs options.report_script on out_dir (output in out_dir/report.log); true on success.
-bool draw_report_plots(const SuiteOptions& options);
+// Runs options.report_script on out_dir, one process per scenario of runs, options.jobs
+// at once (output in out_dir/plots/<scenario>.log); returns the logs of those that failed.
+std::vector<std::filesystem::path> draw_report_plots(const SuiteOptions& options, const std::vector<SuiteRun>& runs);
 
 }  // namespace inlane::sim

@@ -58,6 +58,7 @@ SuiteRow read_suite_row(const SuiteRun& run, const std::filesystem::path& suite_
   row.preset = run.preset;
   row.run_dir = std::filesystem::relative(run.dir, suite_dir).string();
   row.reason = run.failure;
+  row.jobs = run.jobs;
   std::ifstream in(run.dir / "summary.json");
   nlohmann::json summary;
   try {
@@ -105,7 +106,7 @@ std::string summary_csv(const std::vector<SuiteRow>& rows) {
   std::ostringstream out;
   out << "scenario,controller,preset,complete,reason,travel_time_s,distance_m,max_abs_ac,"
          "seconds_over_ac,rms_jerk,max_abs_jerk,max_a,min_a,min_gap_m,collisions,"
-         "solve_ms_p50,solve_ms_p99,not_optimal_pct,sumo_clipped_steps,realtime_factor,run_dir\n";
+         "solve_ms_p50,solve_ms_p99,not_optimal_pct,sumo_clipped_steps,realtime_factor,jobs,run_dir\n";
   for (const auto& r : rows) {
     std::string reason = r.reason;
     std::replace(reason.begin(), reason.end(), ',', ';');
@@ -117,7 +118,7 @@ std::string summary_csv(const std::vector<SuiteRow>& rows) {
         << ',' << format(r.min_gap_m) << ',' << (r.has_metrics ? std::to_string(r.collisions) : "")
         << ',' << format(r.solve_ms_p50, 3) << ',' << format(r.solve_ms_p99, 3) << ','
         << format(r.not_optimal_pct, 2) << ',' << (r.has_metrics ? std::to_string(r.sumo_clipped_steps) : "")
-        << ',' << format(r.realtime_factor, 1) << ',' << r.run_dir << '\n';
+        << ',' << format(r.realtime_factor, 1) << ',' << r.jobs << ',' << r.run_dir << '\n';
   }
   return out.str();
 }
@@ -145,7 +146,10 @@ std::string report_markdown(const std::vector<SuiteRow>& rows, const ReportConte
       << "- commit: " << context.commit << "\n"
       << "- machine: " << context.machine << "\n"
       << "- lateral limit a_c,max = " << format(context.a_c_max, 1)
-      << " m/s²; physics metrics are deterministic (fixed seeds), timings are this machine's.\n\n"
+      << " m/s²; physics metrics are deterministic (fixed seeds), timings are this machine's.\n"
+      << "- runs at once: " << context.jobs << " (`--jobs`); solve times and real-time factors were "
+      << "measured with " << context.jobs << (context.jobs == 1 ? " run" : " runs")
+      << " sharing the machine (`--jobs 1` for timing studies).\n\n"
       << "Columns: travel time; max |a_c| = max |v²κ| on the smoothed guide line; seconds "
          "with |a_c| over the limit; RMS and max |jerk|; max and min longitudinal a; min gap "
          "to the leader (bumper to bumper); SUMO collisions; planner solve time p50 / p99 per "
@@ -158,12 +162,13 @@ std::string report_markdown(const std::vector<SuiteRow>& rows, const ReportConte
   for (const auto& r : rows)
     if (std::find(scenarios.begin(), scenarios.end(), r.scenario) == scenarios.end())
       scenarios.push_back(r.scenario);
+  const std::string jobs_note = std::to_string(context.jobs) + " at once";
   for (const auto& scenario : scenarios) {
     out << "\n## " << scenario << "\n\n"
         << "| controller | preset | travel time [s] | max \\|ac\\| [m/s²] | over limit [s] | "
            "RMS jerk [m/s³] | max \\|jerk\\| [m/s³] | max a [m/s²] | min a [m/s²] | "
-           "min gap [m] | collisions | solve p50 / p99 [ms] | not optimal [%] | SUMO clipped [steps] | "
-           "real-time factor | status |\n"
+           "min gap [m] | collisions | solve p50 / p99 [ms], " << jobs_note << " | not optimal [%] | "
+           "SUMO clipped [steps] | real-time factor, " << jobs_note << " | status |\n"
         << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& r : rows) {
       if (r.scenario != scenario) continue;

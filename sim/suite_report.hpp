@@ -26,6 +26,7 @@ struct SuiteRow {
   // drove another speed than commanded (its safety checks).
   double not_optimal_pct = kNone;
   int sumo_clipped_steps = 0;
+  int jobs = 1;              // runs at once when this one ran (solve times and real-time factor depend on it)
   bool has_metrics = false;  // false when the run left no readable summary.json
   std::string run_dir;       // relative to the suite folder
 };
@@ -38,6 +39,7 @@ std::string summary_csv(const std::vector<SuiteRow>& rows);
 struct ReportContext {
   std::string sumo_version, commit, machine, command;
   double a_c_max = 2.0;
+  int jobs = 1;  // runs at once
 };
 ReportContext describe_environment(const std::filesystem::path& source_dir, const std::string& command);
 

@@ -1,9 +1,10 @@
 #!/usr/bin/python3
 """Draw the plots of an `inlane suite` folder (Debian's python3-matplotlib).
 
-usage: /usr/bin/python3 tools/report.py SUITE_DIR
+usage: /usr/bin/python3 tools/report.py SUITE_DIR [SCENARIO ...]
 
-For each scenario in SUITE_DIR/summary.csv it writes, into SUITE_DIR/plots/:
+For each scenario in SUITE_DIR/summary.csv (or only those named; `inlane suite` runs
+one process per scenario, several at once) it writes, into SUITE_DIR/plots/:
   <scenario>_speed.png       v(s) per run with the speed limit and the curvature envelope
   <scenario>_dynamics.png    a(t), jerk(t), ac(t) with their bounds, all runs overlaid
   <scenario>_path_time.png   blocked regions of the path-time graph and planned s(t)
@@ -256,10 +257,10 @@ def plot_guide_line(scenario, runs, out):
 
 
 def main(argv):
-    if len(argv) != 2 or argv[1] in ("-h", "--help"):
+    if len(argv) < 2 or argv[1] in ("-h", "--help"):
         print(__doc__.strip())
         return 0 if len(argv) == 2 else 2
-    suite_dir = argv[1]
+    suite_dir, wanted = argv[1], argv[2:]
     summary_path = os.path.join(suite_dir, "summary.csv")
     if not os.path.exists(summary_path):
         print(f"report.py: {summary_path}: no such file (run `inlane suite --out {suite_dir}` first)", file=sys.stderr)
@@ -269,12 +270,18 @@ def main(argv):
     if not rows or "scenario" not in rows[0] or "run_dir" not in rows[0]:
         print(f"report.py: {summary_path}: expected a header with scenario,controller,preset,...,run_dir", file=sys.stderr)
         return 1
-    plots = os.path.join(suite_dir, "plots")
-    os.makedirs(plots, exist_ok=True)
     scenarios = []
     for row in rows:
         if row["scenario"] not in scenarios:
             scenarios.append(row["scenario"])
+    unknown = [name for name in wanted if name not in scenarios]
+    if unknown:
+        print(f"report.py: {summary_path} has no scenario {', '.join(unknown)}", file=sys.stderr)
+        return 2
+    if wanted:
+        scenarios = [name for name in scenarios if name in wanted]
+    plots = os.path.join(suite_dir, "plots")
+    os.makedirs(plots, exist_ok=True)
     for scenario in scenarios:
         runs = [Run(suite_dir, r) for r in rows if r["scenario"] == scenario]
         for name, draw in (("speed", plot_speed), ("dynamics", plot_dynamics),

@@ -1,9 +1,12 @@
 // `inlane suite`: every scenario with every planner preset and the SUMO baseline.
 #include <boost/program_options.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
+#include <thread>
 
 #include "sim/atomic_file.hpp"
 #include "sim/cli/commands.hpp"
@@ -30,6 +33,7 @@ int suite_command(int argc, char** argv) {
   std::string scenarios, presets = "comfort,sport", out, routes_dir = std::string(INLANE_SOURCE_DIR) + "/routes";
   std::string planner_options;
   sim::SuiteOptions options;
+  options.jobs = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   po::options_description desc(
       "usage: inlane suite [options] --out DIR\n\n"
       "Runs every scenario (routes/<name>.sumocfg) with the planner, once per preset, and\n"
@@ -44,6 +48,9 @@ int suite_command(int argc, char** argv) {
       ("out", po::value(&out), "output folder (required)")
       ("routes-dir", po::value(&routes_dir)->default_value(routes_dir), "where the scenarios' .sumocfg files are")
       ("seed", po::value(&options.seed)->default_value(options.seed), "SUMO --seed for every run")
+      ("jobs", po::value(&options.jobs)->default_value(options.jobs),
+       "runs at once (default: the number of cores); they share the cores, so use --jobs 1 "
+       "for timing studies (report.md says how many ran at once)")
       ("run-timeout", po::value(&options.run_timeout_s)->default_value(options.run_timeout_s), "wall seconds after which a run is killed")
       ("planner-options", po::value(&planner_options),
        "extra `inlane sim` options for every planner run, space-separated, e.g. "
@@ -66,6 +73,10 @@ int suite_command(int argc, char** argv) {
     std::cerr << "inlane suite: --out is required (see --help)\n";
     return 2;
   }
+  if (options.jobs < 1) {
+    std::cerr << "inlane suite: --jobs: expected a number of runs at once >= 1, got " << options.jobs << '\n';
+    return 2;
+  }
   options.scenarios = split_list(scenarios);
   options.presets = split_list(presets);
   {
@@ -77,7 +88,12 @@ int suite_command(int argc, char** argv) {
   options.inlane_exe = fs::read_symlink("/proc/self/exe");
   const fs::path script = fs::path(INLANE_SOURCE_DIR) / "tools" / "report.py";
   if (!vm.count("no-plots") && fs::exists(script)) options.report_script = script;
-  sim::validate_suite_options(options);
+  try {
+    sim::validate_suite_options(options);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "inlane suite: " << e.what() << '\n';
+    return 2;
+  }
   fs::create_directories(options.out_dir);
 
   const auto runs = sim::run_suite(options);
@@ -86,12 +102,14 @@ int suite_command(int argc, char** argv) {
 
   std::string command = "inlane";
   for (int i = 0; i < argc; ++i) command += std::string(" ") + argv[i];
-  const auto context = sim::describe_environment(INLANE_SOURCE_DIR, command);
+  auto context = sim::describe_environment(INLANE_SOURCE_DIR, command);
+  context.jobs = runs.empty() ? options.jobs : runs.front().jobs;
   sim::write_file_atomically(options.out_dir / "summary.csv", sim::summary_csv(rows));
   sim::write_file_atomically(options.out_dir / "report.md", sim::report_markdown(rows, context));
 
-  if (!options.report_script.empty() && !sim::draw_report_plots(options))
-    std::cerr << "inlane suite: plotting failed, see " << (options.out_dir / "report.log").string() << '\n';
+  if (!options.report_script.empty())
+    for (const auto& log : sim::draw_report_plots(options, runs))
+      std::cerr << "inlane suite: plotting failed, see " << log.string() << '\n';
 
   int failed = 0;
   for (const auto& row : rows) failed += row.complete ? 0 : 1;

@@ -7,7 +7,8 @@ Runs a short suite over `uturn` plus a deliberately broken scenario (a .sumocfg 
 net file does not exist) and checks: the broken run is reported as failed without
 stopping the others, every run folder has steps.csv and summary.json, summary.csv has
 one row per scenario x controller x preset, report.md has a table per scenario, and the
-report script wrote non-empty PNG files.
+report script wrote non-empty PNG files. Runs two at once (--jobs 2): summary.csv and
+report.md say so.
 """
 import csv
 import json
@@ -40,7 +41,7 @@ def main(exe, source_dir, work):
 
     out = os.path.join(work, "suite")
     result = subprocess.run([exe, "suite", "--routes-dir", routes, "--scenarios", "uturn,broken",
-                             "--presets", "comfort,sport", "--end", "8", "--out", out,
+                             "--presets", "comfort,sport", "--end", "8", "--jobs", "2", "--out", out,
                              "--planner-options=--replan-iterations 7"],
                             stdin=subprocess.DEVNULL, capture_output=True, text=True, timeout=600)
     if result.returncode != 3:
@@ -54,6 +55,8 @@ def main(exe, source_dir, work):
     if labels != expected:
         fail(f"summary.csv rows {labels}, expected {expected}")
     for r in rows:
+        if r["jobs"] != "2":
+            fail(f"row {r['run_dir']}: jobs {r['jobs']!r}, expected 2 (--jobs 2)")
         good = r["scenario"] == "uturn"
         if good != (r["complete"] == "1"):
             fail(f"row {r['scenario']}/{r['controller']}/{r['preset']}: complete={r['complete']} reason={r['reason']}")
@@ -75,7 +78,7 @@ def main(exe, source_dir, work):
                     fail(f"{r['run_dir']}: not_optimal_pct / sumo_clipped_steps out of range")
 
     report = open(os.path.join(out, "report.md")).read()
-    for heading in ("## uturn", "## broken", "FAILED"):
+    for heading in ("## uturn", "## broken", "FAILED", "runs at once: 2"):
         if heading not in report:
             fail(f"report.md lacks {heading!r}")
     for kind in ("speed", "dynamics", "path_time", "guide_line"):

@@ -3,3 +3,9 @@ add_test(NAME suite_smoke
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/smoke/check_suite.py
                  $<TARGET_FILE:inlane> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/smoke/suite)
 set_tests_properties(suite_smoke PROPERTIES LABELS smoke TIMEOUT 600)
+
+# The same suite one run at a time and two at once: identical physics columns.
+add_test(NAME suite_jobs_smoke
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/smoke/check_suite_jobs.py
+                 $<TARGET_FILE:inlane> ${CMAKE_BINARY_DIR}/smoke/suite_jobs)
+set_tests_properties(suite_jobs_smoke PROPERTIES LABELS smoke TIMEOUT 900)
