@@ -40,8 +40,8 @@ std::string SuiteProgress::bar() const {
 void SuiteProgress::redraw() {
   std::string line = bar();
   if (!running_.empty()) {
-    line += " running:";
-    for (const auto& label : running_) line += " " + label;
+    line += " running: ";
+    for (std::size_t i = 0; i < running_.size(); ++i) line += (i ? ", " : "") + running_[i];
   }
   const std::size_t width = static_cast<std::size_t>(terminal_columns() - 1);
   if (line.size() > width) line = line.substr(0, width - 3) + "...";
@@ -65,8 +65,8 @@ void SuiteProgress::finished(const std::string& label, double wall_s, const std:
   }
   out_ << bar() << ' ' << what;
   if (!running_.empty()) {
-    out_ << "; running:";
-    for (const auto& r : running_) out_ << ' ' << r;
+    out_ << "; running: ";
+    for (std::size_t i = 0; i < running_.size(); ++i) out_ << (i ? ", " : "") << running_[i];
   }
   out_ << '\n' << std::flush;
 }

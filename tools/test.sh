@@ -3,7 +3,8 @@
 # Extra arguments go to ctest, e.g. `tools/test.sh -L unit` or `-R Spiral`.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build_dir=${INLANE_BUILD_DIR:-$root/build}
 "$root/tools/setup.sh"
-export SUMO_HOME=${SUMO_HOME:-/usr/share/sumo}
-cd "${INLANE_BUILD_DIR:-$root/build}"
+source "$root/tools/env.sh"
+cd "$build_dir"
 ctest --output-on-failure --parallel "$(nproc)" --timeout 900 "$@" </dev/null
