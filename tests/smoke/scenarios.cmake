@@ -31,7 +31,15 @@ set(INLANE_SCENARIOS
     signal:60
     mountain:60
     scurve-traffic:40
-    town:60)
+    town:60
+    osm-town:90)
+# The real-world scenarios (osm-town, braunschweig, a10kw, spreewaldring) run on nets and
+# traffic that nets/CMakeLists.txt copies and generates at build time (target
+# sumo_tools_scenarios); their configs are committed, so they are always listed here.
+# SUMO alone needs longer to run them to their end (thousands of vehicles).
+foreach(scenario osm-town braunschweig a10kw spreewaldring)
+  set(INLANE_ARRIVES_TIMEOUT_${scenario} 300)
+endforeach()
 # What the scenario's task means, checked for both controllers:
 # uturn-stop: at rest at lane uturn_0 pos 130 m, i.e. (20, 20): the return straight begins
 # at s = 59.29 + 10 pi = 90.71 m at x = 59.29 m and runs west at y = 20 m.
@@ -52,6 +60,10 @@ foreach(entry ${INLANE_SCENARIOS})
     continue()
   endif()
 
+  set(arrives_timeout 120)
+  if(DEFINED INLANE_ARRIVES_TIMEOUT_${scenario})
+    set(arrives_timeout ${INLANE_ARRIVES_TIMEOUT_${scenario}})
+  endif()
   if(INLANE_SUMO_BINARY)
     # SUMO alone, to the config's end: the scenario runs without error, the ego departs by
     # t = 1 s and arrives at the end of its route (its tripinfo; unfinished trips would be
@@ -61,7 +73,7 @@ foreach(entry ${INLANE_SCENARIOS})
                      --no-step-log --no-warnings --tripinfo-output /dev/stdout
                      --tripinfo-output.write-unfinished true)
     set_tests_properties(scenario_${scenario}_ego_arrives PROPERTIES
-        LABELS "unit;scenario" TIMEOUT 120
+        LABELS "unit;scenario" TIMEOUT ${arrives_timeout}
         ENVIRONMENT SUMO_HOME=/usr/share/sumo
         PASS_REGULAR_EXPRESSION "<tripinfo id=\"ego\" depart=\"(0\\.[0-9]+|1\\.00)\"[^>]* arrival=\"[0-9]"
         FAIL_REGULAR_EXPRESSION "Error:")
