@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- OpenStreetMap town of SUMO's DRT game (nets/sumo-tools/osm-town.net.xml, copied from
-     $SUMO_HOME/tools/game/DRT/osm.net.xml) with ~3700 random vehicles
+     $SUMO_HOME/tools/game/DRT/osm.net.xml) with ~1080 random vehicles
      (generated/osm-town.*.rou.xml, routes/generate_sumo_tools_traffic.sh). The ego's
      route, measured by routes/measure_route.py: see routes/README.md. -->
 <routes>

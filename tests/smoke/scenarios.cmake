@@ -32,7 +32,10 @@ set(INLANE_SCENARIOS
     mountain:60
     scurve-traffic:40
     town:60
-    osm-town:90)
+    osm-town:90
+    braunschweig:90
+    a10kw:90
+    spreewaldring:90)
 # The real-world scenarios (osm-town, braunschweig, a10kw, spreewaldring) run on nets and
 # traffic that nets/CMakeLists.txt copies and generates at build time (target
 # sumo_tools_scenarios); their configs are committed, so they are always listed here.
