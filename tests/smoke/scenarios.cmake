@@ -39,8 +39,9 @@ set(INLANE_SCENARIOS
 # The real-world scenarios (osm-town, braunschweig, a10kw, spreewaldring) run on nets and
 # traffic that nets/CMakeLists.txt copies and generates at build time (target
 # sumo_tools_scenarios); their configs are committed, so they are always listed here.
-# SUMO alone needs longer to run them to their end (thousands of vehicles).
-foreach(scenario osm-town braunschweig a10kw spreewaldring)
+# SUMO alone needs longer to run them to their end (thousands of vehicles), and so does
+# the town (2450 vehicles: 120 s timed out on a loaded 2-core machine).
+foreach(scenario town osm-town braunschweig a10kw spreewaldring)
   set(INLANE_ARRIVES_TIMEOUT_${scenario} 300)
 endforeach()
 # What the scenario's task means, checked for both controllers:
