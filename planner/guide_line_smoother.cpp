@@ -24,10 +24,11 @@ IpoptSettings SmootherSettings::default_ipopt() {
   settings.max_cpu_s = 5.0;
   // Positions join to well below a millimetre.
   settings.numeric_options = {{"constr_viol_tol", 1e-8}};
-  // From the good initial guess the adaptive barrier (LOQO's centrality rule) needs
-  // about 8 iterations on the U-turn where the monotone default needs 11.
-  settings.string_options = {{"mu_strategy", "adaptive"}, {"mu_oracle", "loqo"}};
-  settings.numeric_options.push_back({"mu_min", 1e-9});  // the oracle otherwise dives to 1e-11 and stalls
+  // A monotone barrier from a small mu (the initial guess is good): on 1 km of OSM lanes
+  // (phase_one_bench's and six other routes of the town) 22 iterations on average, where
+  // the adaptive barrier (LOQO's rule) needs 39 and varies from 15 to 67.
+  settings.string_options = {{"mu_strategy", "monotone"}};
+  settings.numeric_options.push_back({"mu_init", 1e-3});
   return settings;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // Phase I: knots -> a guide line of quintic spirals, C2 in heading, every knot within
-// max_deviation_m of its input. Ipopt first (then Ipopt with a monotone barrier); NLopt
+// max_deviation_m of its input. Ipopt first (then a more patient Ipopt run); NLopt
 // SLSQP when both fail (or alone, for comparison). The result says which solver
 // produced the line and how it went.
 //
@@ -35,8 +35,8 @@ struct SmootherSettings {
   SmootherSolver solver = SmootherSolver::Ipopt;
   bool fallback_to_slsqp = true;
   IpoptSettings ipopt = default_ipopt();
-  // A second Ipopt run with the monotone barrier, more patient where the adaptive one
-  // stalls (e.g. knots 1 km apart with 0.1 m discs); none: straight to SLSQP.
+  // A second Ipopt run, more patient and from a larger barrier (mu_init 1e-2), where the
+  // first one stalls (e.g. knots 1 km apart with 0.1 m discs); none: straight to SLSQP.
   std::optional<IpoptSettings> ipopt_retry = default_ipopt_retry();
   SlsqpSettings slsqp = default_slsqp();
   // SLSQP is dense: more knots than this are solved in overlapping windows joined C2

@@ -66,6 +66,14 @@ void SmootherProblem::variable_bounds(double* lower, double* upper) const {
     lower[v] = -kNlpInfinity;
     upper[v] = kNlpInfinity;
   }
+  // The disc's bounding box, implied by the disc: as bounds, Ipopt keeps every step
+  // inside it, where the disc's linearisation holds.
+  for (int i = 0; i < layout_.knots; ++i) {
+    lower[layout_.x(i)] = points_[i].x - max_deviation_m_;
+    upper[layout_.x(i)] = points_[i].x + max_deviation_m_;
+    lower[layout_.y(i)] = points_[i].y - max_deviation_m_;
+    upper[layout_.y(i)] = points_[i].y + max_deviation_m_;
+  }
   for (int i = 0; i < layout_.segments(); ++i) {
     lower[layout_.ds(i)] = ds_lower_[i];
     upper[layout_.ds(i)] = ds_upper_[i];
