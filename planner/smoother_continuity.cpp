@@ -25,6 +25,8 @@ int lower(int a, int b) { return a >= b ? a * (a + 1) / 2 + b : b * (b + 1) / 2 
 SmootherContinuity::SmootherContinuity(const SmootherLayout& layout, SparsityPattern& jacobian,
                                        HessianPatternBuilder& hessian)
     : layout_(layout), jacobian_begin_(jacobian.nonzeros()) {
+  for (int k = 0; k < spiral_basis::kQuadratureNodes; ++k)
+    basis_[k] = spiral_jet_basis(spiral_basis::unit_quadrature().nodes[k], 0);
   for (int i = 0; i < layout.segments(); ++i) {
     const auto params = layout.segment_params(i);
     for (int row : {layout.continuity_x_row(i), layout.continuity_y_row(i)}) {
@@ -47,7 +49,7 @@ void SmootherContinuity::values(const double* x, double* g) const {
     double sum_cos = 0.0;
     double sum_sin = 0.0;
     for (int k = 0; k < spiral_basis::kQuadratureNodes; ++k) {
-      const double theta = spiral_jet(params, rule.nodes[k], 0).value;
+      const double theta = spiral_jet_value(params, basis_[k]);
       sum_cos += rule.weights[k] * std::cos(theta);
       sum_sin += rule.weights[k] * std::sin(theta);
     }
@@ -66,7 +68,7 @@ void SmootherContinuity::jacobian_values(const double* x, double* values) const 
     std::array<double, kParams> d_x{};  // d(ds * sum w cos theta) / dp
     std::array<double, kParams> d_y{};
     for (int k = 0; k < spiral_basis::kQuadratureNodes; ++k) {
-      const SpiralJet jet = spiral_jet(params, rule.nodes[k], 0);
+      const SpiralJet jet = spiral_jet(params, basis_[k]);
       const double w = rule.weights[k];
       const double c = std::cos(jet.value);
       const double s = std::sin(jet.value);
@@ -99,7 +101,7 @@ void SmootherContinuity::add_hessian(const double* x, const double* lambda, doub
     const double ds = params[kDs];
     std::array<double, kLowerTriangle> local{};
     for (int k = 0; k < spiral_basis::kQuadratureNodes; ++k) {
-      const SpiralJet jet = spiral_jet(params, rule.nodes[k], 0);
+      const SpiralJet jet = spiral_jet(params, basis_[k]);
       const double w = rule.weights[k];
       const double c = std::cos(jet.value);
       const double s = std::sin(jet.value);

@@ -7,7 +7,9 @@
 #include <vector>
 
 #include "planner/smoother_layout.hpp"
+#include "planner/smoother_spiral_jet.hpp"
 #include "planner/smoother_sparsity.hpp"
+#include "planner/spiral_basis.hpp"
 
 namespace inlane {
 
@@ -28,6 +30,7 @@ class SmootherContinuity {
   SmootherLayout layout_;
   int jacobian_begin_ = 0;  // per segment: x row (7 params, x_i, x_{i+1}), then y row
   std::vector<std::array<int, kLowerTriangle>> hessian_index_;
+  std::array<SpiralJetBasis, spiral_basis::kQuadratureNodes> basis_;  // theta at the rule's nodes
 };
 
 }  // namespace inlane

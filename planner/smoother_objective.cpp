@@ -24,7 +24,11 @@ SmootherObjective::SmootherObjective(const SmootherLayout& layout, const Smoothe
     : layout_(layout), weights_(weights), segment_scale_(std::move(segment_scale)),
       order_weight_{0.0, weights.kappa, weights.dkappa, weights.d2kappa} {
   if (segment_scale_.empty()) segment_scale_.assign(layout.segments(), 1.0);
-  for (int j = 1; j <= weights.internal_points; ++j) points_xi_.push_back(static_cast<double>(j) / (weights.internal_points + 1));
+  for (int j = 1; j <= weights.internal_points; ++j)
+    for (int order = 1; order <= 3; ++order)
+      if (order_weight_[order] != 0.0)
+        terms_.push_back({spiral_jet_basis(static_cast<double>(j) / (weights.internal_points + 1), order),
+                          order_weight_[order]});
   for (int i = 0; i < layout.segments(); ++i) {
     const auto params = layout.segment_params(i);
     std::array<int, kLowerTriangle> index{};
@@ -39,12 +43,10 @@ double SmootherObjective::value(const double* x) const {
   for (int i = 0; i < layout_.segments(); ++i) {
     const auto params = gather(layout_, i, x);
     total += weights_.length * params[SmootherLayout::kDsParam];
-    for (double xi : points_xi_)
-      for (int order = 1; order <= 3; ++order) {
-        if (order_weight_[order] == 0.0) continue;
-        const double q = spiral_jet(params, xi, order).value;
-        total += segment_scale_[i] * order_weight_[order] * q * q;
-      }
+    for (const Term& term : terms_) {
+      const double q = spiral_jet_value(params, term.basis);
+      total += segment_scale_[i] * term.weight * q * q;
+    }
   }
   return total;
 }
@@ -55,13 +57,11 @@ void SmootherObjective::gradient(const double* x, double* gradient) const {
     const auto params = gather(layout_, i, x);
     const auto index = layout_.segment_params(i);
     gradient[index[SmootherLayout::kDsParam]] += weights_.length;
-    for (double xi : points_xi_)
-      for (int order = 1; order <= 3; ++order) {
-        if (order_weight_[order] == 0.0) continue;
-        const SpiralJet jet = spiral_jet(params, xi, order);
-        const double scale = 2.0 * segment_scale_[i] * order_weight_[order] * jet.value;
-        for (int a = 0; a < kParams; ++a) gradient[index[a]] += scale * jet.gradient[a];
-      }
+    for (const Term& term : terms_) {
+      const SpiralJet jet = spiral_jet(params, term.basis);
+      const double scale = 2.0 * segment_scale_[i] * term.weight * jet.value;
+      for (int a = 0; a < kParams; ++a) gradient[index[a]] += scale * jet.gradient[a];
+    }
   }
 }
 
@@ -70,16 +70,14 @@ void SmootherObjective::add_hessian(const double* x, double sigma, double* value
   for (int i = 0; i < layout_.segments(); ++i) {
     const auto params = gather(layout_, i, x);
     std::array<double, kLowerTriangle> local{};
-    for (double xi : points_xi_)
-      for (int order = 1; order <= 3; ++order) {
-        if (order_weight_[order] == 0.0) continue;
-        // Hess (w q^2) = 2 w (grad q grad q^T + q Hess q); Hess q lives in the ds row.
-        const SpiralJet jet = spiral_jet(params, xi, order);
-        const double w = 2.0 * sigma * segment_scale_[i] * order_weight_[order];
-        for (int a = 0; a < kParams; ++a)
-          for (int b = 0; b <= a; ++b) local[lower(a, b)] += w * jet.gradient[a] * jet.gradient[b];
-        for (int b = 0; b < kParams; ++b) local[lower(SmootherLayout::kDsParam, b)] += w * jet.value * jet.hessian_ds[b];
-      }
+    for (const Term& term : terms_) {
+      // Hess (w q^2) = 2 w (grad q grad q^T + q Hess q); Hess q lives in the ds row.
+      const SpiralJet jet = spiral_jet(params, term.basis);
+      const double w = 2.0 * sigma * segment_scale_[i] * term.weight;
+      for (int a = 0; a < kParams; ++a)
+        for (int b = 0; b <= a; ++b) local[lower(a, b)] += w * jet.gradient[a] * jet.gradient[b];
+      for (int b = 0; b < kParams; ++b) local[lower(SmootherLayout::kDsParam, b)] += w * jet.value * jet.hessian_ds[b];
+    }
     const auto& index = hessian_index_[i];
     for (int e = 0; e < kLowerTriangle; ++e) values[index[e]] += local[e];
   }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "planner/smoother_layout.hpp"
+#include "planner/smoother_spiral_jet.hpp"
 #include "planner/smoother_sparsity.hpp"
 
 namespace inlane {
@@ -42,7 +43,13 @@ class SmootherObjective {
 
   SmootherLayout layout_;
   SmootherWeights weights_;
-  std::vector<double> points_xi_;
+  // The basis at each internal point for each weighted order (kappa, dkappa, d2kappa),
+  // with that order's weight.
+  struct Term {
+    SpiralJetBasis basis;
+    double weight = 0.0;
+  };
+  std::vector<Term> terms_;
   std::vector<double> segment_scale_;
   std::array<double, 4> order_weight_{};  // by derivative order of theta: 1 kappa, 2 dkappa, 3 d2kappa
   std::vector<std::array<int, kLowerTriangle>> hessian_index_;

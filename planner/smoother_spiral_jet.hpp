@@ -27,7 +27,20 @@ struct SpiralJet {
   }
 };
 
-// derivative_order: 0 theta, 1 kappa, 2 dkappa, 3 d2kappa.
-SpiralJet spiral_jet(const std::array<double, SpiralJet::kParams>& params, double xi, int derivative_order);
+// The Hermite basis at one xi for one derivative order (0 theta, 1 kappa, 2 dkappa,
+// 3 d2kappa): the smoother evaluates jets at a fixed set of xi, so it computes these once.
+struct SpiralJetBasis {
+  std::array<double, 6> alpha{};  // H_a^(r)(xi)
+  int derivative_order = 0;
+};
+SpiralJetBasis spiral_jet_basis(double xi, int derivative_order);
+
+SpiralJet spiral_jet(const std::array<double, SpiralJet::kParams>& params, const SpiralJetBasis& basis);
+// The value alone (no derivatives).
+double spiral_jet_value(const std::array<double, SpiralJet::kParams>& params, const SpiralJetBasis& basis);
+
+inline SpiralJet spiral_jet(const std::array<double, SpiralJet::kParams>& params, double xi, int derivative_order) {
+  return spiral_jet(params, spiral_jet_basis(xi, derivative_order));
+}
 
 }  // namespace inlane
