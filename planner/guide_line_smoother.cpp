@@ -25,8 +25,9 @@ IpoptSettings SmootherSettings::default_ipopt() {
   // Positions join to well below a millimetre.
   settings.numeric_options = {{"constr_viol_tol", 1e-8}};
   // A monotone barrier from a small mu (the initial guess is good): on 1 km of OSM lanes
-  // (phase_one_bench's and six other routes of the town) 22 iterations on average, where
-  // the adaptive barrier (LOQO's rule) needs 39 and varies from 15 to 67.
+  // (phase_one_bench's and six other routes of the town) 23 iterations on average (16 to
+  // 35), where the adaptive barrier (LOQO's rule) needs 44 (25 to 64); 8 either way on
+  // the paper's U-turn.
   settings.string_options = {{"mu_strategy", "monotone"}};
   settings.numeric_options.push_back({"mu_init", 1e-3});
   return settings;
