@@ -30,6 +30,10 @@ IpoptSettings SmootherSettings::default_ipopt() {
   // the paper's U-turn.
   settings.string_options = {{"mu_strategy", "monotone"}};
   settings.numeric_options.push_back({"mu_init", 1e-3});
+  // The problem comes scaled (smoother_frame.hpp): MUMPS's own scaling and Ipopt's
+  // obligatory refinement step per solve cost 31 % of the instructions on 1 km of OSM
+  // lanes and change no iteration count there or on the paper's cases.
+  settings.integer_options = {{"mumps_scaling", 0}, {"min_refinement_steps", 0}};
   return settings;
 }
 
