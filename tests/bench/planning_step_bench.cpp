@@ -5,12 +5,14 @@
 // p99 <= 25 ms per step. The line: Phase I over 1 km of lanes of SUMO's OSM town (as
 // phase_one_bench); the ego drives its own plan along it. Traffic moves with the ego:
 // a queue ahead in its lane, a lane beside it each way, oncoming traffic and vehicles
-// crossing it. Counters step_ms_p50/p99 (graph + Phase II), graph_ms_p99.
+// crossing it. Counters step_ms_p50/p99 (graph + Phase II, wall clock), the same in
+// this thread's CPU time (step_cpu_ms_*), graph_ms_p99.
 //   planning_step_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -84,6 +86,13 @@ std::vector<PredictedVehicle> predict(const GuideLine& line, const std::vector<T
   return out;
 }
 
+// This thread's CPU time: the machine may be shared, and a preempted step is not slower.
+double thread_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
 double percentile(std::vector<double> values, double q) {
   if (values.empty()) return 0.0;
   std::sort(values.begin(), values.end());
@@ -115,7 +124,7 @@ void BM_PlanningStep(benchmark::State& state) {
   in.start = start;
   bool have_plan = false;
   PlanResult plan;
-  std::vector<double> step_ms, graph_ms;
+  std::vector<double> step_ms, graph_ms, step_cpu_ms;
   for (auto _ : state) {
     state.PauseTiming();
     if (in.start.s > line.length() - 2.0 * kRadiusM) {  // back to the start of the line
@@ -125,6 +134,7 @@ void BM_PlanningStep(benchmark::State& state) {
     const auto predictions = predict(line, cars, in.start.s, grid);
     state.ResumeTiming();
     const auto t0 = std::chrono::steady_clock::now();
+    const double cpu0 = thread_cpu_ms();
     const PathTimeGraph graph = build_path_time_graph(projector, EgoGeometry{5.0, 1.8}, in.start.s, in.start.v,
                                                       predictions, grid, pt);
     const auto t1 = std::chrono::steady_clock::now();
@@ -132,6 +142,7 @@ void BM_PlanningStep(benchmark::State& state) {
     in.s_max = graph.s_max;
     plan = have_plan ? planner.replan(in, in.dt_s) : planner.plan(in);
     const auto t2 = std::chrono::steady_clock::now();
+    step_cpu_ms.push_back(thread_cpu_ms() - cpu0);
     graph_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
     step_ms.push_back(std::chrono::duration<double, std::milli>(t2 - t0).count());
     have_plan = plan.trajectory.size() > 1;
@@ -139,11 +150,15 @@ void BM_PlanningStep(benchmark::State& state) {
       state.SkipWithError(("no plan: " + plan.message).c_str());
       return;
     }
-    in.start = {plan.trajectory[1].s, plan.trajectory[1].v, plan.trajectory[1].a};
+    // As the controller does: the measured speed is >= 0, the acceleration within limits.
+    in.start = {plan.trajectory[1].s, std::max(0.0, plan.trajectory[1].v),
+                std::clamp(plan.trajectory[1].a, in.limits.a_min_mps2, in.limits.a_max_mps2)};
   }
   state.counters["step_ms_p50"] = percentile(step_ms, 0.5);
   state.counters["step_ms_p99"] = percentile(step_ms, 0.99);
   state.counters["graph_ms_p99"] = percentile(graph_ms, 0.99);
+  state.counters["step_cpu_ms_p50"] = percentile(step_cpu_ms, 0.5);
+  state.counters["step_cpu_ms_p99"] = percentile(step_cpu_ms, 0.99);
   state.counters["vehicles"] = static_cast<double>(cars.size());
 }
 BENCHMARK(BM_PlanningStep)->Arg(100)->Arg(200)->Unit(benchmark::kMillisecond)->MinTime(2.0);
