@@ -39,6 +39,14 @@ set(INLANE_SCENARIOS
 # The real-world scenarios (osm-town, braunschweig, a10kw, spreewaldring) run on nets and
 # traffic that nets/CMakeLists.txt copies and generates at build time (target
 # sumo_tools_scenarios); their configs are committed, so they are always listed here.
+# In the 90 s smoke window the ego gets well along its route (at 90 s, SUMO alone / the
+# sport planner at c900bab: osm-town 435 / 416 m, past its first two signals at 159 and
+# 302 m; braunschweig 647 m; a10kw 1190 m, off the motorway and queued on the ramp;
+# spreewaldring 2360 / 1170 m, the planner slower through the bends).
+set(INLANE_TASK_CHECKS_osm-town --min-distance 310)
+set(INLANE_TASK_CHECKS_braunschweig --min-distance 400)
+set(INLANE_TASK_CHECKS_a10kw --min-distance 1000)
+set(INLANE_TASK_CHECKS_spreewaldring --min-distance 1000)
 # SUMO alone needs longer to run them to their end (thousands of vehicles).
 foreach(scenario osm-town braunschweig a10kw spreewaldring)
   set(INLANE_ARRIVES_TIMEOUT_${scenario} 300)
