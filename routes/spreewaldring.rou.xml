@@ -9,7 +9,7 @@
            speedFactor="1" speedDev="0" maxSpeed="30"/>
     <route id="ego_route" edges="172927073#3 172927073#4 172927073#5 172927073#6 172927073#7 172927073#2"/>
     <vehicle id="ego" type="ego_type" route="ego_route" depart="0" departLane="best"
-             departPos="0" departSpeed="8">
+             departPos="0" departSpeed="4">
         <param key="inlane.vref" value="27.78"/>
     </vehicle>
 </routes>
