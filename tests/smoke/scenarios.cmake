@@ -47,8 +47,9 @@ set(INLANE_TASK_CHECKS_osm-town --min-distance 310)
 set(INLANE_TASK_CHECKS_braunschweig --min-distance 400)
 set(INLANE_TASK_CHECKS_a10kw --min-distance 1000)
 set(INLANE_TASK_CHECKS_spreewaldring --min-distance 1000)
-# SUMO alone needs longer to run them to their end (thousands of vehicles).
-foreach(scenario osm-town braunschweig a10kw spreewaldring)
+# SUMO alone needs longer to run them to their end (thousands of vehicles), and so does
+# the town (2450 vehicles: 120 s timed out on a loaded 2-core machine).
+foreach(scenario town osm-town braunschweig a10kw spreewaldring)
   set(INLANE_ARRIVES_TIMEOUT_${scenario} 300)
 endforeach()
 # What the scenario's task means, checked for both controllers:
