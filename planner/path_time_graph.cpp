@@ -122,6 +122,8 @@ std::string validate_input(const EgoGeometry& ego, double ego_s_front0, double e
     if (!finite_positive(v.length)) return name_of(predictions, j) + ".length: expected a finite value > 0";
     if (!finite_positive(v.width)) return name_of(predictions, j) + ".width: expected a finite value > 0";
     if (v.poses.empty()) return name_of(predictions, j) + ".poses: expected at least one pose";
+    if (std::isnan(v.block_from_s) || std::isnan(v.block_to_s) || v.block_from_s > v.block_to_s)
+      return name_of(predictions, j) + ".block_from_s, block_to_s: expected block_from_s <= block_to_s";
     for (std::size_t k = 0; k < v.poses.size(); ++k) {
       const PredictedPose& p = v.poses[k];
       // Messages are built only on failure: this loop runs over every pose of every call.
@@ -218,6 +220,7 @@ PathTimeGraph build_path_time_graph(const LineProjector& projector, const EgoGeo
         }
         continue;
       }
+      if (interval->s_hi < vehicle.block_from_s || interval->s_lo > vehicle.block_to_s) continue;
       const double v_along = snapshot->vx * foot.centre.cos_theta + snapshot->vy * foot.centre.sin_theta;
       graph.blocked.push_back({static_cast<int>(j), i, grid.time(i), interval->s_lo, interval->s_hi});
       extra.push_back({options.standstill_buffer_m + options.time_gap_s * std::max(0.0, v_along),
@@ -316,7 +319,8 @@ PathTimeGraph build_path_time_graph(const LineProjector& projector, const EgoGeo
     };
     // Only a crossing car gives way (one alongside is resolved by the dynamics), and only
     // one not yet across the ego's lane.
-    const bool gives_way = right_of_way == RightOfWay::Ego && blocked[r.begin].time_index > 0 &&
+    const bool gives_way = right_of_way == RightOfWay::Ego &&
+                           (blocked[r.begin].time_index > 0 || predictions[j].waits_at_link) &&
                            is_crossing(extra[r.begin].cos_relative_heading);
     if (gives_way) {
       record.decision = ObstacleDecision::Ignore;

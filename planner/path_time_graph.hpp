@@ -133,7 +133,8 @@ std::string validate_input(const EgoGeometry& ego, double ego_s_front0, double e
 //   where the jerk limit cannot (Phase II's slack then brakes as hard as allowed); the
 //   bound is its yield_line_s instead of the buffer when that line is not yet passed and
 //   lies before the vehicle. A crossing vehicle that gives way (RightOfWay::Ego) is
-//   ignored unless it is already in the corridor at the first grid time.
+//   ignored unless it is already in the corridor at the first grid time (and not
+//   waits_at_link). A footprint interval outside [block_from_s, block_to_s] never blocks.
 // Upper bounds (Follow, Yield): s <= s_lo - buffer at every blocked time. Lower bounds
 // (PassAhead): s >= s_hi + buffer + ego length while the obstacle crosses (and at its
 // first blocked time); once it runs along the lane behind the ego it is the follower's

@@ -1,6 +1,7 @@
 #pragma once
 // Predicted trajectories of other vehicles, as the planner sees them: plain data.
 // The SUMO side fills these from libsumo; tests and the CLI build them directly.
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -37,6 +38,16 @@ struct PredictedVehicle {
   // stop line or a wait point inside it), as the guide-line s of the ego's front bumper;
   // unset: just behind the conflict, by the buffer.
   std::optional<double> yield_line_s;
+  // Where on the guide line its footprint may block (guide-line s of the ego's front):
+  // blocked intervals wholly outside [block_from_s, block_to_s] are dropped (the caller
+  // knows from the lanes where the paths meet, e.g. a crossing's conflict zone).
+  double block_from_s = -std::numeric_limits<double>::infinity();
+  double block_to_s = std::numeric_limits<double>::infinity();
+  // It stands before its link into the junction and gives way there (RightOfWay::Ego):
+  // ignored even if its footprint touches the ego's corridor at the first grid time
+  // (at a tight junction corner a car waiting at its stop line can), so that the two do
+  // not wait for each other.
+  bool waits_at_link = false;
 };
 
 }  // namespace inlane

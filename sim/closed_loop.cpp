@@ -11,6 +11,8 @@
 #include <optional>
 
 #include "sim/metrics.hpp"
+#include "sim/neighbour_relations.hpp"
+#include "sim/stall_log.hpp"
 #include "sim/run_artifacts.hpp"
 #include "sim/steps_csv.hpp"
 #include "sim/summary_json.hpp"
@@ -32,6 +34,14 @@ SpeedEnvelope make_envelope(const GuideLineTracker& guide, const ClosedLoopOptio
   envelope_options.decel_mps2 = options.envelope_decel_mps2;
   return SpeedEnvelope(curvature_of(guide.line()), guide.line().length(), options.limits,
                        guide.speed_limit_zones(), envelope_options);
+}
+
+NeighbourRelationOptions relation_options(const ClosedLoopOptions& options) {
+  NeighbourRelationOptions out;
+  out.predictor = options.predictor;
+  out.ego_max_speed_mps = options.limits.v_max_mps;
+  out.horizon_s = options.horizon_s;
+  return out;
 }
 
 class ProgressLine {
@@ -79,6 +89,9 @@ RunSummary run_closed_loop(const ClosedLoopOptions& options, Controller& control
   summary.reason.clear();
   ProgressLine progress(options.progress);
   std::optional<MetricsAccumulator> metrics;
+  StallLog stall_log;
+  double neighbours_total = 0.0;
+  double dropped_total = 0.0;
   double sim_start_s = 0.0;
   double sim_last_s = 0.0;
   try {
@@ -101,6 +114,7 @@ RunSummary run_closed_loop(const ClosedLoopOptions& options, Controller& control
           v_top * options.horizon_s + v_top * v_top / (2.0 * options.envelope_decel_mps2) + 20.0;
     }
     GuideLineTracker guide(guide_options, phase_one_builder(options.phase_one), lanes.lookup());
+    NeighbourRelationAssessor assessor(relation_options(options), sumo_link_priority);
     SpeedEnvelope envelope;
     bool departed = false;
     std::optional<double> last_command;
@@ -162,7 +176,10 @@ RunSummary run_closed_loop(const ClosedLoopOptions& options, Controller& control
       if (last_command && std::abs(world.ego.speed_mps - *last_command) > kClipTolerance_mps)
         ++summary.sumo_clipped_steps;
 
-      ControlInput input{world, guide, envelope, rebuilt, summary.step_s, &artifacts, lanes.lookup()};
+      const NeighbourRelations relations = assessor.assess(world, guide, rebuilt, lanes.lookup());
+      neighbours_total += static_cast<double>(world.neighbours.size());
+      dropped_total += relations.dropped;
+      ControlInput input{world, guide, envelope, rebuilt, summary.step_s, &artifacts, lanes.lookup(), &relations};
       const ControlOutput command = controller.control(input);
       if (command.speed_mps) libsumo::Vehicle::setSpeed(options.ego_id, *command.speed_mps);
       last_command = command.speed_mps;
@@ -193,6 +210,8 @@ RunSummary run_closed_loop(const ClosedLoopOptions& options, Controller& control
       const double odometer = libsumo::Vehicle::getDistance(options.ego_id);
       metrics->add_distance(std::max(0.0, odometer - last_odometer));
       last_odometer = odometer;
+      const bool stalled = world.ego.speed_mps < kStallSpeedMps && stand_reason(world, relations, guide.ego_s()).empty();
+      stall_log.add(stalled, t, summary.step_s, row.s, row.x, row.y, command.held_by, command.bound_ahead_m);
       progress.update(t, row.s, row.v, row.rung);
     }
   } catch (const std::exception& e) {
@@ -202,6 +221,19 @@ RunSummary run_closed_loop(const ClosedLoopOptions& options, Controller& control
   progress.finish();
 
   if (metrics) summary.metrics = metrics->summary();
+  stall_log.finish();
+  summary.stalled_s = stall_log.stalled_s();
+  summary.stalls = static_cast<int>(stall_log.stalls().size());
+  if (summary.metrics.steps > 0) {
+    summary.neighbours_per_step = neighbours_total / summary.metrics.steps;
+    summary.neighbours_dropped_per_step = dropped_total / summary.metrics.steps;
+  }
+  try {
+    stall_log.write_csv(options.out_dir + "/stalls.csv");
+  } catch (const std::exception& e) {
+    if (summary.reason.empty() || summary.complete) summary.reason = e.what();
+    summary.complete = false;
+  }
   summary.wall_s = seconds_since(wall_start);
   summary.sim_time_s = sim_last_s - sim_start_s;
   summary.realtime_factor = summary.wall_s > 0.0 ? summary.sim_time_s / summary.wall_s : 0.0;

@@ -8,6 +8,7 @@
 #include "planner/speed_limits.hpp"
 #include "sim/controller.hpp"
 #include "sim/guide_line_tracker.hpp"
+#include "sim/predictor.hpp"
 #include "sim/run_summary.hpp"
 #include "sim/sumo_session.hpp"
 #include "sim/sumo_world_reader.hpp"
@@ -30,6 +31,7 @@ struct ClosedLoopOptions {
   double depart_timeout_s = 300.0;    // SUMO seconds to wait for the ego to appear
   std::string out_dir;
   WorldReaderOptions reader;
+  PredictorOptions predictor;        // how far neighbours' lanes are followed (relations)
   GuideLineTrackerOptions guide;
   // guide.lookahead_m from the horizon at top speed plus a stop from it (envelope decel).
   bool auto_lookahead = true;

@@ -10,6 +10,7 @@
 namespace inlane::sim {
 
 class RunArtifacts;
+struct NeighbourRelations;
 
 struct ControlInput {
   const WorldSnapshot& world;
@@ -19,6 +20,9 @@ struct ControlInput {
   double step_s = 0.1;
   RunArtifacts* artifacts = nullptr;  // where to record plan snapshots (may be null)
   LaneLookup lanes;                   // static lane data (neighbours' lanes ahead)
+  // Each neighbour's relation to the ego's path (same order as world.neighbours); null:
+  // not assessed (then every neighbour is predicted, by geometry alone).
+  const NeighbourRelations* relations = nullptr;
 };
 
 struct ControlOutput {
@@ -28,6 +32,11 @@ struct ControlOutput {
   double solver_ms = 0.0;  // Phase II's solver calls alone (PlanResult::solve_ms)
   std::string status;      // Phase II's PlanStatus (optimal, least_violation, ...)
   bool past_budget = false;  // Phase II solved on past its replan budget
+  // What bounds the plan nearest ahead (for the stall log): a neighbour's id, its lane
+  // relation and decision reason, or "stop" / "none"; and that bound's distance ahead.
+  std::string held_by = "none";
+  double bound_ahead_m = -1.0;
+  int predicted_neighbours = 0;  // neighbours that entered the path-time graph
 };
 
 class Controller {

@@ -18,6 +18,7 @@ const LaneInfo& LaneCache::get(const std::string& lane_id) {
     info.max_speed_mps = libsumo::Lane::getMaxSpeed(lane_id);
     for (const auto& link : libsumo::Lane::getLinks(lane_id))
       info.links.push_back({link.approachedLane, link.approachedInternal});
+    if (info.internal()) info.internal_foes = libsumo::Lane::getInternalFoes(lane_id);
   } catch (const libsumo::TraCIException& e) {
     throw SumoError("SUMO lane '" + lane_id + "': " + e.what());
   }

@@ -20,6 +20,9 @@ struct LaneInfo {
   double length_m = 0.0;  // SUMO's lane length (may differ from the shape's length)
   double max_speed_mps = 0.0;
   std::vector<LaneLink> links;
+  // Internal lanes only: the internal lanes SUMO's junction logic makes foes of this one
+  // (Lane::getInternalFoes: crossing and merging conflicts); empty for normal lanes.
+  std::vector<std::string> internal_foes;
   bool internal() const { return !id.empty() && id[0] == ':'; }
 };
 

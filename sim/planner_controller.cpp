@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "sim/neighbour_relations.hpp"
 #include "sim/right_of_way.hpp"
 #include "sim/run_artifacts.hpp"
 
@@ -27,6 +28,33 @@ TrajectoryPoint plan_at(const std::vector<TrajectoryPoint>& trajectory, double t
     }
   }
   return trajectory.back();
+}
+
+bool is_internal_lane(const std::string& lane_id) { return !lane_id.empty() && lane_id[0] == ':'; }
+
+std::string relation_of(const std::string& id, const ControlInput& input) {
+  if (input.relations == nullptr) return "geometry_only";
+  const auto& neighbours = input.world.neighbours;
+  for (size_t i = 0; i < neighbours.size(); ++i)
+    if (neighbours[i].id == id) return to_string(input.relations->neighbours[i].lanes.relation);
+  return "unknown";
+}
+
+// The nearest upper bound of the plan, and who set it (stall log).
+void describe_holder(const PathTimeGraph& graph, const std::optional<double>& stop_s, double s0,
+                     const ControlInput& input, ControlOutput& out) {
+  int at = -1;
+  for (size_t i = 0; i < graph.s_max.size(); ++i)
+    if (graph.s_max_obstacle[i] >= 0 && (at < 0 || graph.s_max[i] < graph.s_max[at])) at = static_cast<int>(i);
+  const bool stop_nearer = stop_s && (at < 0 || *stop_s <= graph.s_max[at]);
+  if (stop_nearer) {
+    out.held_by = "stop";
+    out.bound_ahead_m = *stop_s - s0;
+  } else if (at >= 0) {
+    const auto& record = graph.decisions[graph.s_max_obstacle[at]];
+    out.held_by = record.id + " " + relation_of(record.id, input) + " " + to_string(record.reason);
+    out.bound_ahead_m = graph.s_max[at] - s0;
+  }
 }
 
 }  // namespace
@@ -54,38 +82,48 @@ void PlannerController::on_departure(const std::string& ego_id) {
 
 std::vector<PredictedVehicle> PlannerController::predict_neighbours(const ControlInput& input) const {
   std::vector<PredictedVehicle> out;
-  out.reserve(input.world.neighbours.size());
-  // The ego's next junction and its link there, for the right of way.
-  std::optional<JunctionEntry> ego_entry;
-  if (options_.respect_right_of_way && !input.world.neighbours.empty()) {
-    const auto& ego = input.world.ego;
-    const double reach = ego.lane_pos_m + limits_.v_max_mps * options_.horizon_s;
-    const LaneChain ego_chain = chain_lanes(ego.lane_id, ego.continuation_lanes, input.lanes, ego.route_edges_ahead, reach);
-    ego_entry = next_junction_entry(ego_chain.lane_ids, sumo_link_priority);
-  }
-  // SUMO makes a yielding car wait at the end of the lane before the link (the stop line,
-  // or a wait point inside the junction for a left turn).
-  std::optional<double> yield_line_s;
-  if (ego_entry) {
-    const auto end = input.guide.s_of(ego_entry->from_lane, input.lanes(ego_entry->from_lane).length_m);
-    if (end) yield_line_s = *end - options_.stop_margin_m;
-  }
-  for (const auto& n : input.world.neighbours) {
-    const double wanted = predicted_travel_m(n, options_.predictor) + n.length_m + 5.0;
-    const LaneChain chain =
-        chain_lanes(n.lane_id, n.continuation_lanes, input.lanes, n.route_edges_ahead, n.lane_pos_m + wanted);
-    const LaneSequence lanes = make_lane_sequence(chain.lane_ids, input.lanes, n.lane_pos_m, wanted);
-    // Lanes that end before the prediction does: at the end of its route it leaves the
-    // scene; where only our knowledge ends (a lane change it must make) it waits.
-    const PathEnd end = chain.reaches_route_end ? PathEnd::Leaves : PathEnd::Holds;
-    out.push_back(predict_along_path(n, lanes.path, end, options_.predictor, n.red_light_ahead_m));
-    if (ego_entry) {
-      out.back().right_of_way =
-          right_of_way(ego_entry, next_junction_entry(chain.lane_ids, sumo_link_priority, ego_entry->junction_id));
-      if (out.back().right_of_way == RightOfWay::Obstacle) out.back().yield_line_s = yield_line_s;
+  const auto& neighbours = input.world.neighbours;
+  out.reserve(neighbours.size());
+  for (size_t i = 0; i < neighbours.size(); ++i) {
+    const NeighbourState& n = neighbours[i];
+    const NeighbourAssessment* a = input.relations != nullptr ? &input.relations->neighbours[i] : nullptr;
+    if (options_.use_lane_relations && a != nullptr && !a->relevant()) continue;  // another road
+    const bool by_lanes = options_.use_lane_relations && a != nullptr && a->lanes.relation != LaneRelation::GeometryOnly;
+    out.push_back(by_lanes ? predict_on_chain(n, a->chain, input) : predict_by_geometry(n, input));
+    PredictedVehicle& p = out.back();
+    if (by_lanes) {
+      p.block_from_s = a->block_from_s;
+      p.block_to_s = a->block_to_s;
     }
+    if (!options_.respect_right_of_way || a == nullptr) continue;
+    p.right_of_way = a->right_of_way;
+    if (p.right_of_way == RightOfWay::Obstacle) p.yield_line_s = input.relations->yield_line_s;
+    // Standing before its link while the ego has the right of way: it waits for the ego.
+    p.waits_at_link = p.right_of_way == RightOfWay::Ego && n.speed_mps < 0.1 && !is_internal_lane(n.lane_id);
   }
   return out;
+}
+
+PredictedVehicle PlannerController::predict_on_chain(const NeighbourState& n, const LaneChain& chain,
+                                                     const ControlInput& input) const {
+  const double wanted = predicted_travel_m(n, options_.predictor) + n.length_m + 5.0;
+  const LaneSequence lanes = make_lane_sequence(chain.lane_ids, input.lanes, n.lane_pos_m, wanted);
+  // Lanes that end before the prediction does: at the end of its route it leaves the
+  // scene; where only our knowledge ends (a lane change it must make) it waits.
+  const PathEnd end = chain.reaches_route_end ? PathEnd::Leaves : PathEnd::Holds;
+  return predict_along_path(n, lanes.path, end, options_.predictor, n.red_light_ahead_m);
+}
+
+PredictedVehicle PlannerController::predict_by_geometry(const NeighbourState& n, const ControlInput& input) const {
+  try {
+    const double wanted = predicted_travel_m(n, options_.predictor) + n.length_m + 5.0;
+    return predict_on_chain(
+        n, chain_lanes(n.lane_id, n.continuation_lanes, input.lanes, n.route_edges_ahead, n.lane_pos_m + wanted),
+        input);
+  } catch (const std::exception&) {
+    // No lanes to predict along: it stays where it is (predict_along_path on no path).
+    return predict_along_path(n, Polyline(), PathEnd::Holds, options_.predictor);
+  }
 }
 
 std::optional<double> PlannerController::stop_target(const ControlInput& input) {
@@ -233,6 +271,8 @@ ControlOutput PlannerController::control(const ControlInput& input) {
   out.past_budget = plan.past_budget;
   out.speed_mps = std::max(0.0, plan_at(plan.trajectory, input.step_s).v);
   out.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  out.predicted_neighbours = static_cast<int>(predictions.size());
+  describe_holder(graph, stop_s, in.start.s, input, out);
 
   if (input.artifacts && input.world.time_s - last_snapshot_time_s_ >= options_.snapshot_period_s - 1e-9) {
     last_snapshot_time_s_ = input.world.time_s;

@@ -44,6 +44,9 @@ struct PlannerControllerOptions {
   // priorities): the ego yields where SUMO would make it, and does not brake for
   // crossing traffic that must wait for it.
   bool respect_right_of_way = true;
+  // Predict only neighbours whose lanes meet the ego's path (ControlInput::relations);
+  // false: every neighbour in the radius, its 2-D footprint alone decides (as before).
+  bool use_lane_relations = true;
   // Budget of a step's Phase II solve, in Ipopt iterations (0: none). When Ipopt is still
   // iterating at the budget, its current iterate is the plan if it keeps every limit
   // (status feasible; the next step's solve goes on from it), else the previous plan
@@ -68,7 +71,11 @@ class PlannerController final : public Controller {
   ControlOutput control(const ControlInput& input) override;
 
  private:
+  // Only neighbours whose lanes meet the ego's path (input.relations), each along its lanes.
   std::vector<PredictedVehicle> predict_neighbours(const ControlInput& input) const;
+  PredictedVehicle predict_on_chain(const NeighbourState& n, const LaneChain& chain, const ControlInput& input) const;
+  // Relation GeometryOnly (or none assessed): along its own lanes if it has any.
+  PredictedVehicle predict_by_geometry(const NeighbourState& n, const ControlInput& input) const;
   // Stop task from signals and <stop>s: the guide-line s where the front must rest.
   std::optional<double> stop_target(const ControlInput& input);
   void ensure_planner(const ControlInput& input, const std::optional<double>& stop_s);

@@ -27,6 +27,11 @@ struct RunSummary {
   double wall_s = 0.0;
   double sim_time_s = 0.0;     // SUMO time covered by the loop
   double realtime_factor = 0.0;  // sim_time_s / wall_s
+  // Liveness (stall_log.hpp) and the lane-relation filter (neighbour_relations.hpp).
+  double stalled_s = 0.0;
+  int stalls = 0;
+  double neighbours_per_step = 0.0;          // mean over driving steps, in the radius
+  double neighbours_dropped_per_step = 0.0;  // of those, relation None (never predicted)
 };
 
 }  // namespace inlane::sim

@@ -62,6 +62,10 @@ nlohmann::json to_json(const RunSummary& s) {
   j["sumo_clipped_steps"] = s.sumo_clipped_steps;
   j["guide_line_builds"] = s.guide_line_builds;
   j["guide_line_ms_max"] = finite(s.guide_line_ms_max);
+  j["stalled_s"] = finite(s.stalled_s);
+  j["stalls"] = s.stalls;
+  j["neighbours_per_step"] = finite(s.neighbours_per_step);
+  j["neighbours_dropped_per_step"] = finite(s.neighbours_dropped_per_step);
   return j;
 }
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/lane_relation.hpp"
 #include "sim/sumo_session.hpp"
 
 namespace inlane::sim {
@@ -42,7 +43,23 @@ ls::TraCIPosition as_position(const ls::TraCIResults& results, int key) {
 
 const std::vector<int> kNeighbourVariables = {ls::VAR_POSITION, ls::VAR_SPEED, ls::VAR_ACCELERATION,
                                               ls::VAR_ANGLE, ls::VAR_LANE_ID, ls::VAR_LANEPOSITION,
-                                              ls::VAR_LENGTH, ls::VAR_WIDTH};
+                                              ls::VAR_LENGTH, ls::VAR_WIDTH, ls::VAR_LANEPOSITION_LAT};
+
+// Lane-change state bits (SUMO's LaneChangeAction, utils/common/SUMOVehicleClass.h; not in
+// TraCIConstants.h): the direction it wants, and whether a gap blocks the change.
+constexpr int kLcaLeft = 1 << 1;
+constexpr int kLcaRight = 1 << 2;
+constexpr int kLcaBlocked = 0x1f << 9;  // blocked by left/right leader/follower, overlapping
+
+// The lane beside `lane_id` the vehicle changes into now (wanted and not blocked).
+std::string change_target(const std::string& vehicle_id, const std::string& lane_id) {
+  for (const int direction : {1, -1}) {
+    const int state = ls::Vehicle::getLaneChangeState(vehicle_id, direction).second;
+    const int wanted = direction > 0 ? kLcaLeft : kLcaRight;
+    if ((state & wanted) != 0 && (state & kLcaBlocked) == 0) return lane_beside(lane_id, direction);
+  }
+  return {};
+}
 
 // Red, yellow, red-yellow: a vehicle is expected to stop (SUMO's link state letters).
 bool is_stop_signal(char state) {
@@ -145,6 +162,9 @@ WorldSnapshot SumoWorldReader::read() {
         e.best_continuation_lanes = entry.continuationLanes;
         break;
       }
+    // Edges where a neighbour's lane change can bring it onto the ego's lanes.
+    std::vector<std::string> ego_edges = {e.edge_id};
+    for (size_t i = 0; i < e.route_edges_ahead.size() && i < 3; ++i) ego_edges.push_back(e.route_edges_ahead[i]);
     last_route_index_ = e.route_index;
     last_route_size_ = e.route_size;
 
@@ -162,9 +182,11 @@ WorldSnapshot SumoWorldReader::read() {
       n.width_m = as_double(vars, ls::VAR_WIDTH, 1.8);
       n.lane_id = as_string(vars, ls::VAR_LANE_ID);
       n.lane_pos_m = as_double(vars, ls::VAR_LANEPOSITION, 0.0);
+      n.lateral_offset_m = as_double(vars, ls::VAR_LANEPOSITION_LAT, 0.0);
       // Teleporting vehicles have no lane: they are nowhere on the road.
       if (n.lane_id.empty() || !std::isfinite(n.x) || std::abs(n.x) > 1e12) continue;
       n.continuation_lanes = continuation_of(id, n.lane_id);
+      if (contains(ego_edges, lanes_.get(n.lane_id).edge_id)) n.change_target_lane = change_target(id, n.lane_id);
       n.route_edges_ahead = route_after(id, ls::Vehicle::getRouteIndex(id));
       for (const auto& tls : ls::Vehicle::getNextTLS(id)) {
         if (is_stop_signal(tls.state)) n.red_light_ahead_m = tls.dist;

@@ -43,6 +43,11 @@ struct NeighbourState : VehicleState {
   // Distance from its front to the stop line of a red or yellow light ahead of it
   // (negative: none); it is predicted to wait there.
   double red_light_ahead_m = -1.0;
+  // Lane changing (read only for vehicles on an edge of the ego's route): the lane SUMO's
+  // lane-change model is moving it to (empty: none), and its offset from its lane's
+  // centre (m, positive left; non-zero with the sublane or continuous models).
+  std::string change_target_lane;
+  double lateral_offset_m = 0.0;
 };
 
 // A red or yellow light ahead on the ego's route.

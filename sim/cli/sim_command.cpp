@@ -69,6 +69,7 @@ int sim_command(int argc, char** argv) {
   double replan_budget_ms = 0.0;
   int replan_budget_iterations = 15;
   bool right_of_way = true;
+  bool lane_relations = true;
   po::options_description desc(kUsage);
   desc.add_options()
       ("help", "this text")
@@ -101,6 +102,9 @@ int sim_command(int argc, char** argv) {
       ("right-of-way", po::value<bool>(&right_of_way)->default_value(true),
        "give way by SUMO's link priorities at the next junction (false: the path-time "
        "graph's dynamics alone decide crossings)")
+      ("lane-relations", po::value<bool>(&lane_relations)->default_value(true),
+       "predict only neighbours whose lanes meet the ego's (follow, merge, crossing, cut-in; "
+       "false: every neighbour in the radius, its footprint alone decides)")
       ("progress", po::value<bool>(&options.progress)->default_value(true),
        "progress line on stderr (only when stderr is a terminal)");
 
@@ -175,8 +179,10 @@ int sim_command(int argc, char** argv) {
   planner_options.replan_budget_ms = replan_budget_ms;
   planner_options.replan_budget_iterations = replan_budget_iterations;
   planner_options.respect_right_of_way = right_of_way;
+  planner_options.use_lane_relations = lane_relations;
   planner_options.limits = options.limits;
   planner_options.predictor.horizon_s = options.horizon_s;
+  options.predictor = planner_options.predictor;
 
   std::unique_ptr<sim::Controller> driver;
   if (controller == "planner")

@@ -62,6 +62,9 @@ def parse_args(argv):
     parser.add_argument("--stops-near", type=point_arg, metavar="X,Y",
                         help="fail unless some step has v <= %g m/s within %g m of X,Y "
                              "(the ego came to rest at a stop)" % (STOP_SPEED, STOP_RADIUS_M))
+    parser.add_argument("--max-stalled", type=float, metavar="S",
+                        help="fail unless summary stalled_s <= S (seconds the ego stood with "
+                             "nothing to wait for; DIR/stalls.csv lists them)")
     args = parser.parse_args(argv)
     return args
 
@@ -227,6 +230,13 @@ def check(args, exit_status):
             f"closest rest {steps[3]:.2f} m away"
         failures.append(f"the ego never came to rest within {STOP_RADIUS_M:g} m of "
                         f"({x:g}, {y:g}) ({closest})")
+    if args.max_stalled is not None:
+        stalled = summary.get("stalled_s")
+        if not isinstance(stalled, (int, float)) or isinstance(stalled, bool):
+            failures.append(f"{summary_path}: 'stalled_s' is {stalled!r}, expected seconds")
+        elif not stalled <= args.max_stalled:
+            failures.append(f"the ego stalled for {stalled:g} s (at most {args.max_stalled:g}; "
+                            f"see {os.path.join(args.dir, 'stalls.csv')})")
     if args.no_collisions and "collisions" in summary:
         count = collision_count(summary["collisions"])
         if count is None:
@@ -243,7 +253,7 @@ def self_test():
     good_summary = {key: 1.0 for key in SUMMARY_KEYS}
     good_summary.update(complete=False, reason="end time reached", max_abs_ac=1.9,
                         collisions=0, rung_counts={"ipopt": 200}, min_gap_m=None)
-    good_summary.update(distance_m=200.0)
+    good_summary.update(distance_m=200.0, stalled_s=0.0)
     # 10 m/s for 20 s along the x axis, s = x; one row to edit at t = 10 s (x = 100 m).
     rows = [f"{i / 10:.1f},{i:.1f},{i:.1f},0,10,0,0,0.01,{1.9 if i == 7 else 1.0},30,20,,,"
             f"ipopt,2.5" for i in range(201)]
@@ -271,6 +281,11 @@ def self_test():
         ("stops at the point", None, rest_at_100, ["--stops-near", "100.5,0"], True),
         ("never stops", None, None, ["--stops-near", "100,0"], False),
         ("stops elsewhere", None, rest_at_100, ["--stops-near", "105,0"], False),
+        ("never stalled", None, None, ["--max-stalled", "0"], True),
+        ("stalled", lambda s: s.replace('"stalled_s": 0.0', '"stalled_s": 37.5'), None,
+         ["--max-stalled", "0"], False),
+        ("stall count missing", lambda s: s.replace('"stalled_s"', '"stalled"'), None,
+         ["--max-stalled", "0"], False),
         ("summary disagrees with steps", lambda s: s.replace('"max_abs_ac": 1.9',
                                                              '"max_abs_ac": 1.2'), None, [],
          False),

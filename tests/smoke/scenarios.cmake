@@ -5,7 +5,9 @@
 #    tests/smoke/check_summary.py on its summary.json / steps.csv. Planner runs must be
 #    collision-free with |ac| <= a_c,max + 0.05; the SUMO baseline on uturn must exceed
 #    a_c,max; uturn-stop must stop at s = 130 m, signal must get past the light once it
-#    is green, uturn-lead and scurve-traffic must come close to their traffic. End times are short so that the whole smoke suite takes a few minutes.
+#    is green, uturn-lead and scurve-traffic must come close to their traffic. Every run,
+#    both controllers: 0 stalled seconds (standing with nothing to wait for, stalls.csv).
+#    End times are short so that the whole smoke suite takes a few minutes.
 set(INLANE_PYTHON /usr/bin/python3)
 set(INLANE_SUMO_SEED 42)
 # a_c,max of the planner presets, and the smoke bound a_c,max + 0.05 (cmake has no float math).
@@ -70,7 +72,7 @@ foreach(entry ${INLANE_SCENARIOS})
   foreach(controller planner sumo)
     set(test_name smoke_${scenario}_${controller})
     set(out_dir ${CMAKE_BINARY_DIR}/smoke/${scenario}-${controller})
-    set(checks --end ${end_s} ${INLANE_TASK_CHECKS_${scenario}})
+    set(checks --end ${end_s} --max-stalled 0 ${INLANE_TASK_CHECKS_${scenario}})
     if(controller STREQUAL "planner")
       list(APPEND checks --no-collisions --max-abs-ac ${INLANE_AC_MAX_CHECK})
     elseif(scenario STREQUAL "uturn")

@@ -1,0 +1,47 @@
+# Who is on the ego's path is decided by lanes, not footprints (sim/lane_relation.hpp).
+# netconvert builds the hand-written nets of tests/fixtures/nets at test time (fixture
+# topology_net_<name>); on two of them a vehicle stands with its footprint on the ego's
+# guide line but on a road that never meets the ego's lanes (a bridge, a service road
+# 2 m beside it):
+#  - topology_<name>_<controller>: the ego arrives, 0 stalled seconds, no collisions;
+#  - topology_<name>_geometry_only: with --lane-relations false (footprints alone) the
+#    planner stands there for good: the check must report the stall (the scenario really
+#    tests the relation, and the stall accounting catches it).
+find_program(INLANE_NETCONVERT netconvert PATHS /usr/bin)
+if(NOT INLANE_NETCONVERT)
+  return()
+endif()
+set(topology_fixtures ${PROJECT_SOURCE_DIR}/tests/fixtures/nets)
+set(topology_out ${CMAKE_BINARY_DIR}/fixtures/nets)
+foreach(net overpass parallel)
+  set(config ${topology_out}/${net}.sumocfg)
+  file(WRITE ${config}
+       "<configuration><input><net-file value=\"${net}.net.xml\"/>"
+       "<route-files value=\"${topology_fixtures}/${net}.rou.xml\"/></input></configuration>\n")
+  add_test(NAME topology_net_${net}
+           COMMAND ${INLANE_NETCONVERT} --no-turnarounds true --no-warnings
+                   -n ${topology_fixtures}/${net}.nod.xml -e ${topology_fixtures}/${net}.edg.xml
+                   -o ${topology_out}/${net}.net.xml)
+  set_tests_properties(topology_net_${net} PROPERTIES
+      LABELS "smoke;unit" FIXTURES_SETUP topology_net_${net} ENVIRONMENT SUMO_HOME=/usr/share/sumo)
+  foreach(variant planner sumo geometry_only)
+    set(out_dir ${CMAKE_BINARY_DIR}/smoke/topology-${net}-${variant})
+    set(controller ${variant})
+    set(extra)
+    if(variant STREQUAL "geometry_only")
+      set(controller planner)
+      set(extra --lane-relations false)
+    endif()
+    add_test(NAME topology_${net}_${variant}
+             COMMAND ${INLANE_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_summary.py
+                     --end 40 --max-stalled 0 --no-collisions ${out_dir}
+                     -- $<TARGET_FILE:inlane> sim --config ${config} --controller ${controller} ${extra}
+                        --end 40 --out ${out_dir} -- --seed ${INLANE_SUMO_SEED})
+    set_tests_properties(topology_${net}_${variant} PROPERTIES
+        LABELS smoke TIMEOUT 300 FIXTURES_REQUIRED topology_net_${net}
+        ENVIRONMENT SUMO_HOME=/usr/share/sumo)
+    if(variant STREQUAL "geometry_only")
+      set_tests_properties(topology_${net}_${variant} PROPERTIES PASS_REGULAR_EXPRESSION "the ego stalled for")
+    endif()
+  endforeach()
+endforeach()
