@@ -176,11 +176,15 @@ RunSummary run_closed_loop(const ClosedLoopOptions& options, Controller& control
       if (last_command && std::abs(world.ego.speed_mps - *last_command) > kClipTolerance_mps)
         ++summary.sumo_clipped_steps;
 
+      const auto relations_start = Clock::now();
       const NeighbourRelations relations = assessor.assess(world, guide, rebuilt, lanes.lookup());
+      const double relations_ms = 1e3 * seconds_since(relations_start);
       neighbours_total += static_cast<double>(world.neighbours.size());
       dropped_total += relations.dropped;
       ControlInput input{world, guide, envelope, rebuilt, summary.step_s, &artifacts, lanes.lookup(), &relations};
-      const ControlOutput command = controller.control(input);
+      ControlOutput command = controller.control(input);
+      // The relations are the first part of a planning step (the baseline does not plan).
+      if (command.speed_mps) command.solve_ms += relations_ms;
       if (command.speed_mps) libsumo::Vehicle::setSpeed(options.ego_id, *command.speed_mps);
       last_command = command.speed_mps;
 

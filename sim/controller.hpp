@@ -28,7 +28,7 @@ struct ControlInput {
 struct ControlOutput {
   std::optional<double> speed_mps;  // speed at the end of the next step; none: SUMO drives
   std::string rung = "sumo";
-  double solve_ms = 0.0;   // the whole planning step: predictions, path-time graph, Phase II
+  double solve_ms = 0.0;   // the whole planning step: lane relations, predictions, path-time graph, Phase II
   double solver_ms = 0.0;  // Phase II's solver calls alone (PlanResult::solve_ms)
   std::string status;      // Phase II's PlanStatus (optimal, least_violation, ...)
   bool past_budget = false;  // Phase II solved on past its replan budget

@@ -126,6 +126,13 @@ PredictedVehicle PlannerController::predict_by_geometry(const NeighbourState& n,
   }
 }
 
+void PlannerController::apply_start_weights(double speed_mps, double bound_ahead_m, SpeedWeights& weights) {
+  const bool road_free = bound_ahead_m < 0.0 || bound_ahead_m > options_.start_free_road_m;
+  if (speed_mps < options_.start_speed_mps && road_free) starting_ = true;
+  if (speed_mps >= options_.start_release_mps) starting_ = false;
+  if (starting_) weights.ref_speed = std::max(weights.ref_speed, options_.start_ref_speed_weight);
+}
+
 std::optional<double> PlannerController::stop_target(const ControlInput& input) {
   const auto& ego = input.world.ego;
   const double s0 = input.guide.ego_s();
@@ -249,6 +256,10 @@ ControlOutput PlannerController::control(const ControlInput& input) {
   }
 
 
+  ControlOutput out;
+  describe_holder(graph, stop_s, in.start.s, input, out);
+  apply_start_weights(ego.speed_mps, out.bound_ahead_m, in.weights);
+
   const std::string invalid = planner_->validate_input(in);
   PlanResult plan;
   if (!invalid.empty()) {
@@ -264,7 +275,6 @@ ControlOutput PlannerController::control(const ControlInput& input) {
   have_plan_ = !plan.trajectory.empty();
   last_plan_time_s_ = input.world.time_s;
 
-  ControlOutput out;
   out.rung = to_string(plan.rung);
   out.solver_ms = plan.solve_ms;
   out.status = to_string(plan.status);

@@ -59,6 +59,17 @@ struct PlannerControllerOptions {
   // Optional wall-clock budget of a step's planning (predictions, path-time graph,
   // Phase II), ms; 0: none. Same fallbacks; runs then depend on the machine's speed.
   double replan_budget_ms = 0.0;
+  // Liveness: standing before a bend, the comfort weights make a plan that waits until
+  // the horizon's end cheaper than one that enters the bend (the ref-speed term is weak
+  // against the centripetal one), and every replan waits again: the ego stood 3.1 s and
+  // crept 10 s at < 0.3 m/s 9 m before the U-turn with the road free (uturn net,
+  // departPos 50, departSpeed 0). At rest with no bound on the plan within
+  // start_free_road_m, it plans with a ref-speed weight of at least
+  // start_ref_speed_weight (sport's) until it moves at start_release_mps.
+  double start_speed_mps = 0.1;
+  double start_free_road_m = 10.0;
+  double start_ref_speed_weight = 1.0;
+  double start_release_mps = 2.0;
   double snapshot_period_s = 1.0;      // plans.csv / path_time.csv every this many seconds
   int speed_mode = kPlannerSpeedMode;
 };
@@ -79,6 +90,7 @@ class PlannerController final : public Controller {
   // Stop task from signals and <stop>s: the guide-line s where the front must rest.
   std::optional<double> stop_target(const ControlInput& input);
   void ensure_planner(const ControlInput& input, const std::optional<double>& stop_s);
+  void apply_start_weights(double speed_mps, double bound_ahead_m, SpeedWeights& weights);
 
   PlannerControllerOptions options_;
   SpeedLimits limits_;  // options_.limits with v_max capped by the vType's maxSpeed
@@ -92,6 +104,7 @@ class PlannerController final : public Controller {
   double yellow_decel_mps2_ = 4.0;  // the ego vType's decel: SUMO stops for yellow if that suffices
   PlanResult last_plan_;
   bool have_plan_ = false;
+  bool starting_ = false;  // apply_start_weights: pulling away from rest
   double last_plan_time_s_ = 0.0;
   double last_snapshot_time_s_ = -1e300;
 };

@@ -45,3 +45,20 @@ foreach(net overpass parallel)
     endif()
   endforeach()
 endforeach()
+
+# Liveness from rest before a bend (PlannerControllerOptions::start_ref_speed_weight):
+# comfort planning used to stand 3.1 s and creep at < 0.3 m/s, 84 m in 30 s; SUMO's
+# driver covers > 300 m.
+set(config ${topology_out}/curve-start.sumocfg)
+file(WRITE ${config}
+     "<configuration><input><net-file value=\"${PROJECT_SOURCE_DIR}/nets/uturn.net.xml\"/>"
+     "<route-files value=\"${topology_fixtures}/curve-start.rou.xml\"/></input></configuration>\n")
+set(out_dir ${CMAKE_BINARY_DIR}/smoke/liveness-curve-start)
+add_test(NAME liveness_curve_start_planner
+         COMMAND ${INLANE_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_summary.py
+                 --end 30 --max-stalled 0 --min-distance 250 --no-collisions --max-abs-ac ${INLANE_AC_MAX_CHECK}
+                 ${out_dir}
+                 -- $<TARGET_FILE:inlane> sim --config ${config} --controller planner --end 30 --out ${out_dir}
+                    -- --seed ${INLANE_SUMO_SEED})
+set_tests_properties(liveness_curve_start_planner PROPERTIES
+    LABELS smoke TIMEOUT 300 ENVIRONMENT SUMO_HOME=/usr/share/sumo)

@@ -290,6 +290,44 @@ TEST(PathTimeGraph, ACrossingCarThatGivesWayIsIgnoredUnlessAlreadyAcross) {
   EXPECT_FALSE(free_above(k.s_max[0]));
 }
 
+// Mutual wait: a car standing at its stop line that gives way to the ego (SUMO's link
+// priorities) while its front corner pokes into the ego's corridor at a tight junction.
+// Bounding the ego by it would have both wait for each other; waits_at_link lets the ego
+// go, as SUMO's junction model does (the major link goes first).
+TEST(PathTimeGraph, ACarWaitingAtItsLinkForTheEgoDoesNotHoldTheEgo) {
+  const GuideLine line = straight_line(200.0);
+  PredictedVehicle waiting{"waiting", 5.0, 1.8, {}, RightOfWay::Ego, std::nullopt};
+  for (int i = 0; i < kPoints; ++i) waiting.poses.push_back({i * kDt, 30.0, -0.5 - 2.5, kPi / 2});  // front at d = -0.5
+  const PathTimeGraph held = build_path_time_graph(line, {}, 0.0, 0.0, {waiting}, grid81());
+  EXPECT_NE(held.decisions[0].reason, DecisionReason::GivesWay);
+  EXPECT_FALSE(free_above(held.s_max[0]));  // both would wait
+  waiting.waits_at_link = true;
+  const PathTimeGraph goes = build_path_time_graph(line, {}, 0.0, 0.0, {waiting}, grid81());
+  EXPECT_EQ(goes.decisions[0].reason, DecisionReason::GivesWay);
+  for (int i = 0; i < kPoints; ++i) EXPECT_TRUE(free_above(goes.s_max[i])) << i;
+  // Without the right of way (equal or the other's priority) the flag does not apply.
+  waiting.right_of_way = RightOfWay::Unknown;
+  EXPECT_FALSE(free_above(build_path_time_graph(line, {}, 0.0, 0.0, {waiting}, grid81()).s_max[0]));
+}
+
+// The lanes say where a vehicle can meet the path (a crossing only in the conflict zone):
+// a footprint outside [block_from_s, block_to_s] never bounds s.
+TEST(PathTimeGraph, AFootprintOutsideItsBlockWindowNeverBlocks) {
+  const GuideLine line = straight_line(200.0);
+  PredictedVehicle standing = along_line(line, "standing", [](double) { return 40.0; }, [](double) { return 0.0; });
+  standing.block_from_s = 100.0;
+  const PathTimeGraph outside = build_path_time_graph(line, {}, 0.0, 5.0, {standing}, grid81());
+  EXPECT_EQ(outside.decisions[0].reason, DecisionReason::NeverInCorridor);
+  for (int i = 0; i < kPoints; ++i) EXPECT_TRUE(free_above(outside.s_max[i])) << i;
+  standing.block_from_s = 30.0;
+  standing.block_to_s = 50.0;
+  const PathTimeGraph inside = build_path_time_graph(line, {}, 0.0, 5.0, {standing}, grid81());
+  EXPECT_EQ(inside.decisions[0].decision, ObstacleDecision::Follow);
+  EXPECT_NEAR(inside.s_max[0], 40.0 - 2.5 - kBuffer, 0.2);
+  standing.block_to_s = 10.0;  // from > to: rejected, naming the fields
+  EXPECT_THROW(build_path_time_graph(line, {}, 0.0, 5.0, {standing}, grid81()), std::invalid_argument);
+}
+
 // A yield line (a stop line, a wait point inside the junction) replaces the buffer when
 // it lies before the car and the ego has not passed it; otherwise the buffer holds.
 TEST(PathTimeGraph, ARightOfWayYieldWaitsAtItsYieldLine) {
