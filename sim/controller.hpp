@@ -53,7 +53,11 @@ class Controller {
 class SumoController final : public Controller {
  public:
   const char* name() const override { return "sumo"; }
-  ControlOutput control(const ControlInput&) override { return {}; }
+  ControlOutput control(const ControlInput&) override {
+    ControlOutput out;
+    out.held_by = "sumo";  // SUMO's own driver decides (stall log)
+    return out;
+  }
 };
 
 }  // namespace inlane::sim
