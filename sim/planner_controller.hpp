@@ -63,11 +63,13 @@ struct PlannerControllerOptions {
   // the horizon's end cheaper than one that enters the bend (the ref-speed term is weak
   // against the centripetal one), and every replan waits again: the ego stood 3.1 s and
   // crept 10 s at < 0.3 m/s 9 m before the U-turn with the road free (uturn net,
-  // departPos 50, departSpeed 0). At rest with no bound on the plan within
-  // start_free_road_m, it plans with a ref-speed weight of at least
-  // start_ref_speed_weight (sport's) until it moves at start_release_mps.
+  // departPos 50, departSpeed 0); behind a standing car it stayed 5 m short of its
+  // bound (10 m behind the car, where SUMO's driver closes up to its minGap). At rest
+  // with room to move (no bound on the plan within start_free_road_m), it plans with a
+  // ref-speed weight of at least start_ref_speed_weight (sport's) until it moves at
+  // start_release_mps.
   double start_speed_mps = 0.1;
-  double start_free_road_m = 10.0;
+  double start_free_road_m = 1.0;
   double start_ref_speed_weight = 1.0;
   double start_release_mps = 2.0;
   double snapshot_period_s = 1.0;      // plans.csv / path_time.csv every this many seconds
