@@ -173,6 +173,7 @@ RunSummary run_closed_loop(const ClosedLoopOptions& options, Controller& control
         summary.guide_line_builds = guide.builds();
         summary.guide_line_ms_max = guide.max_build_ms();
       }
+      const std::optional<double> previous_command = last_command;
       if (last_command && std::abs(world.ego.speed_mps - *last_command) > kClipTolerance_mps)
         ++summary.sumo_clipped_steps;
 
@@ -214,7 +215,9 @@ RunSummary run_closed_loop(const ClosedLoopOptions& options, Controller& control
       const double odometer = libsumo::Vehicle::getDistance(options.ego_id);
       metrics->add_distance(std::max(0.0, odometer - last_odometer));
       last_odometer = odometer;
-      const bool stalled = world.ego.speed_mps < kStallSpeedMps && stand_reason(world, relations, guide.ego_s()).empty();
+      const bool sumo_held = previous_command && *previous_command > world.ego.speed_mps + 0.01;
+      const bool stalled =
+          world.ego.speed_mps < kStallSpeedMps && stand_reason(world, relations, guide.ego_s(), sumo_held).empty();
       stall_log.add(stalled, t, summary.step_s, row.s, row.x, row.y, command.held_by, command.bound_ahead_m);
       progress.update(t, row.s, row.v, row.rung);
     }

@@ -26,7 +26,9 @@ bool foe_holds_at_junction(const NeighbourRelations& relations, const WorldSnaps
 
 }  // namespace
 
-std::string stand_reason(const WorldSnapshot& world, const NeighbourRelations& relations, double ego_s) {
+std::string stand_reason(const WorldSnapshot& world, const NeighbourRelations& relations, double ego_s,
+                         bool sumo_held) {
+  if (sumo_held) return "sumo_rules";
   if (world.leader_gap_m >= 0.0 && world.leader_gap_m <= kStallExcuseRangeM) return "leader";
   for (const auto& signal : world.signals)
     if (signal.distance_m <= kStallExcuseRangeM) return "signal";

@@ -20,7 +20,10 @@ constexpr double kFoeLookaheadS = 3.0;  // a priority foe this many seconds from
 
 // Why the ego may stand this step (empty: nothing, it is stalled if it stands).
 // ego_s: its front on the guide line (relations.yield_line_s is in the same s).
-std::string stand_reason(const WorldSnapshot& world, const NeighbourRelations& relations, double ego_s);
+// sumo_held: the last command was faster than SUMO then drove (its safe speed or junction
+// model, which stay on for the ego, kept it at rest: SUMO's driver would wait too).
+std::string stand_reason(const WorldSnapshot& world, const NeighbourRelations& relations, double ego_s,
+                         bool sumo_held = false);
 
 struct StallRecord {
   double t_start_s = 0.0;
