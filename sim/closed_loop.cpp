@@ -30,7 +30,7 @@ double seconds_since(Clock::time_point start) {
 SpeedEnvelope make_envelope(const GuideLineTracker& guide, const ClosedLoopOptions& options) {
   SpeedEnvelopeOptions envelope_options;
   envelope_options.decel_mps2 = options.envelope_decel_mps2;
-  return SpeedEnvelope(curvature_of(guide.line()), guide.line().length(), options.limits,
+  return SpeedEnvelope(guide.planning_curvature(), guide.line().length(), options.limits,
                        guide.speed_limit_zones(), envelope_options);
 }
 
@@ -175,6 +175,7 @@ RunSummary run_closed_loop(const ClosedLoopOptions& options, Controller& control
       row.v = world.ego.speed_mps;
       row.a = world.ego.accel_mps2;
       row.kappa = guide.line().kappa(guide.ego_s());
+      row.kappa_lane = guide.ego_lane_kappa();
       row.speed_limit = guide.speed_limit_at(guide.ego_s());
       row.v_envelope = envelope.empty() ? kNoValue : envelope.speed(guide.ego_s());
       if (world.leader_gap_m >= 0.0) {

@@ -17,6 +17,10 @@ namespace inlane::sim {
 struct PhaseOneOptions {
   double knot_spacing_m = 8.0;    // knots along the lanes (corners stay knots)
   double max_deviation_m = 0.1;   // each knot moves at most this far
+  // Denser knots where the lanes turn fast (planner/knots.hpp): at most this heading
+  // change per knot interval, knots no closer than knot_min_spacing_m; coarse arcs refined.
+  double knot_max_turn_rad = 0.15;
+  double knot_min_spacing_m = 1.0;
 };
 
 struct ClosedLoopOptions {

@@ -75,6 +75,9 @@ void GuideLineTracker::rebuild(const EgoState& ego, const LaneChain& chain) {
   }
   lanes_ = std::move(lanes);
   line_ = std::move(line);
+  lane_curvature_ = polyline_curvature(lanes_.path.points());
+  planning_curvature_ = std::make_shared<const CurvatureEnvelope>(curvature_of(line_), line_.length(),
+                                                                  lane_curvature_on_line(), options_.lane_envelope);
   ego_lane_index_ = 0;
   ++builds_;
   last_build_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -107,12 +110,40 @@ bool GuideLineTracker::update(const EgoState& ego) {
   const FrenetPoint f = line_.project(ego.x, ego.y, hint);
   ego_s_ = f.s;
   ego_d_ = f.d;
+  ego_path_s_ = path_s.value_or(f.s);
   return rebuilt;
 }
 
 double GuideLineTracker::line_s_of_path_s(double path_s) const {
   const Point2 p = lanes_.path.point_at(path_s);
   return line_.project(p.x, p.y, path_s).s;
+}
+
+std::vector<CurvatureSpan> GuideLineTracker::lane_curvature_on_line() const {
+  std::vector<CurvatureSpan> out;
+  out.reserve(lane_curvature_.size());
+  // Spans tile the path: each boundary is projected once, hinted by the last one (guide
+  // and path arc lengths drift apart along a curvy road).
+  double offset_m = 0.0;  // line s - path s at the last boundary
+  double last_path_s = -1.0, last_line_s = 0.0;
+  const auto to_line = [&](double path_s) {
+    if (path_s == last_path_s) return last_line_s;
+    const Point2 p = lanes_.path.point_at(path_s);
+    last_line_s = line_.project(p.x, p.y, std::max(0.0, path_s + offset_m)).s;
+    last_path_s = path_s;
+    offset_m = last_line_s - path_s;
+    return last_line_s;
+  };
+  for (const CurvatureSpan& span : lane_curvature_) {
+    const double begin = to_line(span.s_begin_m);
+    out.push_back({begin, std::max(begin, to_line(span.s_end_m)), span.kappa});
+  }
+  return out;
+}
+
+CurvatureFunction GuideLineTracker::planning_curvature() const {
+  if (!planning_curvature_) return curvature_of(line_);
+  return curvature_function(planning_curvature_);
 }
 
 std::optional<double> GuideLineTracker::s_of(const std::string& lane_id, double lane_pos_m) const {

@@ -3,11 +3,14 @@
 // sequence and reused until the sequence changes (lane change, reroute) or the ego
 // nears its end. Both controllers use the same tracker, so metrics use the same line.
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "planner/curvature_envelope.hpp"
 #include "planner/guide_line.hpp"
+#include "planner/lane_curvature.hpp"
 #include "planner/smoother_problem.hpp"
 #include "planner/speed_limits.hpp"
 #include "sim/lane_sequence.hpp"
@@ -27,6 +30,9 @@ struct GuideLineTrackerOptions {
   double start_chunk_m = 25.0;
   // Spacing of the straight continuation added where the lanes end.
   double extension_step_m = 5.0;
+  // Phase II's curvature: the envelope of the guide line's and the lanes' (see
+  // planning_curvature()).
+  CurvatureEnvelopeOptions lane_envelope;
 };
 
 // Phase I: a centre-line polyline (dense or sparse) to a smoothed guide line, its first
@@ -56,6 +62,14 @@ class GuideLineTracker {
   // Speed-limit zones of the lanes, in line() arc length.
   std::vector<SpeedLimitZone> speed_limit_zones() const;
   double speed_limit_at(double s) const;
+  // Curvature of the lane shapes (planner/lane_curvature.hpp) in lanes().path arc length,
+  // and at the ego's lane position: what SUMO's drawing of the lanes makes it feel.
+  const std::vector<CurvatureSpan>& lane_curvature() const { return lane_curvature_; }
+  double ego_lane_kappa() const { return curvature_at(lane_curvature_, ego_path_s_); }
+  // What Phase II plans with on line(): a smooth envelope of |kappa| of the line and of
+  // the lanes within a window (planner/curvature_envelope.hpp), so that the lateral limit
+  // holds on the lanes as SUMO draws them too. Valid until the next rebuild's line.
+  CurvatureFunction planning_curvature() const;
 
   int builds() const { return builds_; }
   double last_build_ms() const { return last_build_ms_; }
@@ -69,6 +83,8 @@ class GuideLineTracker {
   void rebuild(const EgoState& ego, const LaneChain& chain);
   // Polyline arc length -> guide-line arc length, by projection.
   double line_s_of_path_s(double path_s) const;
+  // lane_curvature_ in line() arc length (span ends projected onto the line).
+  std::vector<CurvatureSpan> lane_curvature_on_line() const;
 
   GuideLineTrackerOptions options_;
   GuideLineBuilder builder_;
@@ -78,6 +94,9 @@ class GuideLineTracker {
   int ego_lane_index_ = 0;
   double ego_s_ = 0.0;
   double ego_d_ = 0.0;
+  double ego_path_s_ = 0.0;  // front bumper arc length on lanes_.path
+  std::vector<CurvatureSpan> lane_curvature_;
+  std::shared_ptr<const CurvatureEnvelope> planning_curvature_;
   double route_offset_m_ = 0.0;
   bool road_ends_ = false;
   int builds_ = 0;

@@ -19,6 +19,13 @@ double rms(const std::vector<double>& values) {
   return std::sqrt(sum / static_cast<double>(values.size()));
 }
 
+// Time with |value| above limit, one step per row.
+double seconds_over(const std::vector<double>& values, double limit, double step_s) {
+  int over = 0;
+  for (double value : values) over += std::abs(value) > limit ? 1 : 0;
+  return over * step_s;
+}
+
 }  // namespace
 
 double time_to_collision(double gap_m, double speed_mps, double leader_speed_mps) {
@@ -42,11 +49,13 @@ MetricsAccumulator::MetricsAccumulator(double ac_limit_mps2, double step_s)
 StepRow MetricsAccumulator::add(StepRow row) {
   row.jerk = a_.empty() ? 0.0 : (row.a - a_.back()) / step_s_;
   row.ac = row.v * row.v * row.kappa;
+  row.ac_lane = row.v * row.v * row.kappa_lane;
   if (a_.empty()) first_t_ = row.t;
   last_t_ = row.t;
   a_.push_back(row.a);
   jerk_.push_back(row.jerk);
   ac_.push_back(row.ac);
+  ac_lane_.push_back(row.ac_lane);
   if (row.rung != "sumo") solve_ms_.push_back(row.solve_ms);
   if (std::isfinite(row.gap)) min_gap_ = std::min(min_gap_.value_or(row.gap), row.gap);
   if (std::isfinite(row.ttc)) min_ttc_ = std::min(min_ttc_.value_or(row.ttc), row.ttc);
@@ -70,9 +79,10 @@ RunMetrics MetricsAccumulator::summary() const {
   m.rms_jerk = rms(jerk_);
   m.max_abs_ac = max_abs(ac_);
   m.rms_ac = rms(ac_);
-  int over = 0;
-  for (double ac : ac_) over += std::abs(ac) > ac_limit_mps2_ ? 1 : 0;
-  m.seconds_over_ac = over * step_s_;
+  m.seconds_over_ac = seconds_over(ac_, ac_limit_mps2_, step_s_);
+  m.max_abs_ac_lane = max_abs(ac_lane_);
+  m.rms_ac_lane = rms(ac_lane_);
+  m.seconds_over_ac_lane = seconds_over(ac_lane_, ac_limit_mps2_, step_s_);
   m.min_gap_m = min_gap_;
   m.min_ttc_s = min_ttc_;
   m.rung_counts = rung_counts_;

@@ -23,6 +23,10 @@ struct RunMetrics {
   double max_abs_ac = 0.0;
   double rms_ac = 0.0;
   double seconds_over_ac = 0.0;  // time with |ac| above the limit
+  // The same on the lane shapes (StepRow::ac_lane)
+  double max_abs_ac_lane = 0.0;
+  double rms_ac_lane = 0.0;
+  double seconds_over_ac_lane = 0.0;
   std::optional<double> min_gap_m;  // none: never had a leader
   std::optional<double> min_ttc_s;  // none: never closing in on a leader
   std::map<std::string, int> rung_counts;
@@ -40,7 +44,8 @@ class MetricsAccumulator {
   // ac_limit_mps2: the a_c,max used for seconds_over_ac; step_s: SUMO's step length.
   MetricsAccumulator(double ac_limit_mps2, double step_s);
 
-  // Fills row.jerk (from the previous row's a) and row.ac (v^2 kappa), records the row
+  // Fills row.jerk (from the previous row's a), row.ac (v^2 kappa) and row.ac_lane
+  // (v^2 kappa_lane), records the row
   // and returns the completed row.
   StepRow add(StepRow row);
   void add_solver_ms(double ms) { solver_ms_.push_back(ms); }
@@ -55,7 +60,7 @@ class MetricsAccumulator {
   double ac_limit_mps2_;
   double step_s_;
   double distance_m_ = 0.0;
-  std::vector<double> a_, jerk_, ac_, solve_ms_, solver_ms_;
+  std::vector<double> a_, jerk_, ac_, ac_lane_, solve_ms_, solver_ms_;
   std::optional<double> min_gap_, min_ttc_;
   std::map<std::string, int> rung_counts_;
   std::map<std::string, int> status_counts_;

@@ -11,6 +11,9 @@ GuideLineBuilder phase_one_builder(const PhaseOneOptions& options) {
   return [options](const std::vector<Point2>& polyline, const std::optional<SmootherStartPose>& start) {
     KnotSettings knot_settings;
     knot_settings.spacing_m = options.knot_spacing_m;
+    knot_settings.max_turn_per_knot_rad = options.knot_max_turn_rad;
+    knot_settings.min_spacing_m = options.knot_min_spacing_m;
+    knot_settings.round_coarse_arcs = true;
     const std::vector<Point2> knots = prepare_knots(polyline, knot_settings);
     SmootherSettings settings;
     settings.max_deviation_m = options.max_deviation_m;

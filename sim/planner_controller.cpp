@@ -137,7 +137,9 @@ void PlannerController::ensure_planner(const ControlInput& input, const std::opt
                      options_.stop_zone_speed_mps});
   SpeedPlannerSettings settings;
   settings.ac_margin_mps2 = std::max(settings.ac_margin_mps2, options_.ac_margin_mps2);
-  planner_ = std::make_unique<SpeedPlanner>(input.guide.line(), settings, zones);
+  // The guide line's and the lanes' curvature (the lateral limit holds on both).
+  planner_ = std::make_unique<SpeedPlanner>(input.guide.planning_curvature(), input.guide.line().length(), settings,
+                                            zones);
   planner_stop_s_ = stop_s;
   // A new planner has no plan to warm-start from; s is the same only on the same line.
   if (input.line_rebuilt) have_plan_ = false;

@@ -77,6 +77,7 @@ SuiteRow read_suite_row(const SuiteRun& run, const std::filesystem::path& suite_
   row.distance_m = number_or_missing(summary, "distance_m");
   row.max_abs_ac = number_or_missing(summary, "max_abs_ac");
   row.seconds_over_ac = number_or_missing(summary, "seconds_over_ac");
+  row.max_abs_ac_lane = number_or_missing(summary, "max_abs_ac_lane");
   row.rms_jerk = number_or_missing(summary, "rms_jerk");
   row.max_abs_jerk = number_or_missing(summary, "max_abs_jerk");
   row.max_a = number_or_missing(summary, "max_a");
@@ -105,7 +106,7 @@ std::string summary_csv(const std::vector<SuiteRow>& rows) {
   std::ostringstream out;
   out << "scenario,controller,preset,complete,reason,travel_time_s,distance_m,max_abs_ac,"
          "seconds_over_ac,rms_jerk,max_abs_jerk,max_a,min_a,min_gap_m,collisions,"
-         "solve_ms_p50,solve_ms_p99,not_optimal_pct,sumo_clipped_steps,realtime_factor,run_dir\n";
+         "solve_ms_p50,solve_ms_p99,not_optimal_pct,sumo_clipped_steps,realtime_factor,max_abs_ac_lane,run_dir\n";
   for (const auto& r : rows) {
     std::string reason = r.reason;
     std::replace(reason.begin(), reason.end(), ',', ';');
@@ -117,7 +118,7 @@ std::string summary_csv(const std::vector<SuiteRow>& rows) {
         << ',' << format(r.min_gap_m) << ',' << (r.has_metrics ? std::to_string(r.collisions) : "")
         << ',' << format(r.solve_ms_p50, 3) << ',' << format(r.solve_ms_p99, 3) << ','
         << format(r.not_optimal_pct, 2) << ',' << (r.has_metrics ? std::to_string(r.sumo_clipped_steps) : "")
-        << ',' << format(r.realtime_factor, 1) << ',' << r.run_dir << '\n';
+        << ',' << format(r.realtime_factor, 1) << ',' << format(r.max_abs_ac_lane, 3) << ',' << r.run_dir << '\n';
   }
   return out.str();
 }
@@ -146,7 +147,8 @@ std::string report_markdown(const std::vector<SuiteRow>& rows, const ReportConte
       << "- machine: " << context.machine << "\n"
       << "- lateral limit a_c,max = " << format(context.a_c_max, 1)
       << " m/s²; physics metrics are deterministic (fixed seeds), timings are this machine's.\n\n"
-      << "Columns: travel time; max |a_c| = max |v²κ| on the smoothed guide line; seconds "
+      << "Columns: travel time; max |a_c| = max |v²κ| on the smoothed guide line / on the "
+         "lane shapes as SUMO draws them (a vertex's turn spread over its half segments); seconds "
          "with |a_c| over the limit; RMS and max |jerk|; max and min longitudinal a; min gap "
          "to the leader (bumper to bumper); SUMO collisions; planner solve time p50 / p99 per "
          "step; planned steps whose plan is not Ipopt's optimum (a budget stop's feasible "
@@ -160,7 +162,7 @@ std::string report_markdown(const std::vector<SuiteRow>& rows, const ReportConte
       scenarios.push_back(r.scenario);
   for (const auto& scenario : scenarios) {
     out << "\n## " << scenario << "\n\n"
-        << "| controller | preset | travel time [s] | max \\|ac\\| [m/s²] | over limit [s] | "
+        << "| controller | preset | travel time [s] | max \\|ac\\| guide / lanes [m/s²] | over limit [s] | "
            "RMS jerk [m/s³] | max \\|jerk\\| [m/s³] | max a [m/s²] | min a [m/s²] | "
            "min gap [m] | collisions | solve p50 / p99 [ms] | not optimal [%] | SUMO clipped [steps] | "
            "real-time factor | status |\n"
@@ -172,7 +174,7 @@ std::string report_markdown(const std::vector<SuiteRow>& rows, const ReportConte
       std::replace(status.begin(), status.end(), '\n', ' ');
       const bool planner = r.controller != "sumo";
       out << "| [" << r.controller << "](" << r.run_dir << ") | " << (r.preset.empty() ? "–" : r.preset)
-          << " | " << cell(r.travel_time_s, 1) << " | " << cell(r.max_abs_ac) << " | "
+          << " | " << cell(r.travel_time_s, 1) << " | " << cell(r.max_abs_ac) << " / " << cell(r.max_abs_ac_lane) << " | "
           << cell(r.seconds_over_ac, 1) << " | " << cell(r.rms_jerk) << " | " << cell(r.max_abs_jerk)
           << " | " << cell(r.max_a) << " | " << cell(r.min_a) << " | " << cell(r.min_gap_m, 1) << " | "
           << (r.has_metrics ? std::to_string(r.collisions) : "–") << " | "

@@ -44,6 +44,9 @@ nlohmann::json to_json(const RunSummary& s) {
   j["max_abs_ac"] = finite(m.max_abs_ac);
   j["rms_ac"] = finite(m.rms_ac);
   j["seconds_over_ac"] = finite(m.seconds_over_ac);
+  j["max_abs_ac_lane"] = finite(m.max_abs_ac_lane);
+  j["rms_ac_lane"] = finite(m.rms_ac_lane);
+  j["seconds_over_ac_lane"] = finite(m.seconds_over_ac_lane);
   j["min_gap_m"] = number_or_null(m.min_gap_m);
   j["min_ttc_s"] = number_or_null(m.min_ttc_s);
   j["collisions"] = s.collisions;

@@ -20,12 +20,13 @@ import sys
 # Contract of issue 7: summary keys and the per-step columns, in order.
 SUMMARY_KEYS = [
     "complete", "reason", "travel_time_s", "distance_m", "max_abs_a", "rms_a",
-    "max_abs_jerk", "rms_jerk", "max_abs_ac", "rms_ac", "seconds_over_ac", "min_gap_m",
+    "max_abs_jerk", "rms_jerk", "max_abs_ac", "rms_ac", "seconds_over_ac",
+    "max_abs_ac_lane", "rms_ac_lane", "seconds_over_ac_lane", "min_gap_m",
     "min_ttc_s", "collisions", "rung_counts", "solve_ms_p50", "solve_ms_p99",
     "solve_ms_max", "steps", "wall_s", "realtime_factor",
 ]
 STEP_COLUMNS = [
-    "t", "s", "x", "y", "v", "a", "jerk", "kappa", "ac", "speed_limit", "v_envelope",
+    "t", "s", "x", "y", "v", "a", "jerk", "kappa", "ac", "ac_lane", "speed_limit", "v_envelope",
     "gap", "ttc", "rung", "solve_ms",
 ]
 # Without a leader there is no gap or time to collision: these may be null.
@@ -49,6 +50,9 @@ def parse_args(argv):
                         help="SUMO step length in s (tolerance for --end), default 0.1")
     parser.add_argument("--max-abs-ac", type=float,
                         help="fail unless summary max_abs_ac <= this (m/s^2)")
+    parser.add_argument("--max-abs-ac-lane", type=float,
+                        help="fail unless summary max_abs_ac_lane (a_c on the lane shapes "
+                             "as SUMO draws them) <= this (m/s^2)")
     parser.add_argument("--exceeds-ac", type=float,
                         help="fail unless summary max_abs_ac > this (m/s^2)")
     parser.add_argument("--no-collisions", action="store_true",
@@ -116,8 +120,8 @@ def collision_count(value):
 
 
 def read_steps(path, failures, stop_point=None):
-    """Returns (last t, max |ac|, rows, closest distance to stop_point while at rest) from
-    steps.csv, or None when unreadable."""
+    """Returns (last t, max |ac|, rows, closest distance to stop_point while at rest,
+    max |ac_lane|) from steps.csv, or None when unreadable."""
     try:
         with open(path, newline="", encoding="utf-8") as f:
             reader = csv.reader(f)
@@ -130,7 +134,7 @@ def read_steps(path, failures, stop_point=None):
                 failures.append(f"{path}: header {','.join(header)} does not start with "
                                 f"{','.join(STEP_COLUMNS)}")
                 return None
-            last_t, max_ac, rows, rest_m = None, 0.0, 0, math.inf
+            last_t, max_ac, rows, rest_m, max_ac_lane = None, 0.0, 0, math.inf, 0.0
             for line_number, row in enumerate(reader, start=2):
                 if len(row) != len(header):
                     failures.append(f"{path}:{line_number}: {len(row)} fields, "
@@ -154,9 +158,11 @@ def read_steps(path, failures, stop_point=None):
                         last_t = value
                     elif name == "ac":
                         max_ac = max(max_ac, abs(value))
+                    elif name == "ac_lane":
+                        max_ac_lane = max(max_ac_lane, abs(value))
                 if stop_point is not None and values["v"] <= STOP_SPEED:
                     rest_m = min(rest_m, math.dist(stop_point, (values["x"], values["y"])))
-            return last_t, max_ac, rows, rest_m
+            return last_t, max_ac, rows, rest_m, max_ac_lane
     except FileNotFoundError:
         failures.append(f"{path}: missing")
     except UnicodeDecodeError as error:
@@ -211,6 +217,7 @@ def check(args, exit_status):
         if args.exceeds_ac is not None and not max_ac > args.exceeds_ac:
             failures.append(f"max_abs_ac = {max_ac:g} m/s^2 does not exceed "
                             f"{args.exceeds_ac:g} (the comparison shows nothing)")
+    check_ac_lane(args, summary, summary_path, steps, failures)
     if args.min_distance is not None:
         distance = summary.get("distance_m")
         if not isinstance(distance, (int, float)) or not distance >= args.min_distance:
@@ -237,22 +244,47 @@ def check(args, exit_status):
     return failures
 
 
+def check_ac_lane(args, summary, summary_path, steps, failures):
+    """max_abs_ac_lane: a number, agreeing with steps.csv, within --max-abs-ac-lane."""
+    value = summary.get("max_abs_ac_lane")
+    if not isinstance(value, (int, float)) or isinstance(value, bool):
+        failures.append(f"{summary_path}: 'max_abs_ac_lane' is {value!r}, expected a number")
+        return
+    if steps is not None and steps[2] > 0 and \
+            abs(steps[4] - value) > CSV_TOLERANCE + 1e-3 * abs(value):
+        failures.append(f"max_abs_ac_lane = {value:g} in summary.json but max |ac_lane| = "
+                        f"{steps[4]:g} in steps.csv")
+    if args.max_abs_ac_lane is not None and not value <= args.max_abs_ac_lane:
+        failures.append(f"max_abs_ac_lane = {value:g} m/s^2 exceeds {args.max_abs_ac_lane:g} "
+                        "(lateral acceleration on the lane shapes)")
+
+
 def self_test():
     """Checks the checker on fabricated runs: a good one passes, each defect is caught."""
     import tempfile
     good_summary = {key: 1.0 for key in SUMMARY_KEYS}
     good_summary.update(complete=False, reason="end time reached", max_abs_ac=1.9,
+                        max_abs_ac_lane=1.95,
                         collisions=0, rung_counts={"ipopt": 200}, min_gap_m=None)
     good_summary.update(distance_m=200.0)
     # 10 m/s for 20 s along the x axis, s = x; one row to edit at t = 10 s (x = 100 m).
-    rows = [f"{i / 10:.1f},{i:.1f},{i:.1f},0,10,0,0,0.01,{1.9 if i == 7 else 1.0},30,20,,,"
+    rows = [f"{i / 10:.1f},{i:.1f},{i:.1f},0,10,0,0,0.01,{1.9 if i == 7 else 1.0},"
+            f"{1.95 if i == 8 else 1.0},30,20,,,"
             f"ipopt,2.5" for i in range(201)]
 
     def rest_at_100(r):
         return r[:100] + [r[100].replace(",0,10,0,0,", ",0,0.05,0,0,")] + r[101:]
 
     cases = [  # name, summary text edit, rows edit, extra args, should pass
-        ("good", None, None, ["--max-abs-ac", "2.05", "--no-collisions"], True),
+        ("good", None, None, ["--max-abs-ac", "2.05", "--max-abs-ac-lane", "2.05",
+                              "--no-collisions"], True),
+        ("ac on the lanes over the bound", None, None, ["--max-abs-ac", "2.05",
+                                                         "--max-abs-ac-lane", "1.9"], False),
+        ("ac_lane disagrees with steps", lambda s: s.replace('"max_abs_ac_lane": 1.95',
+                                                             '"max_abs_ac_lane": 1.0'), None,
+         [], False),
+        ("ac_lane missing", lambda s: s.replace('"max_abs_ac_lane"', '"max_ac_lane"'), None,
+         [], False),
         ("end not reached", None, lambda r: r[:150], [], False),
         ("complete though short", lambda s: s.replace('"complete": false', '"complete": true'),
          lambda r: r[:150], [], True),

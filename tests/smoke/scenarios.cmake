@@ -3,7 +3,8 @@
 #    without errors; the ego departs by t = 1 s and arrives.
 #  - smoke_<name>_<controller> (label smoke): one `inlane sim` run plus
 #    tests/smoke/check_summary.py on its summary.json / steps.csv. Planner runs must be
-#    collision-free with |ac| <= a_c,max + 0.05; the SUMO baseline on uturn must exceed
+#    collision-free with |ac| <= a_c,max + 0.05 on the guide line and on the
+#    lane shapes (ac_lane); the SUMO baseline on uturn must exceed
 #    a_c,max; uturn-stop must stop at s = 130 m, signal must get past the light once it
 #    is green, uturn-lead and scurve-traffic must come close to their traffic. End times are short so that the whole smoke suite takes a few minutes.
 set(INLANE_PYTHON /usr/bin/python3)
@@ -72,7 +73,8 @@ foreach(entry ${INLANE_SCENARIOS})
     set(out_dir ${CMAKE_BINARY_DIR}/smoke/${scenario}-${controller})
     set(checks --end ${end_s} ${INLANE_TASK_CHECKS_${scenario}})
     if(controller STREQUAL "planner")
-      list(APPEND checks --no-collisions --max-abs-ac ${INLANE_AC_MAX_CHECK})
+      list(APPEND checks --no-collisions --max-abs-ac ${INLANE_AC_MAX_CHECK}
+                         --max-abs-ac-lane ${INLANE_AC_MAX_CHECK})
     elseif(scenario STREQUAL "uturn")
       list(APPEND checks --exceeds-ac ${INLANE_AC_MAX})
     endif()

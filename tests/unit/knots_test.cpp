@@ -9,6 +9,8 @@
 #include <stdexcept>
 
 #include "planner/guide_line_smoother.hpp"
+#include "planner/lane_curvature.hpp"
+#include "tests/fixtures/arc_road.hpp"
 #include "tests/fixtures/uturn.hpp"
 
 namespace inlane {
@@ -102,6 +104,114 @@ TEST(Knots, WithoutSpacingThePointsAreTheKnots) {
   ASSERT_EQ(knots.size(), 3u);  // duplicates merged, the end point kept exactly
   EXPECT_DOUBLE_EQ(knots[1].x, 1.0);
   EXPECT_DOUBLE_EQ(knots[2].y, 1.0000001);
+}
+
+// The loop's knot settings (sim/phase_one_builder.cpp): 8 m, denser where the lane turns.
+KnotSettings curvature_knots() {
+  KnotSettings settings;
+  settings.spacing_m = 8.0;
+  settings.max_turn_per_knot_rad = 0.15;
+  settings.min_spacing_m = 1.0;
+  settings.round_coarse_arcs = true;
+  return settings;
+}
+
+// A road with a left arc of radius 10 m turning by turn_rad between two 40 m straights,
+// drawn as OSM does: one vertex per straight's end and the arc cut into `chords` chords.
+std::vector<Point2> coarse_arc(double turn_rad, int chords) {
+  const double radius = 10.0, straight = 40.0, arc = radius * turn_rad;
+  const fixtures::ArcRoad road({{straight, 0.0}, {arc, 1.0 / radius}, {straight, 0.0}});
+  std::vector<Point2> points;
+  for (int k = 0; k <= chords; ++k) {
+    const auto p = road.at(straight + arc * k / chords);
+    points.push_back({p.x, p.y});
+  }
+  const auto end = road.at(road.length());
+  points.insert(points.begin(), Point2{0.0, 0.0});
+  points.push_back({end.x, end.y});
+  return points;
+}
+
+struct ArcCheck {
+  double peak_kappa = 0.0;          // on the whole guide line
+  double worst_inside_error = 0.0;  // |kappa - 0.1| on the middle half of the arc
+  double worst_vertex_offset = 0.0;  // of the lane's vertices from the guide line
+};
+
+ArcCheck smooth_and_check(const std::vector<Point2>& lane, double arc_begin_s, double arc_end_s) {
+  const SmoothResult result = smooth_guide_line(prepare_knots(lane, curvature_knots()));
+  EXPECT_TRUE(result.ok()) << result.message;
+  EXPECT_LE(result.max_deviation_m, 0.1 + 1e-6);  // the paper's bound stays
+  ArcCheck check;
+  const GuideLine& line = result.line;
+  for (double s = 0.0; s <= line.length(); s += 0.05) check.peak_kappa = std::max(check.peak_kappa, std::abs(line.kappa(s)));
+  const double quarter = 0.25 * (arc_end_s - arc_begin_s);
+  for (double s = arc_begin_s + quarter; s <= arc_end_s - quarter; s += 0.05)
+    check.worst_inside_error = std::max(check.worst_inside_error, std::abs(line.kappa(s) - 0.1));
+  for (const Point2& p : lane) check.worst_vertex_offset = std::max(check.worst_vertex_offset, std::abs(line.project(p.x, p.y).d));
+  return check;
+}
+
+TEST(Knots, CoarseArcOf108DegreesGivesTheRoadsCurvature) {
+  // 108 degrees of radius 10 m in two chords of 9.08 m (issue 11: knots 9 m apart gave a
+  // peak of 0.112).
+  const double turn = 108.0 * 3.14159265358979323846 / 180.0;
+  const ArcCheck check = smooth_and_check(coarse_arc(turn, 2), 40.0, 40.0 + 10.0 * turn);
+  EXPECT_NEAR(check.peak_kappa, 0.1, 0.005);
+  EXPECT_LT(check.worst_inside_error, 0.005);
+  EXPECT_LT(check.worst_vertex_offset, 0.1 + 1e-6);
+}
+
+TEST(Knots, CoarseUturnGivesTheRoadsCurvature) {
+  // A 10 m U-turn drawn by four chords of 45 degrees (7.65 m).
+  const double turn = 3.14159265358979323846;
+  const ArcCheck check = smooth_and_check(coarse_arc(turn, 4), 40.0, 40.0 + 10.0 * turn);
+  EXPECT_NEAR(check.peak_kappa, 0.1, 0.005);
+  EXPECT_LT(check.worst_inside_error, 0.005);
+  EXPECT_LT(check.worst_vertex_offset, 0.1 + 1e-6);
+}
+
+TEST(Knots, DenseUturnTracksTheArcWithCurvatureKnots) {
+  // The SUMO-like dense U-turn: with 8 m knots the guide line's curvature ramps down
+  // metres before the lane's; knots by curvature keep it on the road's 0.1 in the arc.
+  const auto line = fixtures::uturn_line();
+  const ArcCheck check = smooth_and_check(sumo_like_uturn(), line.arc_start_s(), line.arc_end_s());
+  // The road's curvature jumps from 0 to 0.1 at the arc's ends; a C2 line within 0.1 m of
+  // knots 1.5 m apart overshoots there by a few per cent (0.1053 here), not inside.
+  EXPECT_NEAR(check.peak_kappa, 0.1, 0.006);
+  EXPECT_LT(check.worst_inside_error, 0.005);
+}
+
+TEST(Knots, CurvatureKnotsAreDenseInTheArcOnlyAndCornersStay) {
+  const auto knots = prepare_knots(sumo_like_uturn(), curvature_knots());
+  const auto line = fixtures::uturn_line();
+  int in_arc = 0;
+  for (const Point2& k : knots) {
+    const auto nearest = line.at(line.arc_start_s() + 15.0);  // the arc's middle
+    if (std::hypot(k.x - nearest.x, k.y - nearest.y) < 10.0) ++in_arc;
+  }
+  EXPECT_GE(in_arc, 10);  // 1.5 m apart in the arc (0.15 rad at radius 10), 8 m on the straights
+  EXPECT_LE(knots.size(), 60u);
+  // The L keeps its corner with the curvature settings too (a single turn, no arc).
+  std::vector<Point2> l_shape = {{0, 0}, {50, 0}, {50, 50}};
+  const auto corner = prepare_knots(l_shape, curvature_knots());
+  bool kept = false;
+  for (const Point2& k : corner) kept = kept || (std::abs(k.x - 50.0) < 1e-9 && std::abs(k.y) < 1e-9);
+  EXPECT_TRUE(kept);
+}
+
+TEST(Knots, RefinedCoarseArcLiesOnTheCircleAndStraightsStayStraight) {
+  const auto lane = coarse_arc(3.14159265358979323846, 4);
+  const auto refined = refine_coarse_arcs(lane);
+  EXPECT_GT(refined.size(), lane.size() + 8);
+  for (const Point2& p : refined) {
+    if (p.x < 0.0 || p.y < 0.0) continue;
+    const double r = std::hypot(p.x - 40.0, p.y - 10.0);  // circle centre (40, 10)
+    if (p.x > 40.0) EXPECT_NEAR(r, 10.0, 1e-6) << p.x << ", " << p.y;  // on the arc
+    else EXPECT_TRUE(std::abs(p.y) < 1e-9 || std::abs(p.y - 20.0) < 1e-9) << p.x << ", " << p.y;
+  }
+  // A single corner between straights is not an arc: nothing inserted.
+  EXPECT_EQ(refine_coarse_arcs({{0, 0}, {30, 0}, {60, 5}, {90, 5}}).size(), 4u);
 }
 
 TEST(Knots, RejectsBadInput) {

@@ -64,6 +64,22 @@ TEST(Metrics, SummaryOfAKnownSequence) {
   EXPECT_FALSE(s.min_ttc_s.has_value());
 }
 
+TEST(Metrics, LateralAccelerationOnTheLanesIsSummarisedLikeOnTheGuideLine) {
+  MetricsAccumulator m(2.0, 0.1);
+  StepRow a = row(0.1, 10.0, 0.0, 0.01);
+  a.kappa_lane = 0.025;  // the lane turns sharper than the guide line here
+  StepRow b = row(0.2, 10.0, 0.0, 0.0);
+  b.kappa_lane = -0.01;
+  EXPECT_NEAR(m.add(a).ac_lane, 2.5, 1e-12);
+  EXPECT_NEAR(m.add(b).ac_lane, -1.0, 1e-12);
+  const RunMetrics s = m.summary();
+  EXPECT_NEAR(s.max_abs_ac_lane, 2.5, 1e-12);
+  EXPECT_NEAR(s.rms_ac_lane, std::sqrt((6.25 + 1.0) / 2.0), 1e-12);
+  EXPECT_NEAR(s.seconds_over_ac_lane, 0.1, 1e-12);
+  EXPECT_NEAR(s.max_abs_ac, 1.0, 1e-12);
+  EXPECT_NEAR(s.seconds_over_ac, 0.0, 1e-12);
+}
+
 TEST(Metrics, BaselineStepsDoNotCountAsSolves) {
   MetricsAccumulator m(2.0, 0.1);
   m.add(row(0.1, 10.0, 0.0, 0.0, "sumo", 0.0));
@@ -123,13 +139,13 @@ TEST_F(WriterTest, StepsCsvHasTheIssueHeaderAndNoNan) {
   std::string header, line;
   std::getline(in, header);
   std::getline(in, line);
-  EXPECT_EQ(header, "t,s,x,y,v,a,jerk,kappa,ac,speed_limit,v_envelope,gap,ttc,rung,solve_ms");
+  EXPECT_EQ(header, "t,s,x,y,v,a,jerk,kappa,ac,ac_lane,speed_limit,v_envelope,gap,ttc,rung,solve_ms");
   EXPECT_EQ(line.find("nan"), std::string::npos);
   EXPECT_NE(line.find("inf"), std::string::npos);
   EXPECT_NE(line.find(",sumo,"), std::string::npos);
   int commas = 0;
   for (char c : line) commas += c == ',';
-  EXPECT_EQ(commas, 14);
+  EXPECT_EQ(commas, 15);
 }
 
 TEST_F(WriterTest, SummaryJsonHasTheIssueKeysAndNullsForMissingValues) {
@@ -145,7 +161,8 @@ TEST_F(WriterTest, SummaryJsonHasTheIssueKeysAndNullsForMissingValues) {
   for (const char* key : {"complete", "reason", "travel_time_s", "distance_m", "max_abs_a", "rms_a",
                           "max_abs_jerk", "rms_jerk", "max_abs_ac", "rms_ac", "seconds_over_ac", "min_gap_m",
                           "min_ttc_s", "collisions", "rung_counts", "solve_ms_p50", "solve_ms_p99", "solve_ms_max",
-                          "steps", "wall_s", "realtime_factor", "status_counts", "budget_overruns"})
+                          "steps", "wall_s", "realtime_factor", "status_counts", "budget_overruns", "max_abs_ac_lane",
+                          "rms_ac_lane", "seconds_over_ac_lane"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_FALSE(j["complete"].get<bool>());
   EXPECT_EQ(j["reason"], "ego vanished");

@@ -146,5 +146,31 @@ TEST(GuideLineTracker, SpeedLimitZonesCoverTheLine) {
   EXPECT_DOUBLE_EQ(tracker.speed_limit_at(tracker.ego_s()), 20.0);
 }
 
+TEST(GuideLineTracker, LaneCurvatureAtTheEgoAndInThePlanningCurvature) {
+  TwoLaneRoad road;
+  GuideLineTracker tracker(short_lookahead(), phase_one_builder(), road.lookup());
+  tracker.update(ego_at("r_0", 200.0, 0.0));
+  EXPECT_EQ(tracker.ego_lane_kappa(), 0.0);  // on the straight
+  // 30 m into the bend (radius 50: vertices 1.96 m apart, each turning 2.25 degrees).
+  EgoState ego = ego_at("r_0", 0.0, 0.0);
+  ego.lane_id = "b_0";
+  ego.continuation_lanes = {"b_0"};
+  ego.lane_pos_m = 30.0;
+  const double phi = -M_PI / 2 + 30.0 / 50.0;
+  ego.x = 300 + 50 * std::cos(phi);
+  ego.y = 50 + 50 * std::sin(phi);
+  GuideLineTracker in_bend(short_lookahead(), phase_one_builder(), road.lookup());
+  in_bend.update(ego);
+  EXPECT_NEAR(in_bend.ego_lane_kappa(), 0.02, 2e-4);
+  const CurvatureFunction planning = in_bend.planning_curvature();
+  const double s = in_bend.ego_s();
+  EXPECT_NEAR(s, 30.0, 0.5);
+  EXPECT_GE(planning(s).kappa + 1e-12, in_bend.ego_lane_kappa());
+  EXPECT_GE(planning(s).kappa + 1e-12, std::abs(in_bend.line().kappa(s)));
+  EXPECT_LT(planning(s).kappa, 0.021);
+  // Beyond the bend, on the straight end of b_0, nothing is left of it.
+  EXPECT_LT(planning(s + 60.0).kappa, 3e-3);
+}
+
 }  // namespace
 }  // namespace inlane::sim

@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "planner/curvature_envelope.hpp"
 #include "planner/ipopt_solver.hpp"
 #include "planner/speed_condensed_problem.hpp"
 #include "planner/speed_problem.hpp"
@@ -162,6 +163,11 @@ TEST(SpeedProblemTest, EveryPieceAloneMatchesFiniteDifferences) {
   sets.emplace_back("progress", std::make_unique<ProgressConstraints>(L));
   sets.emplace_back("centripetal hard", std::make_unique<CentripetalConstraints>(L, wavy, 2.0, pts));
   sets.emplace_back("centripetal soft", std::make_unique<CentripetalConstraints>(L, wavy, 2.0, pts, slack0));
+  // The envelope of the guide line's and the lanes' curvature (what the loop plans with).
+  const auto lanes = std::make_shared<const CurvatureEnvelope>(
+      wavy, 200.0, std::vector<CurvatureSpan>{{5.0, 6.5, 0.3}, {6.5, 9.0, -0.1}, {12.0, 20.0, 0.15}});
+  sets.emplace_back("centripetal lane envelope",
+                    std::make_unique<CentripetalConstraints>(L, curvature_function(lanes), 2.0, pts, slack0));
   sets.emplace_back("envelope soft", std::make_unique<EnvelopeConstraints>("env", L, env, pts, slack0, 0.01));
   sets.emplace_back("path-time soft", std::make_unique<PathTimeConstraints>(L, pts, lo, hi, slack0));
   sets.emplace_back("stop line soft", std::make_unique<StopLineConstraint>(L, 14.0, 2.0, slack0));
