@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <random>
 
+#include "planner/curvature_envelope.hpp"
 #include "planner/guide_line_smoother.hpp"
 #include "planner/nlp.hpp"
 #include "planner/speed_planner.hpp"
@@ -57,6 +58,27 @@ TEST(SpeedPlanner, ValidateInputNamesTheField) {
   EXPECT_FALSE(r.ok());
   EXPECT_TRUE(r.trajectory.empty());
   EXPECT_NE(r.message.find("s_min[0]"), std::string::npos);
+}
+
+TEST(SpeedPlanner, PlanningOnTheLaneEnvelopeKeepsTheLimitOnTheLanes) {
+  // The lane (as SUMO draws it) turns at 0.12 1/m from s = 55 m to 70 m, sharper and
+  // earlier than the smoothed line: planned on the envelope, |v^2 kappa_lane| <= ac_max
+  // on the lane as well; planned on the line alone, it is not.
+  const GuideLine& line = fixtures::smoothed_uturn();
+  const std::vector<CurvatureSpan> lane = {{55.0, 70.0, 0.12}};
+  const auto envelope = std::make_shared<const CurvatureEnvelope>(curvature_of(line), line.length(), lane);
+  const CurvatureFunction lane_kappa = [&lane](double s) { return CurvatureJet{curvature_at(lane, s), 0.0, 0.0}; };
+  const auto in = cruise(8.0, {20.0, 12.0, 0.0});
+  SpeedPlanner on_envelope(curvature_function(envelope), line.length());
+  const PlanResult r = on_envelope.plan(in);
+  ASSERT_TRUE(r.ok()) << r.message;
+  const auto w = testing::check_plan(r.trajectory, in.limits, lane_kappa);
+  EXPECT_LE(w.ac_excess, kTol) << w.describe();
+  EXPECT_LE(testing::check_plan(r.trajectory, in.limits, curvature_of(line)).ac_excess, kTol);
+  SpeedPlanner on_line(line);
+  const PlanResult plain = on_line.plan(in);
+  ASSERT_TRUE(plain.ok()) << plain.message;
+  EXPECT_GT(testing::check_plan(plain.trajectory, in.limits, lane_kappa).ac_excess, 0.1);
 }
 
 TEST(SpeedPlanner, SlsqpTakesOverWhenIpoptFails) {
