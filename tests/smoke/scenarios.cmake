@@ -27,7 +27,7 @@ set_tests_properties(check_summary_self_test PROPERTIES LABELS unit TIMEOUT 60)
 # name and smoke end time in seconds (long enough for the scenario's key event).
 set(INLANE_SCENARIOS
     uturn:20
-    uturn-stop:35
+    uturn-stop:40
     uturn-lead:25
     signal:60
     mountain:60
