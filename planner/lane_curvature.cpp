@@ -36,6 +36,17 @@ void simplify(const std::vector<Point2>& p, size_t first, size_t last, double to
 
 }  // namespace
 
+std::vector<Point2> simplify_polyline(const std::vector<Point2>& points, double tolerance_m) {
+  if (points.size() < 3) return points;
+  std::vector<char> keep(points.size(), 0);
+  keep.front() = keep.back() = 1;
+  simplify(points, 0, points.size() - 1, tolerance_m, keep);
+  std::vector<Point2> out;
+  for (size_t i = 0; i < points.size(); ++i)
+    if (keep[i]) out.push_back(points[i]);
+  return out;
+}
+
 std::vector<double> vertex_turns(const std::vector<Point2>& p) {
   std::vector<double> turns(p.size(), 0.0);
   for (size_t i = 1; i + 1 < p.size(); ++i)

@@ -34,6 +34,12 @@ struct CurvatureSpan {
 std::vector<CurvatureSpan> polyline_curvature(const std::vector<Point2>& points, double merge_distance_m = 0.05,
                                               double tolerance_m = 0.02);
 
+// The points of `points` that Douglas-Peucker keeps at tolerance_m (both ends always).
+// polyline_curvature simplifies the whole polyline; a caller joining several lanes
+// simplifies each lane alone instead, so that a lane reads the same whatever the
+// polyline starts with (then tolerance_m = 0 for the joined line).
+std::vector<Point2> simplify_polyline(const std::vector<Point2>& points, double tolerance_m = 0.02);
+
 // kappa at arc length s of a span list sorted by s (0 outside every span).
 double curvature_at(const std::vector<CurvatureSpan>& spans, double s);
 

@@ -10,6 +10,28 @@ namespace {
 // The old line passes this close to the new line's first point when both follow the
 // same lanes.
 constexpr double kContinuationTolerance_m = 0.5;
+// The lanes' curvature in path arc length, each lane's whole shape simplified alone
+// (planner/lane_curvature.hpp), so that a lane reads the same in every build whatever
+// part of it the path starts with; the first lane's part behind the path start lies at
+// s < 0.
+std::vector<CurvatureSpan> lane_curvature_of(const LaneSequence& lanes, const LaneLookup& lookup,
+                                             bool extended) {
+  std::vector<Point2> joined;  // joints repeat a point: polyline_curvature merges them
+  for (const LaneSpan& lane : lanes.lanes) {
+    const std::vector<Point2> shape = simplify_polyline(lookup(lane.lane_id).shape);
+    joined.insert(joined.end(), shape.begin(), shape.end());
+  }
+  // Where the lanes end the path goes on straight: its last point ends the line.
+  if (extended && !lanes.path.empty()) joined.push_back(lanes.path.points().back());
+  std::vector<CurvatureSpan> spans = polyline_curvature(joined, 0.05, 0.0);
+  const double behind = lanes.lanes.empty() ? 0.0 : lanes.first_lane_pos_m * lanes.lanes.front().path_m_per_lane_m;
+  for (CurvatureSpan& span : spans) {
+    span.s_begin_m -= behind;
+    span.s_end_m -= behind;
+  }
+  return spans;
+}
+
 }  // namespace
 
 GuideLineTracker::GuideLineTracker(const GuideLineTrackerOptions& options, GuideLineBuilder builder,
@@ -75,7 +97,7 @@ void GuideLineTracker::rebuild(const EgoState& ego, const LaneChain& chain) {
   }
   lanes_ = std::move(lanes);
   line_ = std::move(line);
-  lane_curvature_ = polyline_curvature(lanes_.path.points());
+  lane_curvature_ = lane_curvature_of(lanes_, lookup_, road_ends_);
   planning_curvature_ = std::make_shared<const CurvatureEnvelope>(curvature_of(line_), line_.length(),
                                                                   lane_curvature_on_line(), options_.lane_envelope);
   ego_lane_index_ = 0;

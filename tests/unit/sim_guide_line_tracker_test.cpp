@@ -150,7 +150,8 @@ TEST(GuideLineTracker, LaneCurvatureAtTheEgoAndInThePlanningCurvature) {
   TwoLaneRoad road;
   GuideLineTracker tracker(short_lookahead(), phase_one_builder(), road.lookup());
   tracker.update(ego_at("r_0", 200.0, 0.0));
-  EXPECT_EQ(tracker.ego_lane_kappa(), 0.0);  // on the straight
+  // On the straight: only the bend's first turn, spread over half of the 300 m segment.
+  EXPECT_LT(std::abs(tracker.ego_lane_kappa()), 5e-4);
   // 30 m into the bend (radius 50: vertices 1.96 m apart, each turning 2.25 degrees).
   EgoState ego = ego_at("r_0", 0.0, 0.0);
   ego.lane_id = "b_0";
@@ -170,6 +171,21 @@ TEST(GuideLineTracker, LaneCurvatureAtTheEgoAndInThePlanningCurvature) {
   EXPECT_LT(planning(s).kappa, 0.021);
   // Beyond the bend, on the straight end of b_0, nothing is left of it.
   EXPECT_LT(planning(s + 60.0).kappa, 3e-3);
+}
+
+TEST(GuideLineTracker, LaneCurvatureDoesNotDependOnWhereTheLineStarts) {
+  // Two builds whose paths start 75 m apart on r_0 read the bend the same (each lane's
+  // shape is simplified alone, so the start cut changes nothing).
+  TwoLaneRoad road;
+  GuideLineTracker early(GuideLineTrackerOptions{}, phase_one_builder(), road.lookup());  // both reach the bend
+  GuideLineTracker late(GuideLineTrackerOptions{}, phase_one_builder(), road.lookup());
+  early.update(ego_at("r_0", 10.0, 0.0));
+  late.update(ego_at("r_0", 120.0, 0.0));
+  const double shift = *late.lanes().s_at("r_0", 120.0) - 120.0;  // path s - lane position
+  ASSERT_NEAR(shift, -75.0, 1e-6);
+  for (double lane_s = 280.0; lane_s <= 360.0; lane_s += 0.7)
+    EXPECT_NEAR(curvature_at(early.lane_curvature(), lane_s), curvature_at(late.lane_curvature(), lane_s + shift), 1e-9)
+        << lane_s;
 }
 
 }  // namespace
