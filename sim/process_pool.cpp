@@ -89,6 +89,15 @@ void log_start_failure(const ProcessJob& job, int error) {
       << std::strerror(error) << '\n';
 }
 
+// waitpid, retried when a signal (the pool's own Ctrl-C handler) interrupts it.
+pid_t wait_for(pid_t pid, int* status, int flags) {
+  pid_t done = 0;
+  do {
+    done = waitpid(pid, status, flags);
+  } while (done == -1 && errno == EINTR);
+  return done;
+}
+
 int exit_code_of(int status) {
   if (WIFEXITED(status)) return WEXITSTATUS(status);
   if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
@@ -114,7 +123,7 @@ std::vector<ProcessOutcome> run_processes(
     std::vector<Running>& running;
     ~KillRunning() {
       for (const auto& r : running) kill(-r.pid, SIGKILL);
-      for (const auto& r : running) waitpid(r.pid, nullptr, 0);
+      for (const auto& r : running) wait_for(r.pid, nullptr, 0);
     }
   } kill_running{running};
 
@@ -141,10 +150,10 @@ std::vector<ProcessOutcome> run_processes(
       const ProcessJob& job = jobs[it->index];
       int status = 0;
       ProcessOutcome outcome;
-      pid_t done = waitpid(it->pid, &status, WNOHANG);
+      pid_t done = wait_for(it->pid, &status, WNOHANG);
       if (done == 0 && job.timeout_s > 0 && seconds_since(it->started) > job.timeout_s) {
         kill(-it->pid, SIGKILL);  // the group: SUMO or a shell's children go too
-        done = waitpid(it->pid, &status, 0);
+        done = wait_for(it->pid, &status, 0);
         outcome.timed_out = true;
       }
       if (done == 0) {
@@ -165,7 +174,7 @@ std::vector<ProcessOutcome> run_processes(
       for (const auto& r : running) {
         int status = 0;
         ProcessOutcome outcome;
-        outcome.exit_code = waitpid(r.pid, &status, 0) == r.pid ? exit_code_of(status) : -1;
+        outcome.exit_code = wait_for(r.pid, &status, 0) == r.pid ? exit_code_of(status) : -1;
         outcome.wall_s = seconds_since(r.started);
         finish(r.index, outcome);
       }

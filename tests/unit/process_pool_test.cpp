@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -106,6 +107,31 @@ TEST_F(ProcessPoolTest, ATimeoutKillsTheChildAndItsChildren) {
   // grandchild's exit may lag a moment.
   for (int i = 0; i < 200 && !process_is_gone(grandchild); ++i) usleep(10000);
   EXPECT_TRUE(process_is_gone(grandchild)) << "sleep 60 (pid " << grandchild << ") survived the timeout";
+}
+
+TEST_F(ProcessPoolTest, SigtermToThePoolEndsItAndItsChildren) {
+  // A pool in a forked process runs `sleep 60`; SIGTERM to the pool (a Ctrl-C alike)
+  // must end the pool by that signal and take the child along, though the child leads
+  // its own process group.
+  const fs::path pid_file = dir_ / "child.pid";
+  const pid_t pool = fork();
+  ASSERT_GE(pool, 0);
+  if (pool == 0) {
+    run_processes({shell("echo $$ > " + pid_file.string() + ".tmp; mv " + pid_file.string() + ".tmp " +
+                             pid_file.string() + "; exec sleep 60",
+                         "sleepy")},
+                  1);
+    _exit(0);
+  }
+  for (int i = 0; i < 1000 && !fs::exists(pid_file); ++i) usleep(10000);
+  ASSERT_TRUE(fs::exists(pid_file));
+  const pid_t child = std::stoi(read(pid_file));
+  kill(pool, SIGTERM);
+  int status = 0;
+  ASSERT_EQ(waitpid(pool, &status, 0), pool);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM);
+  for (int i = 0; i < 200 && !process_is_gone(child); ++i) usleep(10000);
+  EXPECT_TRUE(process_is_gone(child)) << "sleep 60 (pid " << child << ") outlived its pool";
 }
 
 TEST_F(ProcessPoolTest, AMissingExecutableGivesMinusOneAndSaysSoInItsLog) {
