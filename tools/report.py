@@ -12,6 +12,7 @@ one process per scenario, several at once) it writes, into SUITE_DIR/plots/:
 Missing inputs (a failed run, no obstacles) give a plot that says so, never a crash.
 """
 import csv
+import functools
 import json
 import math
 import os
@@ -26,8 +27,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 DEFAULT_LIMITS = {"a_min": -4.0, "a_max": 2.0, "jerk_min": -4.0, "jerk_max": 4.0, "ac_max": 2.0}
 
 
+@functools.lru_cache(maxsize=None)
 def read_csv(path):
-    """Rows of a CSV with a header as dicts of floats (non-numbers kept as text)."""
+    """Rows of a CSV with a header as dicts of floats (non-numbers kept as text); cached,
+    since two plots read the same guide line (callers never modify the rows)."""
     if not os.path.exists(path):
         return []
     with open(path, newline="") as f:
@@ -290,6 +293,7 @@ def main(argv):
             partial = target + ".tmp.png"
             draw(scenario, runs, partial)
             os.replace(partial, target)
+        read_csv.cache_clear()  # one scenario's files at a time in memory
     print(f"report.py: {len(scenarios) * 4} plots in {plots}")
     return 0
 
