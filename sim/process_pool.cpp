@@ -44,7 +44,11 @@ class SignalForwarding {
     struct sigaction action {};
     action.sa_handler = note_signal;
     sigemptyset(&action.sa_mask);
-    for (std::size_t i = 0; i < kSignals.size(); ++i) sigaction(kSignals[i], &action, &saved_[i]);
+    for (std::size_t i = 0; i < kSignals.size(); ++i) {
+      sigaction(kSignals[i], nullptr, &saved_[i]);
+      // An ignored signal stays ignored (a shell's background job ignores SIGINT).
+      if (saved_[i].sa_handler != SIG_IGN) sigaction(kSignals[i], &action, nullptr);
+    }
   }
   ~SignalForwarding() { restore(); }
   void restore() {
@@ -70,12 +74,8 @@ int spawn(const ProcessJob& job, pid_t& pid) {
   posix_spawnattr_t attributes;
   posix_spawnattr_init(&attributes);
   posix_spawnattr_setpgroup(&attributes, 0);
-  // The pool's own signal handlers must not carry over; default dispositions in the child.
-  sigset_t defaults;
-  sigemptyset(&defaults);
-  for (int s : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&defaults, s);
-  posix_spawnattr_setsigdefault(&attributes, &defaults);
-  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGDEF);
+  // (exec resets the pool's own signal handlers to the default; ignored signals stay ignored.)
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
   const int error = posix_spawn(&pid, raw[0], &actions, &attributes, raw.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   posix_spawnattr_destroy(&attributes);
@@ -87,6 +87,15 @@ void log_start_failure(const ProcessJob& job, int error) {
   std::ofstream log(job.log, std::ios::trunc);
   log << "cannot start " << (job.argv.empty() ? std::string("(empty command)") : job.argv[0]) << ": "
       << std::strerror(error) << '\n';
+}
+
+// waitpid, retried when a signal (the pool's own Ctrl-C handler) interrupts it.
+pid_t wait_for(pid_t pid, int* status, int flags) {
+  pid_t done = 0;
+  do {
+    done = waitpid(pid, status, flags);
+  } while (done == -1 && errno == EINTR);
+  return done;
 }
 
 int exit_code_of(int status) {
@@ -114,7 +123,7 @@ std::vector<ProcessOutcome> run_processes(
     std::vector<Running>& running;
     ~KillRunning() {
       for (const auto& r : running) kill(-r.pid, SIGKILL);
-      for (const auto& r : running) waitpid(r.pid, nullptr, 0);
+      for (const auto& r : running) wait_for(r.pid, nullptr, 0);
     }
   } kill_running{running};
 
@@ -141,10 +150,10 @@ std::vector<ProcessOutcome> run_processes(
       const ProcessJob& job = jobs[it->index];
       int status = 0;
       ProcessOutcome outcome;
-      pid_t done = waitpid(it->pid, &status, WNOHANG);
+      pid_t done = wait_for(it->pid, &status, WNOHANG);
       if (done == 0 && job.timeout_s > 0 && seconds_since(it->started) > job.timeout_s) {
         kill(-it->pid, SIGKILL);  // the group: SUMO or a shell's children go too
-        done = waitpid(it->pid, &status, 0);
+        done = wait_for(it->pid, &status, 0);
         outcome.timed_out = true;
       }
       if (done == 0) {
@@ -165,7 +174,7 @@ std::vector<ProcessOutcome> run_processes(
       for (const auto& r : running) {
         int status = 0;
         ProcessOutcome outcome;
-        outcome.exit_code = waitpid(r.pid, &status, 0) == r.pid ? exit_code_of(status) : -1;
+        outcome.exit_code = wait_for(r.pid, &status, 0) == r.pid ? exit_code_of(status) : -1;
         outcome.wall_s = seconds_since(r.started);
         finish(r.index, outcome);
       }
