@@ -4,6 +4,9 @@
 #   suite/   the closed-loop scenario suite: planner presets vs SUMO's driver, report.md
 # Extra arguments go to `inlane suite` (e.g. --scenarios uturn,mountain --end 60, or
 # --jobs 1 for timing studies; by default as many runs at once as there are cores).
+# Every scenario runs for its first 90 simulated seconds (the smoke tests' window) unless
+# --end is given: run to their ends, the four real-world scenarios alone take about
+# 20 minutes (`inlane suite --out runs/study` is the full study of the README's Results).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build_dir=${INLANE_BUILD_DIR:-$root/build}
@@ -15,8 +18,10 @@ echo "demo: 1/2 the paper's Fig. 4 (inlane plan, offline) -> $out/paper" >&2
 SECONDS=0
 /usr/bin/python3 "$root/tools/paper_fig4.py" "$build_dir" "$out/paper"
 echo "demo: 2/2 the scenario suite (inlane suite) -> $out/suite" >&2
+suite_args=("$@")
+case " $* " in *" --end "*|*" --end="*) ;; *) suite_args+=(--end 90) ;; esac
 status=0
-"$build_dir/sim/inlane" suite --out "$out/suite" "$@" </dev/null || status=$?
+"$build_dir/sim/inlane" suite --out "$out/suite" "${suite_args[@]}" </dev/null || status=$?
 echo "demo: done in $((SECONDS / 60)) min $((SECONDS % 60)) s (after setup)"
 echo "demo: paper's Fig. 4 at $out/paper/fig4.md"
 echo "demo: suite report at $out/suite/report.md"
