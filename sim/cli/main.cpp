@@ -19,6 +19,7 @@ constexpr Subcommand kSubcommands[] = {
     {"plan", inlane::cli::plan_command, "Phase I + II offline: plan a speed profile along a road"},
     {"sim", inlane::cli::sim_command, "drive a SUMO scenario's ego with the planner or SUMO"},
     {"suite", inlane::cli::suite_command, "run every scenario with every controller, write a report"},
+    {"sweep", inlane::cli::sweep_command, "many seeds x scenarios x presets, locally or on Slurm, with statistics"},
 };
 
 void print_usage(std::ostream& out) {
@@ -28,7 +29,7 @@ void print_usage(std::ostream& out) {
   for (const auto& sub : kSubcommands) out << "  " << sub.name << std::string(8 - std::strlen(sub.name), ' ') << sub.summary << '\n';
   out << "\noptions:\n  --help     this text\n  --version  print the version\n"
          "\nexit status: 0 success; 1 a run or plan failed or stopped early; 2 bad options or\n"
-         "input; 3 smooth: the line did not converge, suite: some runs failed (see --help).\n";
+         "input; 3 smooth: the line did not converge, suite/sweep: some runs failed (see --help).\n";
 }
 
 }  // namespace
