@@ -93,6 +93,8 @@ int run_slurm_task(const fs::path& sweep_dir, int task_id, int chunk, double run
   for (int i = first; i < last; ++i) states.push_back(read_run_state(sweep_dir, runs[i]));
   std::vector<size_t> chosen;
   for (const size_t k : select_runs(states, selection)) chosen.push_back(first + k);
+  std::cerr << "inlane sweep: task " << task_id << ": runs " << first << "-" << last - 1 << " of runs.csv, "
+            << chosen.size() << " to run\n";
   LocalEngineOptions options;
   options.jobs = 1;
   options.run_timeout_s = run_timeout_s;

@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# ctest sweep_slurm: `inlane sweep --engine slurm` on a real single-node Slurm started
+# here (local_cluster.sh), then the same sweep with --engine local; both must give the
+# same physics (compare_sweeps.py).
+#   check_sweep_slurm.sh INLANE_EXE SOURCE_DIR WORK_DIR
+# Exit 77 (ctest SKIP_RETURN_CODE) when Slurm cannot run here (not root, slurm-wlm or
+# munge missing); the cluster is stopped however the test ends.
+set -euo pipefail
+[ $# -eq 3 ] || { echo "usage: $0 INLANE_EXE SOURCE_DIR WORK_DIR" >&2; exit 2; }
+inlane=$1
+source_dir=$2
+work=$3
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+readonly kCollectTimeoutS=600
+
+rm -rf "$work"
+mkdir -p "$work"
+# A short folder for munge's socket (a Unix socket path has at most 107 bytes).
+cluster=$(mktemp -d /tmp/inlane-slurm.XXXXXX)
+cleanup() {
+  "$here/local_cluster.sh" down "$cluster" || true
+  rm -rf "$cluster"
+}
+trap cleanup EXIT
+
+set +e
+conf_line=$("$here/local_cluster.sh" up "$cluster")
+up_status=$?
+set -e
+[ $up_status -eq 0 ] || exit $up_status  # 77: skipped, with local_cluster's reason on stderr
+eval "$conf_line"
+
+sweep_args=(--routes-dir "$source_dir/routes" --scenarios uturn,uturn-stop --presets comfort,sport
+            --controllers planner,sumo --seeds 1-2 --end 10 --no-plots)
+
+# 12 runs in chunks of 5: tasks 0-2, the last one short; at most 2 tasks at once.
+echo "check_sweep_slurm: submitting" >&2
+submitted=$("$inlane" sweep "${sweep_args[@]}" --out "$work/slurm" --engine slurm --chunk 5 --max-running 2)
+echo "$submitted"
+grep -q -- '--array=0-2%2$' "$work/slurm/sweep.sbatch" || { echo "check_sweep_slurm: sweep.sbatch lacks --array=0-2%2" >&2; exit 1; }
+collect_id=$(sed -n 's/.*collect job \([0-9][0-9]*\).*/\1/p' <<<"$submitted")
+array_id=$(sed -n 's/^submitted array job \([0-9][0-9]*\).*/\1/p' <<<"$submitted")
+[ -n "$collect_id" ] && [ -n "$array_id" ] || { echo "check_sweep_slurm: no job ids in: $submitted" >&2; exit 1; }
+
+# The collect job's log appears when it starts; it is done once Slurm no longer lists it.
+waited=0
+until [ -s "$work/slurm/slurm/collect-$collect_id.out" ] && [ -z "$(squeue -h -j "$collect_id" 2>/dev/null)" ]; do
+  if [ $waited -ge $kCollectTimeoutS ]; then
+    echo "check_sweep_slurm: collect job $collect_id not done after ${kCollectTimeoutS} s" >&2
+    squeue >&2 || true
+    tail -n 5 "$work"/slurm/slurm/*.out >&2 || true
+    exit 1
+  fi
+  sleep 2
+  waited=$((waited + 2))
+done
+echo "check_sweep_slurm: Slurm sweep collected after ${waited} s" >&2
+cat "$work/slurm/slurm/collect-$collect_id.out"
+ls "$work"/slurm/slurm/task-"$array_id"_{0,1,2}.out >/dev/null
+"$inlane" sweep --status "$work/slurm"
+
+"$inlane" sweep "${sweep_args[@]}" --out "$work/local" --engine local --jobs 2
+/usr/bin/python3 "$here/compare_sweeps.py" "$work/slurm" "$work/local"
