@@ -4,7 +4,7 @@
 usage: /usr/bin/python3 tools/sweep_plots.py SWEEP_DIR
 
 Reads SWEEP_DIR/summary.csv (one row per run) and writes SWEEP_DIR/plots/<scenario>.png:
-one panel per metric of report.md (travel time, max |a_c|, RMS jerk, min gap, collisions,
+one panel per metric of report.md (travel time, distance, max |a_c|, RMS jerk, min gap, collisions,
 solve p99, and max |a_c| on the lanes / stalled time when the runs report them), one box
 per controller and preset over the seeds of its complete runs, each seed a dot on it.
 A group without complete runs is an empty slot labelled n=0, never a crash.
@@ -20,6 +20,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 METRICS = [
     ("travel_time_s", "travel time [s]"),
+    ("distance_m", "distance [m]"),
     ("max_abs_ac", "max |a_c| [m/s²]"),
     ("max_abs_ac_lane", "max |a_c| on the lanes [m/s²]"),
     ("rms_jerk", "RMS jerk [m/s³]"),
@@ -53,7 +54,7 @@ def ordered(values):
 def draw_scenario(rows, scenario, metrics, path):
     mine = [r for r in rows if r["scenario"] == scenario]
     groups = ordered(label(r) for r in mine)
-    columns = 3 if len(metrics) > 4 else len(metrics)
+    columns = 4 if len(metrics) > 6 else min(3, len(metrics))
     lines = (len(metrics) + columns - 1) // columns
     fig, axes = plt.subplots(lines, columns, figsize=(4.2 * columns, 3.4 * lines), squeeze=False)
     for ax, (key, title) in zip(axes.flat, metrics):

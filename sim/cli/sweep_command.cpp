@@ -181,6 +181,9 @@ int sweep_command(int argc, char** argv) {
     return run_mode(values, vm, request, settings);
   } catch (const std::invalid_argument& e) {
     return usage_error(e.what());
+  } catch (const sim::RunsCsvError& e) {
+    std::cerr << "inlane sweep: " << e.what() << '\n';
+    return 2;
   } catch (const sim::SlurmUnavailable& e) {
     std::cerr << "inlane sweep: " << e.what() << '\n';
     return 2;

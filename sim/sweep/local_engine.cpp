@@ -12,8 +12,9 @@
 namespace inlane::sim {
 namespace {
 
-// The pool kills its children on these signals, reports them as finished (exit 128 + 9)
-// and raises the signal again once its own handlers are gone: this catches it there.
+// The pool kills its children on these signals, reports them as finished (exit 128 + 9,
+// or 128 + 15 when Slurm's SIGTERM reached them first) and raises the signal again once
+// its own handlers are gone: this catches it there.
 volatile sig_atomic_t g_interrupted = 0;
 void note_interrupt(int signal) { g_interrupted = signal; }
 
@@ -36,7 +37,7 @@ class InterruptCatcher {
   std::array<struct sigaction, 3> saved_{};
 };
 
-constexpr int kKilledExit = 128 + SIGKILL;
+constexpr int kSignalExit = 128;  // exit codes above it: ended by signal (code - 128)
 
 }  // namespace
 
@@ -48,7 +49,7 @@ EngineTally run_local(const std::filesystem::path& sweep_dir, const std::vector<
     jobs.push_back(run_job(sweep_dir, runs[i], options.run_timeout_s));
   }
   EngineTally tally;
-  std::vector<size_t> killed;  // finished by SIGKILL, not by their timeout: maybe the pool's interrupt
+  std::vector<size_t> killed;  // ended by a signal, not by their timeout: maybe the interrupt's
   const InterruptCatcher interrupts;
   const auto on_start = [&](size_t job) {
     mark_run_started(sweep_dir, runs[chosen[job]]);
@@ -57,7 +58,7 @@ EngineTally run_local(const std::filesystem::path& sweep_dir, const std::vector<
   const auto on_finish = [&](size_t job, const ProcessOutcome& outcome) {
     const SweepRun& run = runs[chosen[job]];
     record_run_outcome(sweep_dir, run, outcome, options.run_timeout_s);
-    if (outcome.exit_code == kKilledExit && !outcome.timed_out) killed.push_back(chosen[job]);
+    if (outcome.exit_code > kSignalExit && !outcome.timed_out) killed.push_back(chosen[job]);
     const RunState state = read_run_state(sweep_dir, run);
     const bool complete = state.status == RunStatus::kComplete;
     ++(complete ? tally.complete : tally.failed);

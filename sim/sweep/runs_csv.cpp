@@ -14,7 +14,7 @@ namespace {
 constexpr int kFields = 7;
 
 [[noreturn]] void fail(const std::filesystem::path& path, int line, const std::string& what) {
-  throw std::runtime_error(path.string() + ":" + std::to_string(line) + ": " + what);
+  throw RunsCsvError(path.string() + ":" + std::to_string(line) + ": " + what);
 }
 
 int whole_number(const std::filesystem::path& path, int line, const char* field, const std::string& text) {
@@ -72,7 +72,7 @@ void write_runs_csv(const std::filesystem::path& path, const std::vector<SweepRu
 
 std::vector<SweepRun> read_runs_csv(const std::filesystem::path& path) {
   std::ifstream in(path);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open for reading (is it a sweep folder?)");
+  if (!in) throw RunsCsvError(path.string() + ": cannot open for reading (is it a sweep folder?)");
   std::vector<SweepRun> runs;
   std::string text;
   int line = 0;
@@ -96,8 +96,8 @@ std::vector<SweepRun> read_runs_csv(const std::filesystem::path& path) {
       fail(path, line, "expected " + std::to_string(kFields) + " fields like the header, got " + std::to_string(fields.size()));
     runs.push_back(parse_row(path, line, fields, static_cast<int>(runs.size())));
   }
-  if (!header_seen) throw std::runtime_error(path.string() + ": empty file, expected the header " + kRunsCsvHeader);
-  if (runs.empty()) throw std::runtime_error(path.string() + ": no runs after the header");
+  if (!header_seen) throw RunsCsvError(path.string() + ": empty file, expected the header " + kRunsCsvHeader);
+  if (runs.empty()) throw RunsCsvError(path.string() + ": no runs after the header");
   return runs;
 }
 

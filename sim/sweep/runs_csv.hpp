@@ -4,6 +4,7 @@
 //   index,scenario,controller,preset,seed,run_dir,command
 // run_dir is relative to DIR; command is the run's `inlane sim` line (shell-quoted).
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -18,8 +19,13 @@ std::string runs_csv_text(const std::vector<SweepRun>& runs);
 // Written to a temporary name and renamed.
 void write_runs_csv(const std::filesystem::path& path, const std::vector<SweepRun>& runs);
 
-// Throws std::runtime_error "FILE:LINE: field 'x': expected ..., got '...'" when the file
-// is not a runs.csv as written above (header, indices 0, 1, 2, ..., a seed, a command).
+// A runs.csv that cannot be read as one (bad input: exit 2 for the CLI).
+struct RunsCsvError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Throws RunsCsvError "FILE:LINE: field 'x': expected ..., got '...'" when the file is not
+// a runs.csv as written above (header, indices 0, 1, 2, ..., a seed, a command).
 std::vector<SweepRun> read_runs_csv(const std::filesystem::path& path);
 
 }  // namespace inlane::sim

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "sim/atomic_file.hpp"
+#include "sim/sweep/seed_list.hpp"
 #include "sim/sweep/shell_words.hpp"
 
 namespace inlane::sim {
@@ -86,13 +87,9 @@ void validate_slurm_options(const SlurmOptions& options) {
 
 int slurm_task_count(int run_count, int chunk) { return (run_count + chunk - 1) / chunk; }
 
-std::string slurm_array_spec(const std::vector<int>& task_ids, int task_count, int max_running) {
-  std::string spec;
-  if (static_cast<int>(task_ids.size()) == task_count) {
-    spec = "0-" + std::to_string(task_count - 1);
-  } else {
-    for (const int id : task_ids) spec += (spec.empty() ? "" : ",") + std::to_string(id);
-  }
+std::string slurm_array_spec(const std::vector<int>& task_ids, int max_running) {
+  // Slurm's --array takes the same ranges-and-lists syntax as --seeds.
+  std::string spec = seed_list_text(task_ids);
   if (max_running > 0) spec += "%" + std::to_string(max_running);
   return spec;
 }
@@ -108,7 +105,7 @@ std::string sweep_sbatch_text(const fs::path& sweep_dir, const fs::path& inlane_
       << "# Written by `inlane sweep --engine slurm`; `sbatch " << (sweep_dir / "sweep.sbatch").string()
       << "` submits it again (completed runs are skipped).\n"
       << "#SBATCH --job-name=inlane-sweep\n"
-      << "#SBATCH --array=" << slurm_array_spec(all, tasks, options.max_running) << '\n'
+      << "#SBATCH --array=" << slurm_array_spec(all, options.max_running) << '\n'
       << "#SBATCH --ntasks=1\n"
       << "#SBATCH --cpus-per-task=" << options.cpus_per_task << '\n'
       << "#SBATCH --output=" << (sweep_dir / "slurm" / "task-%A_%a.out").string() << '\n';

@@ -26,8 +26,9 @@ void validate_slurm_options(const SlurmOptions& options);
 
 int slurm_task_count(int run_count, int chunk);
 
-// "0-K[%M]": every task. The index list "3,7,9[%M]" when only some are resubmitted.
-std::string slurm_array_spec(const std::vector<int>& task_ids, int task_count, int max_running);
+// The --array value of these task ids, ranges where they are consecutive: "0-K" for every
+// task, "3,7-9" when only some are resubmitted; "%M" added when max_running > 0.
+std::string slurm_array_spec(const std::vector<int>& task_ids, int max_running);
 
 std::string sweep_sbatch_text(const std::filesystem::path& sweep_dir, const std::filesystem::path& inlane_exe,
                               int run_count, const SlurmOptions& options);

@@ -1,5 +1,6 @@
 #include "sim/sweep/sweep_collect.hpp"
 
+#include <fstream>
 #include <iostream>
 #include <map>
 
@@ -43,6 +44,10 @@ int print_sweep_status(const fs::path& sweep_dir, const std::vector<SweepRow>& r
         out << "  " << row.run.index << ' ' << row.run.scenario << ' ' << row.run.label() << " seed " << row.run.seed
             << " (" << row.run.run_dir << "): " << row.state.reason << '\n';
   }
+  std::ifstream jobs(sweep_dir / "slurm" / "jobs.txt");
+  std::string line, last;
+  while (std::getline(jobs, line)) last = line;
+  if (!last.empty()) out << "last Slurm submission: " << last << " (squeue -j <id> shows them)\n";
   if (counts[RunStatus::kComplete] == static_cast<int>(rows.size())) return 0;
   return counts[RunStatus::kPending] + counts[RunStatus::kStarted] > 0 ? 4 : 3;
 }

@@ -16,7 +16,7 @@ namespace inlane::sim {
 std::vector<SweepRow> collect_sweep(const std::filesystem::path& sweep_dir, const std::filesystem::path& plot_script);
 
 // Counts per status, then each failed run with its reason and each started one with its
-// host. Returns 0 when every run is complete, 3 when some failed and none is left to
+// host, and the job ids of the last Slurm submission (DIR/slurm/jobs.txt). Returns 0 when every run is complete, 3 when some failed and none is left to
 // run, 4 when some are still pending or started.
 int print_sweep_status(const std::filesystem::path& sweep_dir, const std::vector<SweepRow>& rows, std::ostream& out);
 

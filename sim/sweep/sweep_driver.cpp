@@ -61,7 +61,7 @@ int hand_to_slurm(const SweepSettings& settings, const std::vector<SweepRun>& ru
     if (task_ids.empty() || task_ids.back() != static_cast<int>(i) / chunk) task_ids.push_back(static_cast<int>(i) / chunk);
   const std::string array = static_cast<int>(task_ids.size()) == tasks && settings.selection == RunSelection::kNotStarted
                                 ? ""
-                                : slurm_array_spec(task_ids, tasks, settings.slurm.max_running);
+                                : slurm_array_spec(task_ids, settings.slurm.max_running);
   const auto submission = submit_sweep(settings.sweep_dir, settings.inlane_exe, static_cast<int>(runs.size()),
                                        settings.slurm, array, settings.selection == RunSelection::kFailed);
   std::ofstream(settings.sweep_dir / "slurm" / "jobs.txt", std::ios::app)

@@ -102,7 +102,10 @@ std::vector<ReportMetric> sweep_report_metrics(const std::vector<SweepRow>& rows
   auto present = [&](const std::string& key) {
     return std::any_of(rows.begin(), rows.end(), [&](const SweepRow& r) { return r.metrics.count(key) != 0; });
   };
-  std::vector<ReportMetric> metrics = {{"travel_time_s", "travel time [s]", 2}, {"max_abs_ac", "max \\|a_c\\| [m/s²]", 3}};
+  // Distance next to travel time: with --end cutting the runs short, travel time is the end.
+  std::vector<ReportMetric> metrics = {{"travel_time_s", "travel time [s]", 2},
+                                       {"distance_m", "distance [m]", 1},
+                                       {"max_abs_ac", "max \\|a_c\\| [m/s²]", 3}};
   if (present("max_abs_ac_lane")) metrics.push_back({"max_abs_ac_lane", "max \\|a_c\\| on the lanes [m/s²]", 3});
   metrics.insert(metrics.end(), {{"rms_jerk", "RMS jerk [m/s³]", 3}, {"min_gap_m", "min gap [m]", 2},
                                  {"collisions", "collisions", 2}});

@@ -15,7 +15,7 @@ struct ReportMetric {
   int decimals;
   bool planner_only = false;  // SUMO's own driver plans nothing (solve time)
 };
-// travel time, max |a_c| (and on the lanes when present), RMS jerk, min gap, collisions,
+// travel time, distance, max |a_c| (and on the lanes when present), RMS jerk, min gap, collisions,
 // stalled time (when present), solve p99 (planner runs only).
 std::vector<ReportMetric> sweep_report_metrics(const std::vector<SweepRow>& rows);
 

@@ -11,6 +11,12 @@ add_test(NAME sweep_cli_no_sbatch
                  $<TARGET_FILE:inlane> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/smoke/sweep_no_sbatch)
 set_tests_properties(sweep_cli_no_sbatch PROPERTIES LABELS "unit;cli" PASS_REGULAR_EXPRESSION "sbatch not found on PATH")
 
+# --no-submit: the two scripts and how to submit them, without Slurm.
+add_test(NAME sweep_cli_no_submit
+         COMMAND /bin/sh -c "\"$0\" sweep --routes-dir \"$1/routes\" --scenarios uturn,uturn-stop --seeds 1-3 --engine slurm --no-submit --chunk 2 --out \"$2\" && grep -x -- '#SBATCH --array=0-8' \"$2/sweep.sbatch\" && grep -q -- '--collect' \"$2/collect.sbatch\""
+                 $<TARGET_FILE:inlane> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/smoke/sweep_no_submit)
+set_tests_properties(sweep_cli_no_submit PROPERTIES LABELS "unit;cli" PASS_REGULAR_EXPRESSION "sbatch --dependency=afterany:")
+
 add_test(NAME sweep_slurm
          COMMAND /bin/bash ${PROJECT_SOURCE_DIR}/tests/smoke/slurm/check_sweep_slurm.sh
                  $<TARGET_FILE:inlane> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/smoke/sweep_slurm)

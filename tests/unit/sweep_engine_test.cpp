@@ -155,9 +155,10 @@ TEST_F(SweepDirTest, SlurmTaskRunsItsChunkOnly) {
 TEST(SlurmScripts, ArrayChunksAndOptions) {
   EXPECT_EQ(slurm_task_count(40, 1), 40);
   EXPECT_EQ(slurm_task_count(40, 3), 14);
-  EXPECT_EQ(slurm_array_spec({0, 1, 2, 3}, 4, 0), "0-3");
-  EXPECT_EQ(slurm_array_spec({0, 1, 2, 3}, 4, 2), "0-3%2");
-  EXPECT_EQ(slurm_array_spec({1, 3}, 4, 0), "1,3");
+  EXPECT_EQ(slurm_array_spec({0, 1, 2, 3}, 0), "0-3");
+  EXPECT_EQ(slurm_array_spec({0, 1, 2, 3}, 2), "0-3%2");
+  EXPECT_EQ(slurm_array_spec({1, 3}, 0), "1,3");
+  EXPECT_EQ(slurm_array_spec({0, 4, 5, 6, 9}, 3), "0,4-6,9%3");
   SlurmOptions options;
   options.chunk = 3;
   options.max_running = 8;

@@ -33,11 +33,16 @@ eval "$conf_line"
 sweep_args=(--routes-dir "$source_dir/routes" --scenarios uturn,uturn-stop --presets comfort,sport
             --controllers planner,sumo --seeds 1-2 --end 10 --no-plots)
 
-# 12 runs in chunks of 5: tasks 0-2, the last one short; at most 2 tasks at once.
+# 12 runs in chunks of 5: tasks 0-2, the last one short; at most 2 tasks at once; the
+# resource options as a real cluster needs them (sbatch refuses what the node cannot give).
 echo "check_sweep_slurm: submitting" >&2
-submitted=$("$inlane" sweep "${sweep_args[@]}" --out "$work/slurm" --engine slurm --chunk 5 --max-running 2)
+submitted=$("$inlane" sweep "${sweep_args[@]}" --out "$work/slurm" --engine slurm --chunk 5 --max-running 2 \
+            --partition debug --time 0:10:00 --mem 500M --cpus-per-task 1)
 echo "$submitted"
-grep -q -- '--array=0-2%2$' "$work/slurm/sweep.sbatch" || { echo "check_sweep_slurm: sweep.sbatch lacks --array=0-2%2" >&2; exit 1; }
+for directive in '--array=0-2%2' '--partition=debug' '--time=0:10:00' '--mem=500M' '--cpus-per-task=1'; do
+  grep -qx -- "#SBATCH $directive" "$work/slurm/sweep.sbatch" ||
+    { echo "check_sweep_slurm: sweep.sbatch lacks #SBATCH $directive" >&2; exit 1; }
+done
 collect_id=$(sed -n 's/.*collect job \([0-9][0-9]*\).*/\1/p' <<<"$submitted")
 array_id=$(sed -n 's/^submitted array job \([0-9][0-9]*\).*/\1/p' <<<"$submitted")
 [ -n "$collect_id" ] && [ -n "$array_id" ] || { echo "check_sweep_slurm: no job ids in: $submitted" >&2; exit 1; }

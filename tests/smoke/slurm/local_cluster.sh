@@ -39,8 +39,10 @@ check_can_run() {
 }
 
 write_conf() {
-  local cpus
+  local cpus memory_mb
   cpus=$(slurmd -C | sed -n 's/.*CPUs=\([0-9]*\).*/\1/p' | head -1)
+  # Without RealMemory a node has 1 MB and any `sbatch --mem` is refused.
+  memory_mb=$(slurmd -C | sed -n 's/.*RealMemory=\([0-9]*\).*/\1/p' | head -1)
   cat >"$dir/slurm.conf" <<CONF
 ClusterName=inlane-test
 SlurmctldHost=localhost
@@ -64,7 +66,7 @@ SlurmctldPidFile=$dir/slurmctld.pid
 SlurmdPidFile=$dir/slurmd.pid
 SlurmctldLogFile=$dir/slurmctld.log
 SlurmdLogFile=$dir/slurmd.log
-NodeName=localhost NodeHostname=localhost CPUs=${cpus:-1} State=UNKNOWN
+NodeName=localhost NodeHostname=localhost CPUs=${cpus:-1} RealMemory=${memory_mb:-1} State=UNKNOWN
 PartitionName=debug Nodes=localhost Default=YES MaxTime=INFINITE State=UP
 CONF
 }
