@@ -3,7 +3,9 @@
 #   local_cluster.sh up DIR     starts munged, slurmctld and slurmd (as root), waits until
 #                               the node is idle, prints the SLURM_CONF line to export
 #   local_cluster.sh down DIR   stops them (by the pids they wrote into DIR)
-# Exit 77 when it cannot run here (not root, packages missing), 1 when it fails to come up.
+# Exit 77 when it cannot run here (not root, packages missing, no cgroup file system: in a
+# chroot, slurmd 22.05 stops at "Unable to initialize cgroup plugin"), 1 when it fails to
+# come up.
 # Fixed unusual ports (16817/16818) so it cannot meet a real cluster's daemons; two clusters
 # at once on one machine would collide (the ctest that uses it holds a RESOURCE_LOCK).
 set -euo pipefail
@@ -29,6 +31,10 @@ down() {
 
 check_can_run() {
   if [ "$(id -u)" -ne 0 ]; then echo "local_cluster: SKIP: needs root (slurmd runs jobs as their user)" >&2; exit $kSkip; fi
+  if ! mountpoint -q /sys/fs/cgroup 2>/dev/null; then
+    echo "local_cluster: SKIP: no cgroup file system at /sys/fs/cgroup (a chroot?); slurmd cannot start without one" >&2
+    exit $kSkip
+  fi
   local tool
   for tool in munged mungekey slurmctld slurmd sbatch sinfo; do
     if ! command -v "$tool" >/dev/null && [ ! -x "/usr/sbin/$tool" ]; then
@@ -92,17 +98,23 @@ up() {
   # -D keeps them in the foreground of their own background jobs; setsid detaches them
   # from the caller's terminal so that they survive the script and are stopped by `down`.
   setsid slurmctld -D -f "$SLURM_CONF" >"$dir/slurmctld.out" 2>&1 </dev/null &
+  local ctld=$!
   setsid slurmd -D -N localhost -f "$SLURM_CONF" >"$dir/slurmd.out" 2>&1 </dev/null &
-  local waited=0
-  until sinfo -h -N -o '%t' 2>/dev/null | grep -qx 'idle'; do
-    if [ $waited -ge $kUpTimeoutS ]; then
-      echo "local_cluster: the node is not idle after ${kUpTimeoutS} s; see $dir/slurmctld.log, $dir/slurmd.log" >&2
+  local slurmd=$!
+  local start=$SECONDS
+  until timeout 10 sinfo -h -N -o '%t' 2>/dev/null | grep -qx 'idle'; do
+    local why=""
+    kill -0 $ctld 2>/dev/null || why="slurmctld exited: $(tail -n 1 "$dir/slurmctld.out")"
+    kill -0 $slurmd 2>/dev/null || why="slurmd exited: $(tail -n 1 "$dir/slurmd.out")"
+    [ $((SECONDS - start)) -lt $kUpTimeoutS ] || why="the node is not idle after ${kUpTimeoutS} s"
+    if [ -n "$why" ]; then
+      echo "local_cluster: $why (logs in $dir)" >&2
       down
       exit 1
     fi
     sleep 1
-    waited=$((waited + 1))
   done
+  local waited=$((SECONDS - start))
   echo "local_cluster: up after ${waited} s" >&2
   echo "export SLURM_CONF=$SLURM_CONF"
 }
