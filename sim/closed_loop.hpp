@@ -8,6 +8,7 @@
 #include "planner/speed_limits.hpp"
 #include "sim/controller.hpp"
 #include "sim/guide_line_tracker.hpp"
+#include "sim/predictor.hpp"
 #include "sim/run_summary.hpp"
 #include "sim/sumo_session.hpp"
 #include "sim/sumo_world_reader.hpp"
@@ -17,6 +18,10 @@ namespace inlane::sim {
 struct PhaseOneOptions {
   double knot_spacing_m = 8.0;    // knots along the lanes (corners stay knots)
   double max_deviation_m = 0.1;   // each knot moves at most this far
+  // Denser knots where the lanes turn fast (planner/knots.hpp): at most this heading
+  // change per knot interval, knots no closer than knot_min_spacing_m; coarse arcs refined.
+  double knot_max_turn_rad = 0.15;
+  double knot_min_spacing_m = 1.0;
 };
 
 struct ClosedLoopOptions {
@@ -30,6 +35,7 @@ struct ClosedLoopOptions {
   double depart_timeout_s = 300.0;    // SUMO seconds to wait for the ego to appear
   std::string out_dir;
   WorldReaderOptions reader;
+  PredictorOptions predictor;        // how far neighbours' lanes are followed (relations)
   GuideLineTrackerOptions guide;
   // guide.lookahead_m from the horizon at top speed plus a stop from it (envelope decel).
   bool auto_lookahead = true;

@@ -44,6 +44,9 @@ struct PlannerControllerOptions {
   // priorities): the ego yields where SUMO would make it, and does not brake for
   // crossing traffic that must wait for it.
   bool respect_right_of_way = true;
+  // Predict only neighbours whose lanes meet the ego's path (ControlInput::relations);
+  // false: every neighbour in the radius, its 2-D footprint alone decides (as before).
+  bool use_lane_relations = true;
   // Budget of a step's Phase II solve, in Ipopt iterations (0: none). When Ipopt is still
   // iterating at the budget, its current iterate is the plan if it keeps every limit
   // (status feasible; the next step's solve goes on from it), else the previous plan
@@ -56,6 +59,19 @@ struct PlannerControllerOptions {
   // Optional wall-clock budget of a step's planning (predictions, path-time graph,
   // Phase II), ms; 0: none. Same fallbacks; runs then depend on the machine's speed.
   double replan_budget_ms = 0.0;
+  // Liveness: standing before a bend, the comfort weights make a plan that waits until
+  // the horizon's end cheaper than one that enters the bend (the ref-speed term is weak
+  // against the centripetal one), and every replan waits again: the ego stood 3.1 s and
+  // crept 10 s at < 0.3 m/s 9 m before the U-turn with the road free (uturn net,
+  // departPos 50, departSpeed 0); behind a standing car it stayed 5 m short of its
+  // bound (10 m behind the car, where SUMO's driver closes up to its minGap). At rest
+  // with room to move (no bound on the plan within start_free_road_m), it plans with a
+  // ref-speed weight of at least start_ref_speed_weight (sport's) until it moves at
+  // start_release_mps.
+  double start_speed_mps = 0.1;
+  double start_free_road_m = 1.0;
+  double start_ref_speed_weight = 1.0;
+  double start_release_mps = 2.0;
   double snapshot_period_s = 1.0;      // plans.csv / path_time.csv every this many seconds
   int speed_mode = kPlannerSpeedMode;
 };
@@ -68,10 +84,15 @@ class PlannerController final : public Controller {
   ControlOutput control(const ControlInput& input) override;
 
  private:
+  // Only neighbours whose lanes meet the ego's path (input.relations), each along its lanes.
   std::vector<PredictedVehicle> predict_neighbours(const ControlInput& input) const;
+  PredictedVehicle predict_on_chain(const NeighbourState& n, const LaneChain& chain, const ControlInput& input) const;
+  // Relation GeometryOnly (or none assessed): along its own lanes if it has any.
+  PredictedVehicle predict_by_geometry(const NeighbourState& n, const ControlInput& input) const;
   // Stop task from signals and <stop>s: the guide-line s where the front must rest.
   std::optional<double> stop_target(const ControlInput& input);
   void ensure_planner(const ControlInput& input, const std::optional<double>& stop_s);
+  void apply_start_weights(double speed_mps, double bound_ahead_m, SpeedWeights& weights);
 
   PlannerControllerOptions options_;
   SpeedLimits limits_;  // options_.limits with v_max capped by the vType's maxSpeed
@@ -85,6 +106,7 @@ class PlannerController final : public Controller {
   double yellow_decel_mps2_ = 4.0;  // the ego vType's decel: SUMO stops for yellow if that suffices
   PlanResult last_plan_;
   bool have_plan_ = false;
+  bool starting_ = false;  // apply_start_weights: pulling away from rest
   double last_plan_time_s_ = 0.0;
   double last_snapshot_time_s_ = -1e300;
 };

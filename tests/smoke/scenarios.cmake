@@ -3,9 +3,12 @@
 #    without errors; the ego departs by t = 1 s and arrives.
 #  - smoke_<name>_<controller> (label smoke): one `inlane sim` run plus
 #    tests/smoke/check_summary.py on its summary.json / steps.csv. Planner runs must be
-#    collision-free with |ac| <= a_c,max + 0.05; the SUMO baseline on uturn must exceed
+#    collision-free with |ac| <= a_c,max + 0.05 on the guide line and on the
+#    lane shapes (ac_lane); the SUMO baseline on uturn must exceed
 #    a_c,max; uturn-stop must stop at s = 130 m, signal must get past the light once it
-#    is green, uturn-lead and scurve-traffic must come close to their traffic. End times are short so that the whole smoke suite takes a few minutes.
+#    is green, uturn-lead and scurve-traffic must come close to their traffic. Every run,
+#    both controllers: 0 stalled seconds (standing with nothing to wait for, stalls.csv).
+#    End times are short so that the whole smoke suite takes a few minutes.
 set(INLANE_PYTHON /usr/bin/python3)
 set(INLANE_SUMO_SEED 42)
 # a_c,max of the planner presets, and the smoke bound a_c,max + 0.05 (cmake has no float math).
@@ -26,7 +29,7 @@ set_tests_properties(check_summary_self_test PROPERTIES LABELS unit TIMEOUT 60)
 # name and smoke end time in seconds (long enough for the scenario's key event).
 set(INLANE_SCENARIOS
     uturn:20
-    uturn-stop:35
+    uturn-stop:40
     uturn-lead:25
     signal:60
     mountain:60
@@ -39,6 +42,16 @@ set(INLANE_SCENARIOS
 # The real-world scenarios (osm-town, braunschweig, a10kw, spreewaldring) run on nets and
 # traffic that nets/CMakeLists.txt copies and generates at build time (target
 # sumo_tools_scenarios); their configs are committed, so they are always listed here.
+# In the 90 s smoke window the ego gets well along its route (summary distance_m at 90 s,
+# SUMO alone / the planner, default preset, at 06a162b): osm-town 517 / 288 m, past its
+# first signal and -90 deg turn (s = 159 m); braunschweig 647 / 508 m, past its first
+# junction turns; a10kw 1189 / 937 m, most of the 960 m of motorway; spreewaldring
+# 2174 m / 39 m: the planner stops at s = 39 m on a free track (t = 21.6 s) and does
+# not move again (issue 11, liveness), so this check fails until that is fixed.
+set(INLANE_TASK_CHECKS_osm-town --min-distance 200)
+set(INLANE_TASK_CHECKS_braunschweig --min-distance 400)
+set(INLANE_TASK_CHECKS_a10kw --min-distance 800)
+set(INLANE_TASK_CHECKS_spreewaldring --min-distance 1000)
 # SUMO alone needs longer to run them to their end (thousands of vehicles), and so does
 # the town (2450 vehicles: 120 s timed out on a loaded 2-core machine).
 foreach(scenario town osm-town braunschweig a10kw spreewaldring)
@@ -86,9 +99,10 @@ foreach(entry ${INLANE_SCENARIOS})
   foreach(controller planner sumo)
     set(test_name smoke_${scenario}_${controller})
     set(out_dir ${CMAKE_BINARY_DIR}/smoke/${scenario}-${controller})
-    set(checks --end ${end_s} ${INLANE_TASK_CHECKS_${scenario}})
+    set(checks --end ${end_s} --max-stalled 0 ${INLANE_TASK_CHECKS_${scenario}})
     if(controller STREQUAL "planner")
-      list(APPEND checks --no-collisions --max-abs-ac ${INLANE_AC_MAX_CHECK})
+      list(APPEND checks --no-collisions --max-abs-ac ${INLANE_AC_MAX_CHECK}
+                         --max-abs-ac-lane ${INLANE_AC_MAX_CHECK})
     elseif(scenario STREQUAL "uturn")
       list(APPEND checks --exceeds-ac ${INLANE_AC_MAX})
     endif()
