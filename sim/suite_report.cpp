@@ -79,6 +79,7 @@ SuiteRow read_suite_row(const SuiteRun& run, const std::filesystem::path& suite_
   row.max_abs_ac = number_or_missing(summary, "max_abs_ac");
   row.seconds_over_ac = number_or_missing(summary, "seconds_over_ac");
   row.max_abs_ac_lane = number_or_missing(summary, "max_abs_ac_lane");
+  row.stalled_s = number_or_missing(summary, "stalled_s");
   row.rms_jerk = number_or_missing(summary, "rms_jerk");
   row.max_abs_jerk = number_or_missing(summary, "max_abs_jerk");
   row.max_a = number_or_missing(summary, "max_a");
@@ -107,7 +108,7 @@ std::string summary_csv(const std::vector<SuiteRow>& rows) {
   std::ostringstream out;
   out << "scenario,controller,preset,complete,reason,travel_time_s,distance_m,max_abs_ac,"
          "seconds_over_ac,rms_jerk,max_abs_jerk,max_a,min_a,min_gap_m,collisions,"
-         "solve_ms_p50,solve_ms_p99,not_optimal_pct,sumo_clipped_steps,realtime_factor,max_abs_ac_lane,jobs,"
+         "solve_ms_p50,solve_ms_p99,not_optimal_pct,sumo_clipped_steps,realtime_factor,max_abs_ac_lane,stalled_s,jobs,"
          "run_dir\n";
   for (const auto& r : rows) {
     std::string reason = r.reason;
@@ -120,7 +121,8 @@ std::string summary_csv(const std::vector<SuiteRow>& rows) {
         << ',' << format(r.min_gap_m) << ',' << (r.has_metrics ? std::to_string(r.collisions) : "")
         << ',' << format(r.solve_ms_p50, 3) << ',' << format(r.solve_ms_p99, 3) << ','
         << format(r.not_optimal_pct, 2) << ',' << (r.has_metrics ? std::to_string(r.sumo_clipped_steps) : "")
-        << ',' << format(r.realtime_factor, 1) << ',' << format(r.max_abs_ac_lane, 3) << ',' << r.jobs << ','
+        << ',' << format(r.realtime_factor, 1) << ',' << format(r.max_abs_ac_lane, 3) << ',' << format(r.stalled_s, 1) << ','
+        << r.jobs << ','
         << r.run_dir << '\n';
   }
   return out.str();
@@ -153,10 +155,12 @@ std::string report_markdown(const std::vector<SuiteRow>& rows, const ReportConte
       << "- runs at once: " << context.jobs << " (`--jobs`); solve times and real-time factors were "
       << "measured with " << context.jobs << (context.jobs == 1 ? " run" : " runs")
       << " sharing the machine (`--jobs 1` for timing studies).\n\n"
-      << "Columns: travel time; max |a_c| = max |v²κ| on the smoothed guide line / on the "
+      << "Columns: travel time (the run's end when the ego had not arrived by then) and distance "
+         "driven; max |a_c| = max |v²κ| on the smoothed guide line / on the "
          "lane shapes as SUMO draws them (a vertex's turn spread over its half segments); seconds "
          "with |a_c| over the limit; RMS and max |jerk|; max and min longitudinal a; min gap "
-         "to the leader (bumper to bumper); SUMO collisions; planner solve time p50 / p99 per "
+         "to the leader (bumper to bumper); SUMO collisions; seconds stalled (at rest with no "
+         "leader, light, stop or priority foe holding the ego); planner solve time p50 / p99 per "
          "step; planned steps whose plan is not Ipopt's optimum (a budget stop's feasible "
          "iterate, the previous plan, SLSQP, least violation, braking); steps where SUMO drove "
          "another speed than commanded (its safe-speed, right-of-way and signal checks); "
@@ -169,11 +173,11 @@ std::string report_markdown(const std::vector<SuiteRow>& rows, const ReportConte
   const std::string jobs_note = std::to_string(context.jobs) + " at once";
   for (const auto& scenario : scenarios) {
     out << "\n## " << scenario << "\n\n"
-        << "| controller | preset | travel time [s] | max \\|ac\\| guide / lanes [m/s²] | over limit [s] | "
+        << "| controller | preset | travel time [s] | distance [m] | max \\|ac\\| guide / lanes [m/s²] | over limit [s] | "
            "RMS jerk [m/s³] | max \\|jerk\\| [m/s³] | max a [m/s²] | min a [m/s²] | "
-           "min gap [m] | collisions | solve p50 / p99 [ms], " << jobs_note << " | not optimal [%] | "
+           "min gap [m] | collisions | stalled [s] | solve p50 / p99 [ms], " << jobs_note << " | not optimal [%] | "
            "SUMO clipped [steps] | real-time factor, " << jobs_note << " | status |\n"
-        << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& r : rows) {
       if (r.scenario != scenario) continue;
       std::string status = r.complete ? "complete" : "FAILED: " + (r.reason.empty() ? "incomplete" : r.reason);
@@ -181,10 +185,10 @@ std::string report_markdown(const std::vector<SuiteRow>& rows, const ReportConte
       std::replace(status.begin(), status.end(), '\n', ' ');
       const bool planner = r.controller != "sumo";
       out << "| [" << r.controller << "](" << r.run_dir << ") | " << (r.preset.empty() ? "–" : r.preset)
-          << " | " << cell(r.travel_time_s, 1) << " | " << cell(r.max_abs_ac) << " / " << cell(r.max_abs_ac_lane) << " | "
+          << " | " << cell(r.travel_time_s, 1) << " | " << cell(r.distance_m, 0) << " | " << cell(r.max_abs_ac) << " / " << cell(r.max_abs_ac_lane) << " | "
           << cell(r.seconds_over_ac, 1) << " | " << cell(r.rms_jerk) << " | " << cell(r.max_abs_jerk)
           << " | " << cell(r.max_a) << " | " << cell(r.min_a) << " | " << cell(r.min_gap_m, 1) << " | "
-          << (r.has_metrics ? std::to_string(r.collisions) : "–") << " | "
+          << (r.has_metrics ? std::to_string(r.collisions) : "–") << " | " << cell(r.stalled_s, 1) << " | "
           << (planner && std::isfinite(r.solve_ms_p99) ? cell(r.solve_ms_p50, 1) + " / " + cell(r.solve_ms_p99, 1) : "–")
           << " | " << (planner ? cell(r.not_optimal_pct, 1) : "–") << " | "
           << (r.has_metrics && planner ? std::to_string(r.sumo_clipped_steps) : "–") << " | "

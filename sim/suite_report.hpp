@@ -19,6 +19,7 @@ struct SuiteRow {
   static constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
   double travel_time_s = kNone, distance_m = kNone, max_abs_ac = kNone, seconds_over_ac = kNone;
   double max_abs_ac_lane = kNone;  // |v^2 kappa| on the lane shapes as SUMO draws them
+  double stalled_s = kNone;        // at rest with nothing that holds it (sim/stall_log.hpp)
   double rms_jerk = kNone, max_abs_jerk = kNone, max_a = kNone, min_a = kNone, min_gap_m = kNone;
   int collisions = 0;
   double solve_ms_p50 = kNone, solve_ms_p99 = kNone, realtime_factor = kNone;
