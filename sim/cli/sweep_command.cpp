@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "sim/cli/commands.hpp"
+#include "sim/cli/option_lists.hpp"
 #include "sim/sweep/runs_csv.hpp"
 #include "sim/sweep/seed_list.hpp"
 #include "sim/sweep/sweep_collect.hpp"
@@ -17,14 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 namespace po = boost::program_options;
-
-std::vector<std::string> split_list(const std::string& text) {
-  std::vector<std::string> items;
-  std::stringstream in(text);
-  for (std::string item; std::getline(in, item, ',');)
-    if (!item.empty()) items.push_back(item);
-  return items;
-}
 
 constexpr const char* kUsage =
     "usage: inlane sweep --scenarios A,B --seeds 1-20 --out DIR [options]\n"
