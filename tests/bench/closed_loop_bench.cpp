@@ -16,7 +16,8 @@ namespace {
 namespace fs = std::filesystem;
 
 // Repository root from this file's path (CMake compiles it by absolute path).
-fs::path repo_root() { return fs::path(__FILE__).parent_path().parent_path().parent_path(); }
+// The checkout (a compile definition: __FILE__ is relative under ccache's base_dir).
+fs::path repo_root() { return fs::path(INLANE_SOURCE_DIR); }
 
 void run_scenario(benchmark::State& state, const std::string& scenario, double end_s) {
   using namespace inlane::sim;

@@ -17,7 +17,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path repo_root() { return fs::path(__FILE__).parent_path().parent_path().parent_path(); }
+// The checkout (a compile definition: __FILE__ is relative under ccache's base_dir).
+fs::path repo_root() { return fs::path(INLANE_SOURCE_DIR); }
 
 // The test binary lives in BUILD/tests, the CLI in BUILD/sim.
 fs::path inlane_binary() { return fs::canonical("/proc/self/exe").parent_path().parent_path() / "sim" / "inlane"; }
@@ -49,6 +50,22 @@ class SimCli : public ::testing::Test {
   Result run(const std::string& args, const std::string& prefix = "") {
     const std::string cmd = "cd " + repo_root().string() + " && SUMO_HOME=/usr/share/sumo " + prefix + " " +
                             inlane_binary().string() + " sim " + args + " >" + (dir_ / "stdout").string() + " 2>" + (dir_ / "stderr").string();
+    const int status = std::system(cmd.c_str());
+    Result r;
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(dir_ / "stdout");
+    r.err = slurp(dir_ / "stderr");
+    return r;
+  }
+  // Starts the run, sends `signal` once it is stepping (steps.csv has rows: not a fixed
+  // delay, which a loaded machine can spend before the run has even started), and waits.
+  Result run_and_signal(const std::string& args, const std::string& signal) {
+    const std::string steps = (fs::path(out_dir()) / "steps.csv").string();
+    const std::string script = inlane_binary().string() + " sim " + args + " & pid=$!; i=0; " +
+                               "while [ \"$(wc -l < " + steps + " 2>/dev/null || echo 0)\" -lt 3 ] && [ $i -lt 3000 ]; " +
+                               "do sleep 0.1; i=$((i+1)); done; kill -" + signal + " $pid; wait $pid";
+    const std::string cmd = "cd " + repo_root().string() + " && SUMO_HOME=/usr/share/sumo sh -c '" + script + "' >" +
+                            (dir_ / "stdout").string() + " 2>" + (dir_ / "stderr").string();
     const int status = std::system(cmd.c_str());
     Result r;
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -236,9 +253,8 @@ TEST_F(SimCli, EgoRemovedBySumoIsAnIncompleteRunWithItsRows) {
 }
 
 TEST_F(SimCli, InterruptedRunEndsIncompleteWithItsSummary) {
-  // mountain drives for minutes; Ctrl-C after 2 s ends it after the current step.
-  const Result r = run("--config routes/mountain.sumocfg --out " + out_dir() + " -- --seed 42",
-                       "timeout --preserve-status -s INT 2");
+  // mountain drives for minutes; Ctrl-C while it steps ends it after the current step.
+  const Result r = run_and_signal("--config routes/mountain.sumocfg --out " + out_dir() + " -- --seed 42", "INT");
   EXPECT_EQ(r.exit_code, 1) << r.err;
   const fs::path dir(out_dir());
   const auto summary = nlohmann::json::parse(slurp(dir / "summary.json"));
@@ -251,7 +267,7 @@ TEST_F(SimCli, KilledRunNeverLeavesAnOlderCompleteSummary) {
   const fs::path dir(out_dir());
   fs::create_directories(dir);
   std::ofstream(dir / "summary.json") << R"({"complete": true, "reason": "an earlier run"})";
-  const Result r = run("--config routes/mountain.sumocfg --out " + out_dir() + " -- --seed 42", "timeout -s KILL 2");
+  const Result r = run_and_signal("--config routes/mountain.sumocfg --out " + out_dir() + " -- --seed 42", "KILL");
   EXPECT_NE(r.exit_code, 0);
   const auto summary = nlohmann::json::parse(slurp(dir / "summary.json"));
   EXPECT_FALSE(summary["complete"].get<bool>());

@@ -18,7 +18,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path fixture_dir() { return fs::path(__FILE__).parent_path().parent_path() / "fixtures" / "nets"; }
+// From the checkout (a compile definition: __FILE__ is relative under ccache's base_dir).
+fs::path fixture_dir() { return fs::path(INLANE_SOURCE_DIR) / "tests" / "fixtures" / "nets"; }
 
 class NetRelations : public ::testing::Test {
  protected:
