@@ -46,17 +46,8 @@ class SimCli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  // prefix: e.g. "timeout -s INT 2" to signal the run.
-  Result run(const std::string& args, const std::string& prefix = "") {
-    const std::string cmd = "cd " + repo_root().string() + " && SUMO_HOME=/usr/share/sumo " + prefix + " " +
-                            inlane_binary().string() + " sim " + args + " >" + (dir_ / "stdout").string() + " 2>" + (dir_ / "stderr").string();
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(dir_ / "stdout");
-    r.err = slurp(dir_ / "stderr");
-    return r;
-  }
+  // `inlane sim ARGS` from the checkout, its output into dir_/stdout and dir_/stderr.
+  Result run(const std::string& args) { return run_shell(inlane_binary().string() + " sim " + args); }
   // Starts the run, sends `signal` once it is stepping (steps.csv has rows: not a fixed
   // delay, which a loaded machine can spend before the run has even started), and waits.
   Result run_and_signal(const std::string& args, const std::string& signal) {
@@ -64,7 +55,10 @@ class SimCli : public ::testing::Test {
     const std::string script = inlane_binary().string() + " sim " + args + " & pid=$!; i=0; " +
                                "while [ \"$(wc -l < " + steps + " 2>/dev/null || echo 0)\" -lt 3 ] && [ $i -lt 3000 ]; " +
                                "do sleep 0.1; i=$((i+1)); done; kill -" + signal + " $pid; wait $pid";
-    const std::string cmd = "cd " + repo_root().string() + " && SUMO_HOME=/usr/share/sumo sh -c '" + script + "' >" +
+    return run_shell("sh -c '" + script + "'");
+  }
+  Result run_shell(const std::string& command) {
+    const std::string cmd = "cd " + repo_root().string() + " && SUMO_HOME=/usr/share/sumo " + command + " >" +
                             (dir_ / "stdout").string() + " 2>" + (dir_ / "stderr").string();
     const int status = std::system(cmd.c_str());
     Result r;
