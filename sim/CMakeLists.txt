@@ -1,5 +1,7 @@
 # The SUMO side: libsumo adapter, closed loop, metrics, file I/O; and the thin CLI.
-file(GLOB SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sweep/*.cpp)
+file(GLOB SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/control/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/jobs/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/suite/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sumo/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/sweep/*.cpp)
 add_library(inlane_sim STATIC ${SIM_SOURCES})
 target_include_directories(inlane_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(inlane_sim PUBLIC inlane_planner SUMO::libsumocpp nlohmann_json::nlohmann_json)

@@ -1,4 +1,4 @@
-// `inlane plan`: both phases offline, the paper's experiments (sim/plan_job.hpp). This
+// `inlane plan`: both phases offline, the paper's experiments (sim/jobs/plan_job.hpp). This
 // file parses the options and checks their values, naming them in the messages.
 #include <boost/program_options.hpp>
 
@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "sim/cli/commands.hpp"
-#include "sim/number_text.hpp"
-#include "sim/plan_job.hpp"
+#include "sim/io/number_text.hpp"
+#include "sim/jobs/plan_job.hpp"
 
 namespace inlane::cli {
 namespace po = boost::program_options;

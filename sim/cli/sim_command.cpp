@@ -1,5 +1,5 @@
 // `inlane sim`: one closed-loop SUMO run of a scenario's ego, with the planner or with
-// SUMO's own driver, writing DIR/steps.csv and DIR/summary.json (sim/closed_loop.hpp).
+// SUMO's own driver, writing DIR/steps.csv and DIR/summary.json (sim/control/closed_loop.hpp).
 #include <boost/program_options.hpp>
 #include <unistd.h>
 
@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "planner/speed_presets.hpp"
+#include "planner/speed/speed_presets.hpp"
 #include "sim/cli/commands.hpp"
-#include "sim/closed_loop.hpp"
-#include "sim/planner_controller.hpp"
+#include "sim/control/closed_loop.hpp"
+#include "sim/control/planner_controller.hpp"
 
 namespace inlane::cli {
 namespace po = boost::program_options;

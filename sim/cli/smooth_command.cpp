@@ -4,7 +4,7 @@
 #include <string>
 
 #include "sim/cli/commands.hpp"
-#include "sim/smooth_job.hpp"
+#include "sim/jobs/smooth_job.hpp"
 
 namespace inlane::cli {
 

@@ -8,11 +8,11 @@
 #include <stdexcept>
 #include <thread>
 
-#include "sim/atomic_file.hpp"
+#include "sim/io/atomic_file.hpp"
 #include "sim/cli/commands.hpp"
 #include "sim/cli/option_lists.hpp"
-#include "sim/suite.hpp"
-#include "sim/suite_report.hpp"
+#include "sim/suite/suite.hpp"
+#include "sim/suite/suite_report.hpp"
 
 namespace inlane::cli {
 namespace {

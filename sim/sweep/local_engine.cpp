@@ -6,7 +6,7 @@
 #include <iomanip>
 #include <iostream>
 
-#include "sim/process_pool.hpp"
+#include "sim/suite/process_pool.hpp"
 #include "sim/sweep/run_state.hpp"
 
 namespace inlane::sim {

@@ -1,6 +1,6 @@
 #pragma once
 // The sweep's local engine: the chosen runs of runs.csv as child processes on this
-// machine, `jobs` at once (sim/process_pool.hpp), each recorded in its outcome.json.
+// machine, `jobs` at once (sim/suite/process_pool.hpp), each recorded in its outcome.json.
 #include <filesystem>
 #include <vector>
 

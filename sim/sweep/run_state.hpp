@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/process_pool.hpp"
+#include "sim/suite/process_pool.hpp"
 #include "sim/sweep/sweep_plan.hpp"
 
 namespace inlane::sim {

@@ -4,7 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "sim/atomic_file.hpp"
+#include "sim/io/atomic_file.hpp"
 #include "sim/sweep/csv_quoting.hpp"
 #include "sim/sweep/shell_words.hpp"
 

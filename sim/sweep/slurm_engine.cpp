@@ -10,7 +10,7 @@
 #include <cstdlib>
 #include <sstream>
 
-#include "sim/atomic_file.hpp"
+#include "sim/io/atomic_file.hpp"
 #include "sim/sweep/seed_list.hpp"
 #include "sim/sweep/shell_words.hpp"
 

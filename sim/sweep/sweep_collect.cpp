@@ -4,8 +4,8 @@
 #include <iostream>
 #include <map>
 
-#include "sim/atomic_file.hpp"
-#include "sim/process_pool.hpp"
+#include "sim/io/atomic_file.hpp"
+#include "sim/suite/process_pool.hpp"
 #include "sim/sweep/runs_csv.hpp"
 #include "sim/sweep/sweep_report.hpp"
 

@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <string>
 
-#include "sim/closed_loop.hpp"
-#include "sim/planner_controller.hpp"
+#include "sim/control/closed_loop.hpp"
+#include "sim/control/planner_controller.hpp"
 
 namespace {
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "planner/path_time_graph.hpp"
+#include "planner/obstacles/path_time_graph.hpp"
 
 namespace inlane {
 namespace {

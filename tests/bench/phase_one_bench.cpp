@@ -1,4 +1,4 @@
-// Phase I as the closed loop builds it (sim/phase_one_builder.cpp: knots 8 m apart with
+// Phase I as the closed loop builds it (sim/control/phase_one_builder.cpp: knots 8 m apart with
 // corners kept, Ipopt, SLSQP fallback) on 1 km of real OpenStreetMap lanes: the lane
 // shapes of a route through SUMO's OSM town (tools/game/DRT/osm.net.xml, internal
 // junction lanes included), written at build time by osm_lane_route.py. Issue 11's bar:
@@ -12,11 +12,11 @@
 #include <stdexcept>
 #include <vector>
 
-#include "planner/guide_line_smoother.hpp"
-#include "planner/knots.hpp"
-#include "sim/closed_loop.hpp"
-#include "sim/knots_csv.hpp"
-#include "sim/polyline.hpp"
+#include "planner/smoothing/guide_line_smoother.hpp"
+#include "planner/geometry/knots.hpp"
+#include "sim/control/closed_loop.hpp"
+#include "sim/io/knots_csv.hpp"
+#include "sim/sumo/polyline.hpp"
 
 namespace {
 

@@ -17,11 +17,11 @@
 #include <random>
 #include <vector>
 
-#include "planner/path_time_graph.hpp"
-#include "planner/speed_planner.hpp"
-#include "sim/closed_loop.hpp"
-#include "sim/knots_csv.hpp"
-#include "sim/planner_controller.hpp"
+#include "planner/obstacles/path_time_graph.hpp"
+#include "planner/speed/speed_planner.hpp"
+#include "sim/control/closed_loop.hpp"
+#include "sim/io/knots_csv.hpp"
+#include "sim/control/planner_controller.hpp"
 
 namespace {
 

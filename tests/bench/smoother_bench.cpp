@@ -5,7 +5,7 @@
 
 #include <stdexcept>
 
-#include "planner/guide_line_smoother.hpp"
+#include "planner/smoothing/guide_line_smoother.hpp"
 #include "tests/fixtures/arc_road.hpp"
 #include "tests/fixtures/uturn.hpp"
 

@@ -9,8 +9,8 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "planner/guide_line_smoother.hpp"
-#include "planner/speed_planner.hpp"
+#include "planner/smoothing/guide_line_smoother.hpp"
+#include "planner/speed/speed_planner.hpp"
 #include "tests/fixtures/smoothed_uturn.hpp"
 
 namespace {

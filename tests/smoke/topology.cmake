@@ -1,4 +1,4 @@
-# Who is on the ego's path is decided by lanes, not footprints (sim/lane_relation.hpp).
+# Who is on the ego's path is decided by lanes, not footprints (sim/sumo/lane_relation.hpp).
 # netconvert builds the hand-written nets of tests/fixtures/nets at test time (fixture
 # topology_net_<name>); on two of them a vehicle stands with its footprint on the ego's
 # guide line but on a road that never meets the ego's lanes (a bridge, a service road

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "planner/nlp.hpp"
+#include "planner/solvers/nlp.hpp"
 
 namespace inlane::testing {
 

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <vector>
 
-#include "planner/guide_line.hpp"
-#include "planner/spiral.hpp"
+#include "planner/geometry/guide_line.hpp"
+#include "planner/geometry/spiral.hpp"
 
 namespace inlane::test_lines {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <random>
 
-#include "planner/braking_profile.hpp"
+#include "planner/speed/braking_profile.hpp"
 #include "tests/unit/speed_plan_checks.hpp"
 
 namespace inlane {

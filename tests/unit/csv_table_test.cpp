@@ -1,5 +1,5 @@
 // sim/csv_table: the CSV reading both knots and obstacles files share.
-#include "sim/csv_table.hpp"
+#include "sim/io/csv_table.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Footprints and their projection onto the guide line: box geometry, interpolation of
 // predictions, and the blocked interval against a brute-force oracle (the box boundary
 // sampled densely and projected exactly with GuideLine::project).
-#include "planner/footprint.hpp"
+#include "planner/obstacles/footprint.hpp"
 
 #include <gtest/gtest.h>
 

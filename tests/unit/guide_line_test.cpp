@@ -1,5 +1,5 @@
 // GuideLine: construction checks, evaluate across knots, projection (U-turn safe).
-#include "planner/guide_line.hpp"
+#include "planner/geometry/guide_line.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "planner/guide_line_smoother.hpp"
+#include "planner/smoothing/guide_line_smoother.hpp"
 #include "tests/fixtures/uturn.hpp"
 #include "tests/support/guide_lines.hpp"
 

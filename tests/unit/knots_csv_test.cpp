@@ -1,5 +1,5 @@
 // sim/knots_csv: the input of `inlane smooth`; errors name the file, the line and the field.
-#include "sim/knots_csv.hpp"
+#include "sim/io/knots_csv.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Knot preparation: dense, irregular SUMO-like polylines -> knots that keep the shape.
-#include "planner/knots.hpp"
+#include "planner/geometry/knots.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,8 +8,8 @@
 #include <random>
 #include <stdexcept>
 
-#include "planner/guide_line_smoother.hpp"
-#include "planner/lane_curvature.hpp"
+#include "planner/smoothing/guide_line_smoother.hpp"
+#include "planner/geometry/lane_curvature.hpp"
 #include "tests/fixtures/arc_road.hpp"
 #include "tests/fixtures/uturn.hpp"
 
@@ -106,7 +106,7 @@ TEST(Knots, WithoutSpacingThePointsAreTheKnots) {
   EXPECT_DOUBLE_EQ(knots[2].y, 1.0000001);
 }
 
-// The loop's knot settings (sim/phase_one_builder.cpp): 8 m, denser where the lane turns.
+// The loop's knot settings (sim/control/phase_one_builder.cpp): 8 m, denser where the lane turns.
 KnotSettings curvature_knots() {
   KnotSettings settings;
   settings.spacing_m = 8.0;

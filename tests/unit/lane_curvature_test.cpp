@@ -1,13 +1,13 @@
 // Lane curvature as SUMO draws it (a vertex's turn over its half segments) and the
 // smooth envelope Phase II plans with.
-#include "planner/lane_curvature.hpp"
+#include "planner/geometry/lane_curvature.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "planner/curvature_envelope.hpp"
+#include "planner/geometry/curvature_envelope.hpp"
 
 namespace inlane {
 namespace {
@@ -30,7 +30,9 @@ TEST(LaneCurvatureTest, PointsOnACircleGiveItsCurvatureOverTheInteriorSpans) {
     EXPECT_NEAR(spans[i].kappa, step / chord, 1e-9);  // turn / half-sum of the chords
     EXPECT_NEAR(spans[i].kappa, 1.0 / r, 1e-3);
     EXPECT_NEAR(spans[i].s_begin_m, (i + 0.5) * chord, 1e-9);
-    if (i > 0) EXPECT_DOUBLE_EQ(spans[i].s_begin_m, spans[i - 1].s_end_m);  // they tile
+    if (i > 0) {
+      EXPECT_DOUBLE_EQ(spans[i].s_begin_m, spans[i - 1].s_end_m);  // they tile
+    }
   }
   EXPECT_NEAR(curvature_at(spans, 5.0), 1.0 / r, 1e-3);
   EXPECT_EQ(curvature_at(spans, 0.2), 0.0);   // first half segment: the lane's end vertex

@@ -6,7 +6,7 @@
 #include <map>
 #include <stdexcept>
 
-#include "sim/lane_relation.hpp"
+#include "sim/sumo/lane_relation.hpp"
 
 namespace inlane::sim {
 namespace {

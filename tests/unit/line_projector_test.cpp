@@ -1,6 +1,6 @@
 // LineProjector: the path-time graph's fast Frenet projection, against the exact
 // circle and GuideLine::project, along a U-turn with a hint, and past the line's ends.
-#include "planner/line_projector.hpp"
+#include "planner/geometry/line_projector.hpp"
 
 #include <gtest/gtest.h>
 

@@ -9,9 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/metrics.hpp"
-#include "sim/steps_csv.hpp"
-#include "sim/summary_json.hpp"
+#include "sim/io/metrics.hpp"
+#include "sim/io/steps_csv.hpp"
+#include "sim/io/summary_json.hpp"
 
 namespace inlane::sim {
 namespace {

@@ -1,6 +1,6 @@
 // `--obstacles FILE.csv`: good files parse into predictions the path-time graph takes;
 // bad ones fail with one line naming the file, the line and the field.
-#include "sim/obstacles_csv.hpp"
+#include "sim/io/obstacles_csv.hpp"
 
 #include <gtest/gtest.h>
 

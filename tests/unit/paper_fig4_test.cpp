@@ -6,9 +6,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "planner/guide_line_smoother.hpp"
-#include "planner/nlp.hpp"
-#include "planner/speed_planner.hpp"
+#include "planner/smoothing/guide_line_smoother.hpp"
+#include "planner/solvers/nlp.hpp"
+#include "planner/speed/speed_planner.hpp"
 #include "tests/fixtures/smoothed_uturn.hpp"
 #include "tests/unit/speed_plan_checks.hpp"
 

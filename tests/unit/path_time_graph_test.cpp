@@ -2,7 +2,7 @@
 // braking lead, a cut-in at t = 2 s, a vehicle crossing at a junction, an oncoming car
 // in the other lane of a curvy road, a vehicle behind the ego; plus contradictions,
 // invariants over a randomised batch, and input validation.
-#include "planner/path_time_graph.hpp"
+#include "planner/obstacles/path_time_graph.hpp"
 
 #include <gtest/gtest.h>
 

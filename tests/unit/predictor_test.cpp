@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "sim/predictor.hpp"
+#include "sim/control/predictor.hpp"
 
 namespace inlane::sim {
 namespace {

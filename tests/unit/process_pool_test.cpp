@@ -1,6 +1,6 @@
 // The process pool with real children (/bin/sh scripts): exit codes, signals, timeouts,
 // start failures, and how many run at once, observed through files the children write.
-#include "sim/process_pool.hpp"
+#include "sim/suite/process_pool.hpp"
 
 #include <gtest/gtest.h>
 #include <signal.h>

@@ -5,7 +5,7 @@
 #include <map>
 #include <utility>
 
-#include "sim/right_of_way.hpp"
+#include "sim/sumo/right_of_way.hpp"
 
 namespace inlane::sim {
 namespace {

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <map>
 
-#include "sim/closed_loop.hpp"
-#include "sim/guide_line_tracker.hpp"
+#include "sim/control/closed_loop.hpp"
+#include "sim/control/guide_line_tracker.hpp"
 
 namespace inlane::sim {
 namespace {

@@ -8,10 +8,10 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "sim/lane_cache.hpp"
-#include "sim/lane_relation.hpp"
-#include "sim/lane_sequence.hpp"
-#include "sim/right_of_way.hpp"
+#include "sim/sumo/lane_cache.hpp"
+#include "sim/sumo/lane_relation.hpp"
+#include "sim/sumo/lane_sequence.hpp"
+#include "sim/sumo/right_of_way.hpp"
 
 namespace inlane::sim {
 namespace {

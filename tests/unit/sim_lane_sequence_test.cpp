@@ -5,7 +5,7 @@
 #include <cmath>
 #include <map>
 
-#include "sim/lane_sequence.hpp"
+#include "sim/sumo/lane_sequence.hpp"
 
 namespace inlane::sim {
 namespace {

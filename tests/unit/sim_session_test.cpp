@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "sim/sumo_session.hpp"
+#include "sim/sumo/sumo_session.hpp"
 
 namespace inlane::sim {
 namespace {

@@ -1,5 +1,5 @@
 // Phase I smoother: exact derivatives, the paper's U-turn (Ipopt and SLSQP), other shapes.
-#include "planner/guide_line_smoother.hpp"
+#include "planner/smoothing/guide_line_smoother.hpp"
 
 #include <gtest/gtest.h>
 

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <thread>
 
-#include "planner/ipopt_solver.hpp"
-#include "planner/slsqp_solver.hpp"
+#include "planner/solvers/ipopt_solver.hpp"
+#include "planner/solvers/slsqp_solver.hpp"
 #include "tests/support/derivative_check.hpp"
 
 namespace {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "planner/speed_deadline.hpp"
+#include "planner/speed/speed_deadline.hpp"
 
 namespace inlane {
 namespace {

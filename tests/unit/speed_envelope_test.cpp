@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "planner/speed_envelope.hpp"
-#include "planner/speed_presets.hpp"
+#include "planner/speed/speed_envelope.hpp"
+#include "planner/speed/speed_presets.hpp"
 
 namespace inlane {
 namespace {

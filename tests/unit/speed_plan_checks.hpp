@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "planner/braking_profile.hpp"
-#include "planner/plan_result.hpp"
-#include "planner/speed_envelope.hpp"
-#include "planner/speed_limits.hpp"
+#include "planner/speed/braking_profile.hpp"
+#include "planner/speed/plan_result.hpp"
+#include "planner/speed/speed_envelope.hpp"
+#include "planner/speed/speed_limits.hpp"
 
 namespace inlane::testing {
 

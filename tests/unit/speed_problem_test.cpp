@@ -9,14 +9,14 @@
 #include <set>
 #include <sstream>
 
-#include "planner/curvature_envelope.hpp"
-#include "planner/ipopt_solver.hpp"
-#include "planner/speed_condensed_problem.hpp"
-#include "planner/speed_problem.hpp"
-#include "planner/speed_problem_centripetal.hpp"
-#include "planner/speed_problem_envelope.hpp"
-#include "planner/speed_problem_kinematics.hpp"
-#include "planner/speed_problem_path_time.hpp"
+#include "planner/geometry/curvature_envelope.hpp"
+#include "planner/solvers/ipopt_solver.hpp"
+#include "planner/speed/speed_condensed_problem.hpp"
+#include "planner/speed/speed_problem.hpp"
+#include "planner/speed/speed_problem_centripetal.hpp"
+#include "planner/speed/speed_problem_envelope.hpp"
+#include "planner/speed/speed_problem_kinematics.hpp"
+#include "planner/speed/speed_problem_path_time.hpp"
 #include "tests/support/derivative_check.hpp"
 
 namespace inlane {

@@ -11,9 +11,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "planner/guide_line_smoother.hpp"
-#include "planner/speed_planner.hpp"
-#include "planner/speed_previous_plan.hpp"
+#include "planner/smoothing/guide_line_smoother.hpp"
+#include "planner/speed/speed_planner.hpp"
+#include "planner/speed/speed_previous_plan.hpp"
 #include "tests/fixtures/smoothed_uturn.hpp"
 #include "tests/unit/speed_plan_checks.hpp"
 

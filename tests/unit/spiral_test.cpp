@@ -1,5 +1,5 @@
 // QuinticSpiral: Hermite end conditions, closed-form derivatives, quadrature positions.
-#include "planner/spiral.hpp"
+#include "planner/geometry/spiral.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "planner/spiral_basis.hpp"
+#include "planner/geometry/spiral_basis.hpp"
 
 namespace inlane {
 namespace {

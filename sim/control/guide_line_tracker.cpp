@@ -1,0 +1,206 @@
+#include "sim/control/guide_line_tracker.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace inlane::sim {
+namespace {
+// The old line passes this close to the new line's first point when both follow the
+// same lanes.
+constexpr double kContinuationTolerance_m = 0.5;
+// The lanes' curvature in path arc length, each lane's whole shape simplified alone
+// (planner/geometry/lane_curvature.hpp), so that a lane reads the same in every build whatever
+// part of it the path starts with; the first lane's part behind the path start lies at
+// s < 0.
+std::vector<CurvatureSpan> lane_curvature_of(const LaneSequence& lanes, const LaneLookup& lookup,
+                                             bool extended) {
+  std::vector<Point2> joined;  // joints repeat a point: polyline_curvature merges them
+  for (const LaneSpan& lane : lanes.lanes) {
+    const std::vector<Point2> shape = simplify_polyline(lookup(lane.lane_id).shape);
+    joined.insert(joined.end(), shape.begin(), shape.end());
+  }
+  // Where the lanes end the path goes on straight: its last point ends the line.
+  if (extended && !lanes.path.empty()) joined.push_back(lanes.path.points().back());
+  std::vector<CurvatureSpan> spans = polyline_curvature(joined, 0.05, 0.0);
+  const double behind = lanes.lanes.empty() ? 0.0 : lanes.first_lane_pos_m * lanes.lanes.front().path_m_per_lane_m;
+  for (CurvatureSpan& span : spans) {
+    span.s_begin_m -= behind;
+    span.s_end_m -= behind;
+  }
+  return spans;
+}
+
+}  // namespace
+
+GuideLineTracker::GuideLineTracker(const GuideLineTrackerOptions& options, GuideLineBuilder builder,
+                                   LaneLookup lanes)
+    : options_(options), builder_(std::move(builder)), lookup_(std::move(lanes)) {}
+
+bool GuideLineTracker::needs_rebuild(const EgoState& ego, const LaneChain& chain) const {
+  if (line_.empty()) return true;
+  const std::string& lane = chain.lane_ids.front();
+  const int index = lanes_.index_of(lane, ego_lane_index_);
+  if (index < 0) return true;  // lane change, reroute, or we drove off the line's lanes
+  // The lanes ahead must still be the line's lanes (overlap compared).
+  for (size_t k = 0; k < chain.lane_ids.size() && index + k < lanes_.lanes.size(); ++k)
+    if (chain.lane_ids[k] != lanes_.lanes[index + k].lane_id) return true;
+  const auto path_s = lanes_.s_at(lane, ego.lane_pos_m, index);
+  const double remaining = lanes_.length() - path_s.value_or(0.0);
+  if (remaining >= options_.lookahead_m) return false;
+  // Short of road ahead: worth rebuilding only if the lanes go on beyond the line.
+  double chain_length = 0.0;
+  for (const auto& id : chain.lane_ids) chain_length += lookup_(id).length_m;
+  return chain_length - ego.lane_pos_m > remaining + 1.0;
+}
+
+void GuideLineTracker::rebuild(const EgoState& ego, const LaneChain& chain) {
+  const auto start = std::chrono::steady_clock::now();
+  const double back = std::max(0.0, ego.lane_pos_m - options_.behind_m);
+  const double start_pos = std::floor(back / options_.start_chunk_m) * options_.start_chunk_m;
+  const double wanted = (ego.lane_pos_m - start_pos) + options_.lookahead_m + options_.extension_m;
+  LaneSequence lanes = make_lane_sequence(chain.lane_ids, lookup_, start_pos, wanted);
+  lanes.complete = chain.complete;
+  if (lanes.path.empty()) throw std::runtime_error("lane '" + chain.lane_ids.front() + "' has no usable shape");
+  // Where the lanes end (the route's end, where the ego leaves the network) the road is
+  // continued straight: a horizon reaching past the end must not read it as a wall.
+  road_ends_ = lanes.length() + 1.0 < wanted;
+  if (road_ends_) {
+    std::vector<Point2> points = lanes.path.points();
+    const double heading = lanes.path.heading_at(lanes.path.length());
+    const Point2 end = points.back();
+    const double extra = wanted - lanes.length();
+    const int n = std::max(1, static_cast<int>(std::ceil(extra / options_.extension_step_m)));
+    for (int i = 1; i <= n; ++i) {
+      const double d = extra * i / n;
+      points.push_back({end.x + d * std::cos(heading), end.y + d * std::sin(heading)});
+    }
+    lanes.path = Polyline(std::move(points));
+  }
+  // Continuing on the same lanes: start the new line where and as the old one is there,
+  // so that curvature does not jump under the car (not after a lane change).
+  std::optional<SmootherStartPose> start_pose;
+  if (!line_.empty() && lanes_.index_of(chain.lane_ids.front()) >= 0) {
+    const Point2 p0 = lanes.path.points().front();
+    const FrenetPoint f = line_.project(p0.x, p0.y, std::max(0.0, ego_s_ - options_.behind_m));
+    if (std::abs(f.d) < kContinuationTolerance_m && f.s > 0.0 && f.s < line_.length()) {
+      const GuidePoint g = line_.evaluate(f.s);
+      start_pose = SmootherStartPose{g.x, g.y, g.theta, g.kappa, g.dkappa};
+    }
+  }
+  GuideLine line = builder_(lanes.path.points(), start_pose);
+  if (!line_.empty()) {
+    // The new line starts behind the ego, on the old line: continue its route distance.
+    const GuidePoint p = line.evaluate(0.0);
+    route_offset_m_ += line_.project(p.x, p.y, std::max(0.0, ego_s_ - options_.behind_m)).s;
+  }
+  lanes_ = std::move(lanes);
+  line_ = std::move(line);
+  lane_curvature_ = lane_curvature_of(lanes_, lookup_, road_ends_);
+  planning_curvature_ = std::make_shared<const CurvatureEnvelope>(curvature_of(line_), line_.length(),
+                                                                  lane_curvature_on_line(), options_.lane_envelope);
+  ego_lane_index_ = 0;
+  ++builds_;
+  last_build_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  max_build_ms_ = std::max(max_build_ms_, last_build_ms_);
+}
+
+bool GuideLineTracker::update(const EgoState& ego) {
+  const double reach = ego.lane_pos_m + options_.lookahead_m + options_.extension_m + lookup_(ego.lane_id).length_m;
+  LaneChain chain = chain_lanes(ego.lane_id, ego.continuation_lanes, lookup_, ego.route_edges_ahead, reach);
+  // A lane that does not lead on along the route (the ego must change lanes): follow the
+  // lane it must change to instead, from the same lane position.
+  if (!chain.complete && !ego.best_lane_id.empty() && ego.best_lane_id != ego.lane_id &&
+      lookup_(ego.best_lane_id).edge_id == lookup_(ego.lane_id).edge_id) {
+    LaneChain best =
+        chain_lanes(ego.best_lane_id, ego.best_continuation_lanes, lookup_, ego.route_edges_ahead, reach);
+    if (best.complete || best.lane_ids.size() > chain.lane_ids.size()) chain = std::move(best);
+  }
+  bool rebuilt = false;
+  if (needs_rebuild(ego, chain)) {
+    rebuild(ego, chain);
+    rebuilt = true;
+  }
+  const std::string& lane = chain.lane_ids.front();
+  const int index = lanes_.index_of(lane, ego_lane_index_);
+  if (index >= 0) ego_lane_index_ = index;
+  // The lane position gives a hint that keeps the projection on the right leg of a
+  // U-turn; the projection itself is on the smoothed line.
+  const auto path_s = lanes_.s_at(lane, ego.lane_pos_m, ego_lane_index_);
+  const double hint = rebuilt || !path_s ? path_s.value_or(0.0) : *path_s;
+  const FrenetPoint f = line_.project(ego.x, ego.y, hint);
+  ego_s_ = f.s;
+  ego_d_ = f.d;
+  ego_path_s_ = path_s.value_or(f.s);
+  return rebuilt;
+}
+
+double GuideLineTracker::line_s_of_path_s(double path_s) const {
+  const Point2 p = lanes_.path.point_at(path_s);
+  return line_.project(p.x, p.y, path_s).s;
+}
+
+std::vector<CurvatureSpan> GuideLineTracker::lane_curvature_on_line() const {
+  std::vector<CurvatureSpan> out;
+  out.reserve(lane_curvature_.size());
+  // Spans tile the path: each boundary is projected once, hinted by the last one (guide
+  // and path arc lengths drift apart along a curvy road).
+  double offset_m = 0.0;  // line s - path s at the last boundary
+  double last_path_s = -1.0, last_line_s = 0.0;
+  const auto to_line = [&](double path_s) {
+    if (path_s == last_path_s) return last_line_s;
+    const Point2 p = lanes_.path.point_at(path_s);
+    last_line_s = line_.project(p.x, p.y, std::max(0.0, path_s + offset_m)).s;
+    last_path_s = path_s;
+    offset_m = last_line_s - path_s;
+    return last_line_s;
+  };
+  for (const CurvatureSpan& span : lane_curvature_) {
+    const double begin = to_line(span.s_begin_m);
+    out.push_back({begin, std::max(begin, to_line(span.s_end_m)), span.kappa});
+  }
+  return out;
+}
+
+CurvatureFunction GuideLineTracker::planning_curvature() const {
+  if (!planning_curvature_) return curvature_of(line_);
+  return curvature_function(planning_curvature_);
+}
+
+std::optional<double> GuideLineTracker::s_of(const std::string& lane_id, double lane_pos_m) const {
+  const auto path_s = lanes_.s_at(lane_id, lane_pos_m, ego_lane_index_);
+  if (!path_s) return std::nullopt;
+  return line_s_of_path_s(*path_s);
+}
+
+std::vector<SpeedLimitZone> GuideLineTracker::speed_limit_zones() const {
+  std::vector<SpeedLimitZone> zones;
+  for (const auto& lane : lanes_.lanes) {
+    if (lane.shape_length_m <= 0.0) continue;
+    const double begin = lane.start_s;
+    const double end = lane.start_s + lane.shape_length_m;
+    // Merge neighbours with the same limit (internal lanes usually share it).
+    if (!zones.empty() && zones.back().v_max_mps == lane.speed_limit_mps) {
+      zones.back().s_end_m = end;
+      continue;
+    }
+    zones.push_back({begin, end, lane.speed_limit_mps});
+  }
+  // Polyline arc length ~ guide-line arc length; map the joints by projection.
+  for (auto& zone : zones) {
+    zone.s_begin_m = line_s_of_path_s(zone.s_begin_m);
+    zone.s_end_m = line_s_of_path_s(zone.s_end_m);
+  }
+  if (!zones.empty()) {
+    zones.front().s_begin_m = 0.0;
+    zones.back().s_end_m = std::max(zones.back().s_end_m, line_.length());
+  }
+  return zones;
+}
+
+// Polyline and guide-line arc lengths agree to within the smoothing; a lane's limit
+// changes at its joints, where that difference does not matter.
+double GuideLineTracker::speed_limit_at(double s) const { return lanes_.speed_limit_at(s); }
+
+}  // namespace inlane::sim

@@ -1,0 +1,107 @@
+#pragma once
+// The guide line the ego drives on: Phase I over the lanes ahead, built once per lane
+// sequence and reused until the sequence changes (lane change, reroute) or the ego
+// nears its end. Both controllers use the same tracker, so metrics use the same line.
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planner/geometry/curvature_envelope.hpp"
+#include "planner/geometry/guide_line.hpp"
+#include "planner/geometry/lane_curvature.hpp"
+#include "planner/smoothing/smoother_problem.hpp"
+#include "planner/speed/speed_limits.hpp"
+#include "sim/sumo/lane_sequence.hpp"
+#include "sim/sumo/world_snapshot.hpp"
+
+namespace inlane::sim {
+
+struct GuideLineTrackerOptions {
+  // The line covers at least this much road ahead of the ego at every step.
+  double lookahead_m = 400.0;
+  // Each build covers lookahead_m + extension_m, so rebuilds are that far apart.
+  double extension_m = 400.0;
+  // Road kept behind the ego's front bumper; the start is rounded down to a multiple
+  // of start_chunk_m of lane position, so both controllers start their lines alike.
+  // (Far enough that the new line's free start is not where the ego drives.)
+  double behind_m = 40.0;
+  double start_chunk_m = 25.0;
+  // Spacing of the straight continuation added where the lanes end.
+  double extension_step_m = 5.0;
+  // Phase II's curvature: the envelope of the guide line's and the lanes' (see
+  // planning_curvature()).
+  CurvatureEnvelopeOptions lane_envelope;
+};
+
+// Phase I: a centre-line polyline (dense or sparse) to a smoothed guide line, its first
+// knot pinned to `start` when given (a rebuild continuing the previous line C2). Throws
+// on failure.
+using GuideLineBuilder =
+    std::function<GuideLine(const std::vector<Point2>& polyline, const std::optional<SmootherStartPose>& start)>;
+
+class GuideLineTracker {
+ public:
+  GuideLineTracker(const GuideLineTrackerOptions& options, GuideLineBuilder builder, LaneLookup lanes);
+
+  // Rebuilds when needed and locates the ego; returns true when the line was rebuilt
+  // (arc lengths of the previous line are then meaningless).
+  bool update(const EgoState& ego);
+
+  bool ready() const { return !line_.empty(); }
+  const GuideLine& line() const { return line_; }
+  const LaneSequence& lanes() const { return lanes_; }
+  double ego_s() const { return ego_s_; }          // front bumper arc length on line()
+  double ego_lateral_m() const { return ego_d_; }  // signed offset from the line
+  // Distance along the route (from the first line's start) of line() at s = 0, so that
+  // offset + s is continuous across rebuilds (steps.csv's s, guide_line.csv's s).
+  double route_offset_m() const { return route_offset_m_; }
+  // Arc length on line() of a lane position; nullopt if the lane is not on the line.
+  std::optional<double> s_of(const std::string& lane_id, double lane_pos_m) const;
+  // Speed-limit zones of the lanes, in line() arc length.
+  std::vector<SpeedLimitZone> speed_limit_zones() const;
+  double speed_limit_at(double s) const;
+  // Curvature of the lane shapes (planner/geometry/lane_curvature.hpp) in lanes().path arc length,
+  // and at the ego's lane position: what SUMO's drawing of the lanes makes it feel.
+  const std::vector<CurvatureSpan>& lane_curvature() const { return lane_curvature_; }
+  double ego_lane_kappa() const { return curvature_at(lane_curvature_, ego_path_s_); }
+  // What Phase II plans with on line(): a smooth envelope of |kappa| of the line and of
+  // the lanes within a window (planner/geometry/curvature_envelope.hpp), so that the lateral limit
+  // holds on the lanes as SUMO draws them too. Valid until the next rebuild's line.
+  CurvatureFunction planning_curvature() const;
+
+  int builds() const { return builds_; }
+  double last_build_ms() const { return last_build_ms_; }
+  double max_build_ms() const { return max_build_ms_; }
+  // True when the lanes ahead end within the line (route end or dead end); the line
+  // then goes on straight beyond their end.
+  bool road_ends_on_line() const { return road_ends_; }
+
+ private:
+  bool needs_rebuild(const EgoState& ego, const LaneChain& chain) const;
+  void rebuild(const EgoState& ego, const LaneChain& chain);
+  // Polyline arc length -> guide-line arc length, by projection.
+  double line_s_of_path_s(double path_s) const;
+  // lane_curvature_ in line() arc length (span ends projected onto the line).
+  std::vector<CurvatureSpan> lane_curvature_on_line() const;
+
+  GuideLineTrackerOptions options_;
+  GuideLineBuilder builder_;
+  LaneLookup lookup_;
+  LaneSequence lanes_;
+  GuideLine line_;
+  int ego_lane_index_ = 0;
+  double ego_s_ = 0.0;
+  double ego_d_ = 0.0;
+  double ego_path_s_ = 0.0;  // front bumper arc length on lanes_.path
+  std::vector<CurvatureSpan> lane_curvature_;
+  std::shared_ptr<const CurvatureEnvelope> planning_curvature_;
+  double route_offset_m_ = 0.0;
+  bool road_ends_ = false;
+  int builds_ = 0;
+  double last_build_ms_ = 0.0;
+  double max_build_ms_ = 0.0;
+};
+
+}  // namespace inlane::sim

@@ -1,0 +1,29 @@
+// Phase I for the loop: lane polyline -> knots (planner/geometry/knots.hpp) -> smoothed guide line.
+#include <stdexcept>
+
+#include "planner/smoothing/guide_line_smoother.hpp"
+#include "planner/geometry/knots.hpp"
+#include "sim/control/closed_loop.hpp"
+
+namespace inlane::sim {
+
+GuideLineBuilder phase_one_builder(const PhaseOneOptions& options) {
+  return [options](const std::vector<Point2>& polyline, const std::optional<SmootherStartPose>& start) {
+    KnotSettings knot_settings;
+    knot_settings.spacing_m = options.knot_spacing_m;
+    knot_settings.max_turn_per_knot_rad = options.knot_max_turn_rad;
+    knot_settings.min_spacing_m = options.knot_min_spacing_m;
+    knot_settings.round_coarse_arcs = true;
+    const std::vector<Point2> knots = prepare_knots(polyline, knot_settings);
+    SmootherSettings settings;
+    settings.max_deviation_m = options.max_deviation_m;
+    const SmoothResult result = smooth_guide_line(knots, settings, start);
+    // NotConverged still gives the least-violating line (flagged by the smoother); only
+    // an input the smoother refuses leaves us without a line.
+    if (result.status == SmoothStatus::ErrorInvalidInput || result.line.empty())
+      throw std::runtime_error("Phase I on the lanes ahead: " + result.message);
+    return result.line;
+  };
+}
+
+}  // namespace inlane::sim

@@ -1,0 +1,297 @@
+#include "sim/control/planner_controller.hpp"
+
+#include <libsumo/libsumo.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+#include "sim/sumo/neighbour_relations.hpp"
+#include "sim/sumo/right_of_way.hpp"
+#include "sim/io/run_artifacts.hpp"
+
+namespace inlane::sim {
+namespace {
+
+// State of a plan at time t (grid times from 0), linear between grid points.
+TrajectoryPoint plan_at(const std::vector<TrajectoryPoint>& trajectory, double t) {
+  if (trajectory.empty()) return {};
+  if (t <= trajectory.front().t) return trajectory.front();
+  for (size_t i = 1; i < trajectory.size(); ++i) {
+    if (t <= trajectory[i].t) {
+      const auto& p = trajectory[i - 1];
+      const auto& q = trajectory[i];
+      const double u = (t - p.t) / std::max(q.t - p.t, 1e-9);
+      return {t, p.s + u * (q.s - p.s), p.v + u * (q.v - p.v), p.a + u * (q.a - p.a), p.jerk};
+    }
+  }
+  return trajectory.back();
+}
+
+bool is_internal_lane(const std::string& lane_id) { return !lane_id.empty() && lane_id[0] == ':'; }
+
+std::string relation_of(const std::string& id, const ControlInput& input) {
+  if (input.relations == nullptr) return "geometry_only";
+  const auto& neighbours = input.world.neighbours;
+  for (size_t i = 0; i < neighbours.size(); ++i)
+    if (neighbours[i].id == id) return to_string(input.relations->neighbours[i].lanes.relation);
+  return "unknown";
+}
+
+// The nearest upper bound of the plan, and who set it (stall log).
+void describe_holder(const PathTimeGraph& graph, const std::optional<double>& stop_s, double s0,
+                     const ControlInput& input, ControlOutput& out) {
+  int at = -1;
+  for (size_t i = 0; i < graph.s_max.size(); ++i)
+    if (graph.s_max_obstacle[i] >= 0 && (at < 0 || graph.s_max[i] < graph.s_max[at])) at = static_cast<int>(i);
+  const bool stop_nearer = stop_s && (at < 0 || *stop_s <= graph.s_max[at]);
+  if (stop_nearer) {
+    out.held_by = "stop";
+    out.bound_ahead_m = *stop_s - s0;
+  } else if (at >= 0) {
+    const auto& record = graph.decisions[graph.s_max_obstacle[at]];
+    out.held_by = record.id + " " + relation_of(record.id, input) + " " + to_string(record.reason);
+    out.bound_ahead_m = graph.s_max[at] - s0;
+  }
+}
+
+}  // namespace
+
+PlannerController::PlannerController(PlannerControllerOptions options)
+    : options_(std::move(options)), limits_(options_.limits), v_ref_mps_(options_.default_v_ref_mps) {}
+
+void PlannerController::on_departure(const std::string& ego_id) {
+  libsumo::Vehicle::setSpeedMode(ego_id, options_.speed_mode);
+  const std::string v_ref_text = libsumo::Vehicle::getParameter(ego_id, "inlane.vref");
+  if (!v_ref_text.empty()) {
+    try {
+      size_t used = 0;
+      const double value = std::stod(v_ref_text, &used);
+      if (used != v_ref_text.size() || !std::isfinite(value) || value <= 0.0) throw std::invalid_argument("");
+      v_ref_mps_ = value;
+    } catch (const std::exception&) {
+      throw std::invalid_argument("vehicle '" + ego_id + "' param inlane.vref: expected a speed in m/s > 0, got '" +
+                                  v_ref_text + "'");
+    }
+  }
+  limits_.v_max_mps = std::min(limits_.v_max_mps, libsumo::Vehicle::getMaxSpeed(ego_id));
+  yellow_decel_mps2_ = libsumo::Vehicle::getDecel(ego_id);
+}
+
+std::vector<PredictedVehicle> PlannerController::predict_neighbours(const ControlInput& input) const {
+  std::vector<PredictedVehicle> out;
+  const auto& neighbours = input.world.neighbours;
+  out.reserve(neighbours.size());
+  for (size_t i = 0; i < neighbours.size(); ++i) {
+    const NeighbourState& n = neighbours[i];
+    const NeighbourAssessment* a = input.relations != nullptr ? &input.relations->neighbours[i] : nullptr;
+    if (options_.use_lane_relations && a != nullptr && !a->relevant()) continue;  // another road
+    const bool by_lanes = options_.use_lane_relations && a != nullptr && a->lanes.relation != LaneRelation::GeometryOnly;
+    out.push_back(by_lanes ? predict_on_chain(n, a->chain, input) : predict_by_geometry(n, input));
+    PredictedVehicle& p = out.back();
+    if (by_lanes) {
+      p.block_from_s = a->block_from_s;
+      p.block_to_s = a->block_to_s;
+    }
+    if (!options_.respect_right_of_way || a == nullptr) continue;
+    p.right_of_way = a->right_of_way;
+    if (p.right_of_way == RightOfWay::Obstacle) p.yield_line_s = input.relations->yield_line_s;
+    // Standing before its link while the ego has the right of way: it waits for the ego.
+    p.waits_at_link = p.right_of_way == RightOfWay::Ego && n.speed_mps < 0.1 && !is_internal_lane(n.lane_id);
+  }
+  return out;
+}
+
+PredictedVehicle PlannerController::predict_on_chain(const NeighbourState& n, const LaneChain& chain,
+                                                     const ControlInput& input) const {
+  const double wanted = predicted_travel_m(n, options_.predictor) + n.length_m + 5.0;
+  const LaneSequence lanes = make_lane_sequence(chain.lane_ids, input.lanes, n.lane_pos_m, wanted);
+  // Lanes that end before the prediction does: at the end of its route it leaves the
+  // scene; where only our knowledge ends (a lane change it must make) it waits.
+  const PathEnd end = chain.reaches_route_end ? PathEnd::Leaves : PathEnd::Holds;
+  return predict_along_path(n, lanes.path, end, options_.predictor, n.red_light_ahead_m);
+}
+
+PredictedVehicle PlannerController::predict_by_geometry(const NeighbourState& n, const ControlInput& input) const {
+  try {
+    const double wanted = predicted_travel_m(n, options_.predictor) + n.length_m + 5.0;
+    return predict_on_chain(
+        n, chain_lanes(n.lane_id, n.continuation_lanes, input.lanes, n.route_edges_ahead, n.lane_pos_m + wanted),
+        input);
+  } catch (const std::exception&) {
+    // No lanes to predict along: it stays where it is (predict_along_path on no path).
+    return predict_along_path(n, Polyline(), PathEnd::Holds, options_.predictor);
+  }
+}
+
+void PlannerController::apply_start_weights(double speed_mps, double bound_ahead_m, SpeedWeights& weights) {
+  const bool road_free = bound_ahead_m < 0.0 || bound_ahead_m > options_.start_free_road_m;
+  if (speed_mps < options_.start_speed_mps && road_free) starting_ = true;
+  if (speed_mps >= options_.start_release_mps) starting_ = false;
+  if (starting_) weights.ref_speed = std::max(weights.ref_speed, options_.start_ref_speed_weight);
+}
+
+std::optional<double> PlannerController::stop_target(const ControlInput& input) {
+  const auto& ego = input.world.ego;
+  const double s0 = input.guide.ego_s();
+  std::optional<double> target;
+  std::vector<std::string> still_passing;
+  for (const auto& signal : input.world.signals) {
+    const bool committed =
+        std::find(passing_signals_.begin(), passing_signals_.end(), signal.tls_id) != passing_signals_.end();
+    const bool yellow = signal.state == 'y' || signal.state == 'Y';
+    const double braking_needed = ego.speed_mps * ego.speed_mps / (2.0 * std::max(signal.distance_m, 0.1));
+    // A yellow light is stopped for whenever SUMO would stop for it (it can brake in time
+    // with its vType's decel; speed mode keeps that check on, so passing would only get
+    // us braked by SUMO, at once and unplanned). Closer, it is passed, and stays passed when it
+    // turns red before we are through.
+    if (committed || (yellow && braking_needed > yellow_decel_mps2_)) {
+      still_passing.push_back(signal.tls_id);
+      continue;
+    }
+    const double s = s0 + signal.distance_m - options_.stop_margin_m;
+    target = std::min(target.value_or(s), s);
+    break;
+  }
+  passing_signals_ = still_passing;
+  for (const auto& stop : input.world.stops) {
+    const auto s_stop = input.guide.s_of(stop.lane_id, stop.end_pos_m);
+    if (!s_stop) continue;  // beyond the line: a later build sees it
+    // SUMO serves a stop only with the front at its end position (within a few cm); a
+    // stop we already stand at keeps us at rest until SUMO lets us go.
+    target = std::min(target.value_or(*s_stop), std::max(*s_stop, s0));
+    break;
+  }
+  return target;
+}
+
+void PlannerController::ensure_planner(const ControlInput& input, const std::optional<double>& stop_s) {
+  const bool same_stop = stop_s.has_value() == planner_stop_s_.has_value() &&
+                         (!stop_s || std::abs(*stop_s - *planner_stop_s_) < 0.5);
+  if (input.line_rebuilt || !projector_) projector_.emplace(input.guide.line());
+  if (planner_ && !input.line_rebuilt && same_stop) return;
+  std::vector<SpeedLimitZone> zones = input.guide.speed_limit_zones();
+  // Phase II widens zones by one step's travel at top speed; the slow zone starts that far
+  // beyond the stop so the car is not made to crawl the last metres (the Stop task and
+  // the s bound stop it at the line).
+  const double zone_offset_m = limits_.v_max_mps * options_.dt_s + 0.5;
+  if (stop_s && *stop_s > 0.0)
+    zones.push_back({*stop_s + zone_offset_m, *stop_s + zone_offset_m + options_.stop_zone_length_m,
+                     options_.stop_zone_speed_mps});
+  SpeedPlannerSettings settings;
+  settings.ac_margin_mps2 = std::max(settings.ac_margin_mps2, options_.ac_margin_mps2);
+  // The guide line's and the lanes' curvature (the lateral limit holds on both).
+  planner_ = std::make_unique<SpeedPlanner>(input.guide.planning_curvature(), input.guide.line().length(), settings,
+                                            zones);
+  planner_stop_s_ = stop_s;
+  // A new planner has no plan to warm-start from; s is the same only on the same line.
+  if (input.line_rebuilt) have_plan_ = false;
+}
+
+ControlOutput PlannerController::control(const ControlInput& input) {
+  const auto start = std::chrono::steady_clock::now();
+  const auto& ego = input.world.ego;
+  const std::optional<double> stop_s = stop_target(input);
+  ensure_planner(input, stop_s);
+
+  SpeedPlannerInput in;
+  in.horizon_s = options_.horizon_s;
+  in.dt_s = options_.dt_s;
+  in.limits = limits_;
+  in.weights = preset_weights(options_.preset);
+  in.v_ref_mps = std::min(v_ref_mps_ > 0.0 ? v_ref_mps_ : ego.allowed_speed_mps, limits_.v_max_mps);
+  const double elapsed = input.world.time_s - last_plan_time_s_;
+  // s and v are measured; the acceleration is the plan's (SUMO reports the mean over the
+  // last step, which lags a jerk-limited plan by half a step).
+  in.start.s = input.guide.ego_s();
+  in.start.v = std::max(0.0, ego.speed_mps);
+  in.start.a = ego.accel_mps2;
+  if (have_plan_) {
+    const TrajectoryPoint expected = plan_at(last_plan_.trajectory, elapsed);
+    if (std::abs(expected.v - ego.speed_mps) < 0.05) in.start.a = expected.a;
+  }
+  in.start.a = std::clamp(in.start.a, limits_.a_min_mps2, limits_.a_max_mps2);
+
+  if (stop_s) {
+    const double distance = *stop_s - in.start.s;
+    // Resting within the horizon is the Stop task; a farther stop is the envelope's slow
+    // zone (ensure_planner) and a bound on s.
+    if (distance <= 0.5 * in.start.v * in.horizon_s + 15.0) {
+      in.task = SpeedTask::Stop;
+      in.stop_s = std::max(*stop_s, in.start.s);
+      // The Stop task rests at the horizon's end; a horizon that always ends 8 s ahead
+      // keeps the arrival 8 s away (the car creeps). Shrink it towards the time a steady
+      // slow-down needs (2 d / v), so the arrival comes closer with every step.
+      const double time_to_stop = 2.0 * std::max(distance, 0.0) / std::max(in.start.v, 0.5);
+      in.horizon_s = std::clamp(time_to_stop + 1.0, options_.min_stop_horizon_s, options_.horizon_s);
+    } else {
+      // No speeding up towards a far stop: v_ref follows a gentle braking curve to it.
+      in.v_ref_mps = std::min(in.v_ref_mps, std::sqrt(2.0 * options_.stop_approach_decel_mps2 * distance));
+    }
+  }
+
+  // Neighbours -> path-time graph -> s_free(t).
+  TimeGrid grid;
+  grid.t0_s = 0.0;
+  grid.dt_s = options_.dt_s;
+  grid.num_points = in.num_points();
+  PathTimeOptions pt = options_.path_time;
+  pt.ego_max_speed_mps = limits_.v_max_mps;
+  pt.ego_max_accel_mps2 = limits_.a_max_mps2;
+  pt.ego_max_decel_mps2 = -limits_.a_min_mps2;
+  const auto predictions = predict_neighbours(input);
+  const PathTimeGraph graph = build_path_time_graph(*projector_, EgoGeometry{ego.length_m, ego.width_m},
+                                                    in.start.s, in.start.v, predictions, grid, pt);
+  in.s_min = graph.s_min;
+  in.s_max = graph.s_max;
+  // Pass-ahead lower bounds make the car speed up to clear a vehicle that will enter
+  // behind it; in SUMO that vehicle yields (right of way, its own car following), and a
+  // lower bound that a later obstacle's upper bound contradicts forces a least-violation
+  // plan that accelerates into the conflict. Off unless asked for.
+  if (!options_.respect_pass_ahead) in.s_min.assign(in.s_min.size(), -kNlpInfinity);
+
+  if (stop_s) {
+    for (auto& s_max : in.s_max) s_max = std::min(s_max, std::max(*stop_s, in.start.s));
+    for (size_t i = 0; i < in.s_max.size(); ++i) in.s_min[i] = std::min(in.s_min[i], in.s_max[i]);
+  }
+
+
+  ControlOutput out;
+  describe_holder(graph, stop_s, in.start.s, input, out);
+  apply_start_weights(ego.speed_mps, out.bound_ahead_m, in.weights);
+
+  const std::string invalid = planner_->validate_input(in);
+  PlanResult plan;
+  if (!invalid.empty()) {
+    // Our own input is wrong (a bug, not solver trouble): stop the run with the message.
+    throw std::runtime_error("planner input: " + invalid);
+  }
+  planner_->settings().replan_budget_iterations = options_.replan_budget_iterations;
+  if (options_.replan_budget_ms > 0.0) {
+    const double used_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    planner_->settings().replan_budget_ms = std::max(options_.replan_budget_ms - used_ms, 1.0);
+  }
+  plan = have_plan_ ? planner_->replan(in, elapsed) : planner_->plan(in);
+  have_plan_ = !plan.trajectory.empty();
+  last_plan_time_s_ = input.world.time_s;
+
+  out.rung = to_string(plan.rung);
+  out.solver_ms = plan.solve_ms;
+  out.status = to_string(plan.status);
+  out.past_budget = plan.past_budget;
+  out.speed_mps = std::max(0.0, plan_at(plan.trajectory, input.step_s).v);
+  out.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  out.predicted_neighbours = static_cast<int>(predictions.size());
+
+  if (input.artifacts && input.world.time_s - last_snapshot_time_s_ >= options_.snapshot_period_s - 1e-9) {
+    last_snapshot_time_s_ = input.world.time_s;
+    input.artifacts->write_plan(input.world.time_s, input.guide.route_offset_m(), plan);
+    input.artifacts->write_path_time(input.world.time_s, input.guide.route_offset_m(), graph);
+  }
+  last_plan_ = std::move(plan);  // kept for the next step's warm start and start state
+  return out;
+}
+
+}  // namespace inlane::sim

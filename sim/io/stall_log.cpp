@@ -1,0 +1,76 @@
+#include "sim/io/stall_log.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+#include "sim/io/atomic_file.hpp"
+#include "sim/io/steps_csv.hpp"
+
+namespace inlane::sim {
+namespace {
+
+bool foe_holds_at_junction(const NeighbourRelations& relations, const WorldSnapshot& world, double ego_s) {
+  const bool ego_inside = !world.ego.lane_id.empty() && world.ego.lane_id[0] == ':';
+  const bool ego_at_line = relations.yield_line_s && *relations.yield_line_s - ego_s <= kStallExcuseRangeM;
+  if (!ego_inside && !ego_at_line) return false;
+  for (size_t i = 0; i < relations.neighbours.size(); ++i) {
+    const NeighbourAssessment& a = relations.neighbours[i];
+    const LaneRelation r = a.lanes.relation;
+    if (r != LaneRelation::Crossing && r != LaneRelation::Merge) continue;
+    if (a.right_of_way == RightOfWay::Ego) continue;
+    const double v = world.neighbours[i].speed_mps;
+    if (a.meet_distance_m <= std::max(kStallExcuseRangeM, kFoeLookaheadS * v)) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::string stand_reason(const WorldSnapshot& world, const NeighbourRelations& relations, double ego_s,
+                         bool sumo_held) {
+  if (sumo_held) return "sumo_rules";
+  if (world.leader_gap_m >= 0.0 && world.leader_gap_m <= kStallExcuseRangeM) return "leader";
+  for (const auto& signal : world.signals)
+    if (signal.distance_m <= kStallExcuseRangeM) return "signal";
+  for (const auto& stop : world.stops)
+    if (stop.lane_id == world.ego.lane_id && stop.end_pos_m - world.ego.lane_pos_m <= kStallExcuseRangeM)
+      return "stop";
+  if (foe_holds_at_junction(relations, world, ego_s)) return "junction_foe";
+  return {};
+}
+
+void StallLog::add(bool stalled, double t_s, double step_s, double s_m, double x, double y,
+                   const std::string& held_by, double bound_ahead_m) {
+  if (!stalled) {
+    finish();
+    return;
+  }
+  if (!open_) {
+    current_ = StallRecord{t_s - step_s, t_s, s_m, x, y, held_by, bound_ahead_m};
+    open_ = true;
+  }
+  current_.t_end_s = t_s;
+}
+
+void StallLog::finish() {
+  if (open_ && current_.duration_s() >= kMinStallS - 1e-9) stalls_.push_back(current_);
+  open_ = false;
+}
+
+double StallLog::stalled_s() const {
+  double total = 0.0;
+  for (const auto& s : stalls_) total += s.duration_s();
+  return total;
+}
+
+void StallLog::write_csv(const std::string& path) const {
+  std::ostringstream out;
+  out << "t_start,t_end,duration,s,x,y,held_by,bound_ahead_m\n";
+  for (const auto& s : stalls_)
+    out << csv_number(s.t_start_s) << ',' << csv_number(s.t_end_s) << ',' << csv_number(s.duration_s()) << ','
+        << csv_number(s.s_m) << ',' << csv_number(s.x) << ',' << csv_number(s.y) << ',' << s.held_by << ','
+        << csv_number(s.bound_ahead_m) << '\n';
+  write_file_atomically(path, out.str());
+}
+
+}  // namespace inlane::sim
