@@ -120,6 +120,13 @@ Point2 arc_point(const Point2& a, double h0, double delta, double chord_m, doubl
 
 }  // namespace
 
+// Merged duplicates, then without backtracks (which can leave new duplicates).
+static std::vector<Point2> distinct_points(const std::vector<Point2>& points, const KnotSettings& settings) {
+  std::vector<Point2> p = merge_duplicates(points, settings.merge_distance_m);
+  if (settings.max_backtrack_m <= 0.0) return p;
+  return merge_duplicates(drop_backtracks(p, settings.max_backtrack_m), settings.merge_distance_m);
+}
+
 std::vector<Point2> refine_coarse_arcs(const std::vector<Point2>& p, double max_piece_turn_rad) {
   // A vertex "turns" above this; an arc's segment is refined only when it would leave the
   // chord by more than kMinSagitta_m, and when both ends agree it is an arc (their half
@@ -188,6 +195,21 @@ std::vector<Point2> merge_duplicates(const std::vector<Point2>& points, double m
   return merged;
 }
 
+std::vector<Point2> drop_backtracks(const std::vector<Point2>& points, double max_backtrack_m) {
+  std::vector<Point2> out;
+  for (const Point2& q : points) {
+    while (out.size() >= 2) {
+      const Point2& a = out[out.size() - 2];
+      const Point2& b = out.back();
+      const double dot = (b.x - a.x) * (q.x - b.x) + (b.y - a.y) * (q.y - b.y);
+      if (dot >= 0.0 || std::min(distance(a, b), distance(b, q)) >= max_backtrack_m) break;
+      out.pop_back();  // b reverses the line next to a short segment
+    }
+    out.push_back(q);
+  }
+  return out;
+}
+
 std::string validate_polyline(const std::vector<Point2>& points, const KnotSettings& settings) {
   std::ostringstream why;
   if (settings.spacing_m && (!std::isfinite(*settings.spacing_m) || !(*settings.spacing_m > 0.0))) {
@@ -207,6 +229,10 @@ std::string validate_polyline(const std::vector<Point2>& points, const KnotSetti
     why << "min_spacing_m must be finite and > 0, got " << settings.min_spacing_m;
     return why.str();
   }
+  if (!(settings.max_backtrack_m >= 0.0) || !std::isfinite(settings.max_backtrack_m)) {
+    why << "max_backtrack_m must be finite and >= 0, got " << settings.max_backtrack_m;
+    return why.str();
+  }
   if (!(settings.corner_angle_rad > 0.0)) {
     why << "corner_angle_rad must be > 0, got " << settings.corner_angle_rad;
     return why.str();
@@ -217,7 +243,7 @@ std::string validate_polyline(const std::vector<Point2>& points, const KnotSetti
       return why.str();
     }
   }
-  const std::vector<Point2> merged = merge_duplicates(points, settings.merge_distance_m);
+  const std::vector<Point2> merged = distinct_points(points, settings);
   if (merged.size() < 2) {
     why << "need at least 2 distinct points, got " << merged.size() << " (of " << points.size()
         << " given; the line has zero length)";
@@ -229,7 +255,7 @@ std::string validate_polyline(const std::vector<Point2>& points, const KnotSetti
 std::vector<Point2> prepare_knots(const std::vector<Point2>& points, const KnotSettings& settings) {
   const std::string problem = validate_polyline(points, settings);
   if (!problem.empty()) throw std::invalid_argument(problem);
-  std::vector<Point2> p = merge_duplicates(points, settings.merge_distance_m);
+  std::vector<Point2> p = distinct_points(points, settings);
   if (!settings.spacing_m) return p;
   if (settings.round_coarse_arcs) p = refine_coarse_arcs(p);
   std::vector<double> s;

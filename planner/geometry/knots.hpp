@@ -3,6 +3,8 @@
 // to 100 m apart, duplicates, colinear runs). This turns such a polyline into knots at
 // about a given spacing that keep its shape:
 //   - consecutive points closer than merge_distance_m are merged;
+//   - lane joints that step back (drop_backtracks: the next lane starts a few cm behind
+//     the last one's end) are removed, else they read as two 180 degree corners;
 //   - corners (a heading change above corner_angle_rad at one vertex) stay knots;
 //   - between corners, knots are evenly spaced in arc length along the polyline,
 //     as close to spacing_m as an integer count allows (the paper: 17 over 150 m);
@@ -27,6 +29,9 @@ struct KnotSettings {
   std::optional<double> spacing_m;  // none: the (merged) points are the knots as they are
   double corner_angle_rad = 0.35;   // about 20 degrees
   double merge_distance_m = 1e-3;
+  // A vertex where the line reverses (turns > 90 degrees) next to a segment shorter than
+  // this is a lane-joint artifact, dropped (0: kept).
+  double max_backtrack_m = 1.0;
   std::optional<double> max_turn_per_knot_rad;  // none: spacing_m everywhere
   double min_spacing_m = 1.0;
   bool round_coarse_arcs = false;
@@ -49,6 +54,15 @@ std::vector<Point2> prepare_knots(const std::vector<Point2>& points, const KnotS
 
 // Consecutive points closer than merge_distance_m collapsed to the first of them.
 std::vector<Point2> merge_duplicates(const std::vector<Point2>& points, double merge_distance_m);
+
+// The polyline without its backtracks: a vertex at which the line turns by more than
+// 90 degrees while one of its two segments is shorter than max_backtrack_m is dropped,
+// repeatedly. SUMO ends one lane and starts the next a few centimetres apart, sometimes
+// behind the first one's end (Braunschweig 166445406_1 -> 166445405_1: 0.03 m back);
+// kept, such a pair is two reversing corners 3 cm apart, knots pointing backwards, and
+// a zig-zag guide line (kappa 7 1/m on a straight). No drivable lane reverses within a
+// metre; a hairpin drawn with short segments turns less than 90 degrees at each vertex.
+std::vector<Point2> drop_backtracks(const std::vector<Point2>& points, double max_backtrack_m);
 
 // Total length of the polyline.
 double polyline_length(const std::vector<Point2>& points);

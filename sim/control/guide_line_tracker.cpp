@@ -80,20 +80,26 @@ void GuideLineTracker::rebuild(const EgoState& ego, const LaneChain& chain) {
   }
   // Continuing on the same lanes: start the new line where and as the old one is there,
   // so that curvature does not jump under the car (not after a lane change).
+  // The old line's arc length near the new start: where the start lies on the old lanes
+  // (after a jump along the road it can be far from the ego's last s), else behind the ego.
+  const auto old_path_s = line_.empty() ? std::nullopt : lanes_.s_at(chain.lane_ids.front(), start_pos);
+  const double hint_s = old_path_s ? line_s_of_path_s(*old_path_s) : std::max(0.0, ego_s_ - options_.behind_m);
   std::optional<SmootherStartPose> start_pose;
   if (!line_.empty() && lanes_.index_of(chain.lane_ids.front()) >= 0) {
     const Point2 p0 = lanes.path.points().front();
-    const FrenetPoint f = line_.project(p0.x, p0.y, std::max(0.0, ego_s_ - options_.behind_m));
-    if (std::abs(f.d) < kContinuationTolerance_m && f.s > 0.0 && f.s < line_.length()) {
-      const GuidePoint g = line_.evaluate(f.s);
+    const FrenetPoint f = line_.project(p0.x, p0.y, hint_s);
+    const GuidePoint g = line_.evaluate(f.s);
+    // The point itself must be near the old line: past the projection's search window
+    // (or the line's end) the foot point is the window's edge, which can be far away
+    // along a straight although the offset d along its normal is small.
+    if (std::hypot(g.x - p0.x, g.y - p0.y) < kContinuationTolerance_m && f.s > 0.0 && f.s < line_.length())
       start_pose = SmootherStartPose{g.x, g.y, g.theta, g.kappa, g.dkappa};
-    }
   }
   GuideLine line = builder_(lanes.path.points(), start_pose);
   if (!line_.empty()) {
-    // The new line starts behind the ego, on the old line: continue its route distance.
+    // The new line starts on the old one (or near it): continue its route distance.
     const GuidePoint p = line.evaluate(0.0);
-    route_offset_m_ += line_.project(p.x, p.y, std::max(0.0, ego_s_ - options_.behind_m)).s;
+    route_offset_m_ += line_.project(p.x, p.y, hint_s).s;
   }
   lanes_ = std::move(lanes);
   line_ = std::move(line);

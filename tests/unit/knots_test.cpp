@@ -200,6 +200,43 @@ TEST(Knots, CurvatureKnotsAreDenseInTheArcOnlyAndCornersStay) {
   EXPECT_TRUE(kept);
 }
 
+// Two lanes of a straight road whose joint steps back: the second lane starts 3 cm
+// behind (and 1 cm beside) the first one's end, as Braunschweig's 166445406_1 ->
+// 166445405_1 does. The knots must go forward and the guide line stay straight.
+TEST(Knots, LaneJointThatStepsBackIsNoCorner) {
+  for (const double beside : {0.0, 0.01}) {
+    std::vector<Point2> lane;
+    for (double x = 0.0; x <= 100.0; x += 12.5) lane.push_back({x, 0.0});
+    for (double x = 99.97; x <= 200.0; x += 20.0) lane.push_back({x, beside});
+    lane.push_back({200.0, beside});
+    const std::vector<Point2> knots = prepare_knots(lane, curvature_knots());
+    for (std::size_t i = 1; i < knots.size(); ++i) {
+      EXPECT_GT(knots[i].x - knots[i - 1].x, 0.5) << "knot " << i << " beside " << beside;
+    }
+    const SmoothResult result = smooth_guide_line(knots);
+    ASSERT_TRUE(result.ok()) << result.message;
+    double peak = 0.0;
+    for (double s = 0.0; s <= result.line.length(); s += 0.05) peak = std::max(peak, std::abs(result.line.kappa(s)));
+    EXPECT_LT(peak, 1e-3) << "beside " << beside;
+  }
+}
+
+TEST(Knots, DropBacktracksKeepsTurnsAndLongReversals) {
+  // A reversal next to a 0.2 m segment goes; a hairpin of short segments turning 60
+  // degrees each stays; a reversal between two long segments (a U-turn's apex drawn
+  // coarsely) stays.
+  const std::vector<Point2> joint = {{0, 0}, {10, 0}, {9.8, 0}, {20, 0}};
+  const std::vector<Point2> cleaned = drop_backtracks(joint, 1.0);
+  ASSERT_EQ(cleaned.size(), 3u);
+  EXPECT_DOUBLE_EQ(cleaned[1].x, 9.8);
+  std::vector<Point2> hairpin = {{-10, 0}};
+  for (int k = 0; k <= 3; ++k) hairpin.push_back({0.5 * std::sin(k * M_PI / 3), 0.5 - 0.5 * std::cos(k * M_PI / 3)});
+  hairpin.push_back({-10, 1});
+  EXPECT_EQ(drop_backtracks(hairpin, 1.0).size(), hairpin.size());
+  const std::vector<Point2> apex = {{0, 0}, {10, 0}, {0, 2}};
+  EXPECT_EQ(drop_backtracks(apex, 1.0).size(), 3u);
+}
+
 TEST(Knots, RefinedCoarseArcLiesOnTheCircleAndStraightsStayStraight) {
   const auto lane = coarse_arc(3.14159265358979323846, 4);
   const auto refined = refine_coarse_arcs(lane);

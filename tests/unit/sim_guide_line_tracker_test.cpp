@@ -116,6 +116,24 @@ TEST(GuideLineTracker, RebuildsNearTheEndWithContinuousRouteDistance) {
   EXPECT_NEAR(kappa_max, 1.0 / 50.0, 0.004);
 }
 
+TEST(GuideLineTracker, AJumpAlongTheStraightStartsTheNewLineWhereTheLanesAre) {
+  // The ego jumps 190 m along the straight (e.g. SUMO moved it): the new line's lanes
+  // start at lane position 150, far beyond the old line's projection window around the
+  // ego's last s. The new line must start there, not at the window's edge on the old line
+  // (20 m), and the route distance must go on from the old line's s there.
+  TwoLaneRoad road;
+  GuideLineTracker tracker(short_lookahead(), phase_one_builder(), road.lookup());
+  tracker.update(ego_at("r_0", 10.0, 0.0));
+  const double offset_before = tracker.route_offset_m();
+  ASSERT_TRUE(tracker.update(ego_at("r_0", 200.0, 0.0)));
+  const GuidePoint start = tracker.line().evaluate(0.0);
+  EXPECT_NEAR(start.x, 150.0, 0.2);
+  EXPECT_NEAR(start.y, 0.0, 0.2);
+  EXPECT_NEAR(tracker.ego_s(), 50.0, 0.2);
+  EXPECT_NEAR(tracker.ego_lateral_m(), 0.0, 0.15);
+  EXPECT_NEAR(tracker.route_offset_m() - offset_before + tracker.ego_s(), 200.0, 0.3);
+}
+
 TEST(GuideLineTracker, RebuildsOnALaneChange) {
   TwoLaneRoad road;
   GuideLineTracker tracker(short_lookahead(), phase_one_builder(), road.lookup());
