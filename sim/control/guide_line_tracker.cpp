@@ -5,11 +5,16 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "planner/geometry/knots.hpp"
+#include "planner/geometry/lane_jogs.hpp"
+
 namespace inlane::sim {
 namespace {
 // The old line passes this close to the new line's first point when both follow the
 // same lanes.
 constexpr double kContinuationTolerance_m = 0.5;
+// Lane joints that step back by less than this are dropped (knots.hpp, drop_backtracks).
+constexpr double kBacktrack_m = 1.0;
 // The lanes' curvature in path arc length, each lane's whole shape simplified alone
 // (planner/geometry/lane_curvature.hpp), so that a lane reads the same in every build whatever
 // part of it the path starts with; the first lane's part behind the path start lies at
@@ -23,13 +28,21 @@ std::vector<CurvatureSpan> lane_curvature_of(const LaneSequence& lanes, const La
   }
   // Where the lanes end the path goes on straight: its last point ends the line.
   if (extended && !lanes.path.empty()) joined.push_back(lanes.path.points().back());
-  std::vector<CurvatureSpan> spans = polyline_curvature(joined, 0.05, 0.0);
   const double behind = lanes.lanes.empty() ? 0.0 : lanes.first_lane_pos_m * lanes.lanes.front().path_m_per_lane_m;
+  // Lateral jogs read as the lateral shift that Phase I bridges them with (lane_jogs.hpp).
+  const BridgedPolyline bridged = bridge_jogs(
+      drop_backtracks(joined, kBacktrack_m), [&](double s) { return lanes.speed_limit_at(s - behind); });
+  std::vector<CurvatureSpan> spans = polyline_curvature(bridged.points, 0.05, 0.0);
   for (CurvatureSpan& span : spans) {
-    span.s_begin_m -= behind;
-    span.s_end_m -= behind;
+    span.s_begin_m = source_s_at(bridged, span.s_begin_m) - behind;
+    span.s_end_m = source_s_at(bridged, span.s_end_m) - behind;
   }
   return spans;
+}
+
+// Phase I's input: the path with its lateral jogs bridged (lane_jogs.hpp).
+std::vector<Point2> phase_one_polyline(const LaneSequence& lanes) {
+  return bridge_jogs(lanes.path.points(), [&](double s) { return lanes.speed_limit_at(s); }).points;
 }
 
 }  // namespace
@@ -86,7 +99,7 @@ void GuideLineTracker::rebuild(const EgoState& ego, const LaneChain& chain) {
   const double hint_s = old_path_s ? line_s_of_path_s(*old_path_s) : std::max(0.0, ego_s_ - options_.behind_m);
   std::optional<SmootherStartPose> start_pose;
   if (!line_.empty() && lanes_.index_of(chain.lane_ids.front()) >= 0) {
-    const Point2 p0 = lanes.path.points().front();
+    const Point2 p0 = lanes.path.points().front();  // bridging keeps the first point
     const FrenetPoint f = line_.project(p0.x, p0.y, hint_s);
     const GuidePoint g = line_.evaluate(f.s);
     // The point itself must be near the old line: past the projection's search window
@@ -95,7 +108,7 @@ void GuideLineTracker::rebuild(const EgoState& ego, const LaneChain& chain) {
     if (std::hypot(g.x - p0.x, g.y - p0.y) < kContinuationTolerance_m && f.s > 0.0 && f.s < line_.length())
       start_pose = SmootherStartPose{g.x, g.y, g.theta, g.kappa, g.dkappa};
   }
-  GuideLine line = builder_(lanes.path.points(), start_pose);
+  GuideLine line = builder_(phase_one_polyline(lanes), start_pose);
   if (!line_.empty()) {
     // The new line starts on the old one (or near it): continue its route distance.
     const GuidePoint p = line.evaluate(0.0);
