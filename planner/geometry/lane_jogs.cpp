@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planner/geometry/lane_curvature.hpp"
+
 namespace inlane {
 namespace {
 
@@ -40,37 +42,135 @@ std::vector<Jog> find_jogs(const std::vector<Point2>& p, const std::vector<doubl
   return jogs;
 }
 
-}  // namespace
 
-BridgedPolyline bridge_jogs(const std::vector<Point2>& points, const std::function<double(double)>& speed_at_mps,
-                            const JogBridgeOptions& o) {
-  // Distinct points with their arc length along the input.
+struct Distinct {
   std::vector<Point2> p;
-  std::vector<double> s;
+  std::vector<double> s;  // arc length along the input
+};
+
+Distinct distinct_points(const std::vector<Point2>& points) {
+  Distinct d;
   double along = 0.0;
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (i > 0) along += distance(points[i - 1], points[i]);
-    if (!p.empty() && distance(p.back(), points[i]) < kMerge_m) {
-      if (i + 1 == points.size() && p.size() >= 2) {  // keep the true end point
-        p.back() = points[i];
-        s.back() = along;
+    if (!d.p.empty() && distance(d.p.back(), points[i]) < kMerge_m) {
+      if (i + 1 == points.size() && d.p.size() >= 2) {  // keep the true end point
+        d.p.back() = points[i];
+        d.s.back() = along;
       }
       continue;
     }
-    p.push_back(points[i]);
-    s.push_back(along);
+    d.p.push_back(points[i]);
+    d.s.push_back(along);
   }
-  std::vector<Jog> jogs = find_jogs(p, s, o);
+  return d;
+}
+
+// The jogs with their bridge half lengths.
+std::vector<Jog> jogs_of(const Distinct& d, const std::function<double(double)>& speed_at_mps,
+                         const JogBridgeOptions& o) {
+  const std::vector<double>& s = d.s;
+  std::vector<Jog> jogs = find_jogs(d.p, s, o);
   for (std::size_t k = 0; k < jogs.size(); ++k) {
     Jog& jog = jogs[k];
-    const double offset = jog.across_m;
     const double v = speed_at_mps ? std::max(0.0, speed_at_mps(0.5 * (s[jog.first] + s[jog.last]))) : 0.0;
-    const double length = std::max(o.min_length_m, kPi * v * std::sqrt(offset / (2.0 * o.lateral_accel_mps2)));
+    const double length = std::max(o.min_length_m, kPi * v * std::sqrt(jog.across_m / (2.0 * o.lateral_accel_mps2)));
     // Room before and after: up to the neighbouring jogs' middles and short of the ends.
     const double before = k == 0 ? s[jog.first] - 1e-3 : 0.5 * (s[jog.first] - s[jogs[k - 1].last]);
-    const double after = k + 1 == jogs.size() ? s.back() - s[jog.last] - 1e-3 : 0.5 * (s[jogs[k + 1].first] - s[jog.last]);
+    const double after =
+        k + 1 == jogs.size() ? s.back() - s[jog.last] - 1e-3 : 0.5 * (s[jogs[k + 1].first] - s[jog.last]);
     jog.half_m = std::max(0.0, std::min({0.5 * length, before, after}));
   }
+  return jogs;
+}
+
+// Spans of a and b on the union of their boundaries, kappa summed (0 outside a list).
+std::vector<CurvatureSpan> add_spans(const std::vector<CurvatureSpan>& a, const std::vector<CurvatureSpan>& b) {
+  if (b.empty()) return a;
+  std::vector<double> cuts;
+  for (const auto* list : {&a, &b})
+    for (const CurvatureSpan& c : *list) {
+      cuts.push_back(c.s_begin_m);
+      cuts.push_back(c.s_end_m);
+    }
+  std::sort(cuts.begin(), cuts.end());
+  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+  std::vector<CurvatureSpan> out;
+  for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+    const double mid = 0.5 * (cuts[i] + cuts[i + 1]);
+    const double kappa = curvature_at(a, mid) + curvature_at(b, mid);
+    if (kappa != 0.0) out.push_back({cuts[i], cuts[i + 1], kappa});
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<CurvatureSpan> lane_curvature_across_jogs(const std::vector<Point2>& points,
+                                                      const std::function<double(double)>& speed_at_mps,
+                                                      const JogBridgeOptions& o) {
+  const Distinct d = distinct_points(points);
+  const std::vector<Jog> jogs = jogs_of(d, speed_at_mps, o);
+  if (jogs.empty()) return polyline_curvature(points, kMerge_m, 0.0);
+  // The polyline with each jog taken out (what follows moved back by its chord): the
+  // heading change across the jog stays at its first point, spread over the real
+  // segments either side; then s' (collapsed) -> s (input) adds the jogs' lengths.
+  std::vector<Point2> collapsed;
+  std::vector<double> joint_s, jog_length;  // collapsed s of each jog, its length
+  double gx = 0.0, gy = 0.0, removed = 0.0;
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < d.p.size(); ++i) {
+    if (k < jogs.size() && i > jogs[k].first && i <= jogs[k].last) {
+      if (i == jogs[k].last) {
+        joint_s.push_back(d.s[jogs[k].first] - removed);
+        jog_length.push_back(d.s[jogs[k].last] - d.s[jogs[k].first]);
+        removed += jog_length.back();
+        gx += jogs[k].gx;
+        gy += jogs[k].gy;
+        ++k;
+      }
+      continue;
+    }
+    collapsed.push_back({d.p[i].x - gx, d.p[i].y - gy});
+  }
+  const auto to_input = [&](double s_collapsed) {
+    double s = s_collapsed;
+    for (std::size_t j = 0; j < joint_s.size() && joint_s[j] < s_collapsed; ++j) s += jog_length[j];
+    return s;
+  };
+  std::vector<CurvatureSpan> base = polyline_curvature(collapsed, kMerge_m, 0.0);
+  for (CurvatureSpan& c : base) {
+    c.s_begin_m = to_input(c.s_begin_m);
+    c.s_end_m = to_input(c.s_end_m);
+  }
+  // The cosine S of each bridge: y = g sigma(x), kappa = g (pi / L)^2 / 2 cos(pi x / L),
+  // L = 2h, x over h before the jog and h after it, in pieces of about 1 m.
+  std::vector<CurvatureSpan> shifts;
+  for (const Jog& jog : jogs) {
+    const double h = jog.half_m;
+    if (h <= 0.0) continue;
+    const double in = std::atan2(d.p[jog.first].y - d.p[jog.first - 1].y, d.p[jog.first].x - d.p[jog.first - 1].x);
+    const double c = std::cos(in), sn = std::sin(in);
+    const double across = -jog.gx * sn + jog.gy * c;  // signed, left > 0
+    const int pieces = std::max(2, static_cast<int>(std::ceil(h)));
+    const double L = 2.0 * h;
+    for (int side = 0; side < 2; ++side)
+      for (int q = 0; q < pieces; ++q) {
+        const double x0 = side * h + h * q / pieces, x1 = side * h + h * (q + 1) / pieces;
+        const double kappa = across * 0.5 * (kPi / L) * (kPi / L) * std::cos(kPi * 0.5 * (x0 + x1) / L);
+        const double base_s = side == 0 ? d.s[jog.first] - h : d.s[jog.last] - h;
+        shifts.push_back({base_s + x0, base_s + x1, kappa});
+      }
+  }
+  return add_spans(base, shifts);
+}
+
+BridgedPolyline bridge_jogs(const std::vector<Point2>& points, const std::function<double(double)>& speed_at_mps,
+                            const JogBridgeOptions& o) {
+  const Distinct d = distinct_points(points);
+  const std::vector<Point2>& p = d.p;
+  const std::vector<double>& s = d.s;
+  const std::vector<Jog> jogs = jogs_of(d, speed_at_mps, o);
 
   BridgedPolyline out;
   out.jogs = static_cast<int>(jogs.size());

@@ -20,6 +20,7 @@
 #include <functional>
 #include <vector>
 
+#include "planner/geometry/lane_curvature.hpp"
 #include "planner/geometry/point2.hpp"
 
 namespace inlane {
@@ -46,6 +47,14 @@ struct BridgedPolyline {
 // none). speed_at_mps(s) gives the speed limit at input arc length s.
 BridgedPolyline bridge_jogs(const std::vector<Point2>& points, const std::function<double(double)>& speed_at_mps,
                             const JogBridgeOptions& options = {});
+
+// The lanes' curvature (lane_curvature.hpp's spans, unsimplified) with each jog read as
+// its bridge: the polyline's turns with the jog taken out (the heading change across it
+// stays at its start, spread over the real segments either side, not over the jog's few
+// metres), plus the bridge's cosine S. In input arc length.
+std::vector<CurvatureSpan> lane_curvature_across_jogs(const std::vector<Point2>& points,
+                                                      const std::function<double(double)>& speed_at_mps,
+                                                      const JogBridgeOptions& options = {});
 
 // Input arc length at bridged arc length s (linear between points, held beyond the ends).
 double source_s_at(const BridgedPolyline& bridged, double s);

@@ -30,12 +30,11 @@ std::vector<CurvatureSpan> lane_curvature_of(const LaneSequence& lanes, const La
   if (extended && !lanes.path.empty()) joined.push_back(lanes.path.points().back());
   const double behind = lanes.lanes.empty() ? 0.0 : lanes.first_lane_pos_m * lanes.lanes.front().path_m_per_lane_m;
   // Lateral jogs read as the lateral shift that Phase I bridges them with (lane_jogs.hpp).
-  const BridgedPolyline bridged = bridge_jogs(
+  std::vector<CurvatureSpan> spans = lane_curvature_across_jogs(
       drop_backtracks(joined, kBacktrack_m), [&](double s) { return lanes.speed_limit_at(s - behind); });
-  std::vector<CurvatureSpan> spans = polyline_curvature(bridged.points, 0.05, 0.0);
   for (CurvatureSpan& span : spans) {
-    span.s_begin_m = source_s_at(bridged, span.s_begin_m) - behind;
-    span.s_end_m = source_s_at(bridged, span.s_end_m) - behind;
+    span.s_begin_m -= behind;
+    span.s_end_m -= behind;
   }
   return spans;
 }
@@ -167,7 +166,13 @@ std::vector<CurvatureSpan> GuideLineTracker::lane_curvature_on_line() const {
   // and path arc lengths drift apart along a curvy road).
   double offset_m = 0.0;  // line s - path s at the last boundary
   double last_path_s = -1.0, last_line_s = 0.0;
+  const double path_length = lanes_.path.length();
   const auto to_line = [&](double path_s) {
+    // Off the path (the first lane's part behind its start, or past its end) arc lengths
+    // go on one to one; projecting the clamped end point would only find the line's end,
+    // and a wrong offset there would misplace every span after it.
+    if (path_s <= 0.0) return path_s;
+    if (path_s >= path_length) return line_.length() + (path_s - path_length);
     if (path_s == last_path_s) return last_line_s;
     const Point2 p = lanes_.path.point_at(path_s);
     last_line_s = line_.project(p.x, p.y, std::max(0.0, path_s + offset_m)).s;

@@ -39,9 +39,13 @@ TEST(LaneJogs, AJogIsSpreadOverALengthThatSuitsTheSpeed) {
       EXPECT_NEAR(p.y, p.x < 100 ? 0.0 : 4.1, 1e-9) << p.x;
     }
   }
-  // The lanes' curvature on the bridge: a cosine S, pi^2 g / (2 L^2) = 6.5e-4 at its peak.
+  // The lanes' curvature across the jog: the bridge's cosine S, pi^2 g / (2 L^2) =
+  // 6.5e-4 at its peak, and nothing of the jog's own turns.
+  double lane_peak = 0.0;
+  for (const CurvatureSpan& span : lane_curvature_across_jogs(road, [&](double) { return v; }))
+    lane_peak = std::max(lane_peak, std::abs(span.kappa));
+  EXPECT_NEAR(lane_peak * v * v, a_jog, 0.01);
   EXPECT_LT(peak_kappa(bridged.points) * v * v, 1.1 * a_jog);
-  EXPECT_GT(peak_kappa(bridged.points) * v * v, 0.8 * a_jog);
   // And the guide line Phase I builds on it.
   KnotSettings knots;
   knots.spacing_m = 8.0;
@@ -74,6 +78,28 @@ TEST(LaneJogs, SlowLanesGetShortBridgesAndRoomIsShared) {
   EXPECT_DOUBLE_EQ(cut.points.front().y, 0.0);
   // L = 20 m: pi^2 g / (2 L^2) = 0.051.
   EXPECT_LT(peak_kappa(cut.points), 0.07);
+}
+
+TEST(LaneJogs, TheHeadingChangeAcrossAJogStaysOnTheRoadsSegments) {
+  // The road after the jog heads 3.5 degrees further left (a10kw: 155.2 -> 151.7 deg
+  // the other way): that turn is spread over the half segments either side (120 m and
+  // 60 m), as at any vertex, not over the jog's 4 m; with the bridge's S on top.
+  const double turn = 3.5 * M_PI / 180.0;
+  const std::vector<Point2> road = {
+      {0, 0}, {120, 0}, {120.9, 4.1}, {120.9 + 60 * std::cos(turn), 4.1 + 60 * std::sin(turn)}};
+  const auto spans = lane_curvature_across_jogs(road, [](double) { return 5.0; });  // L = 31.8 m
+  const double expected = turn / 90.0;
+  EXPECT_NEAR(curvature_at(spans, 100.0), expected, 1e-9);  // 20 m before the jog
+  EXPECT_NEAR(curvature_at(spans, 145.0), expected, 1e-9);  // 20 m after it
+  double peak = 0.0;
+  for (const CurvatureSpan& span : spans) peak = std::max(peak, std::abs(span.kappa));
+  EXPECT_LT(peak, expected + M_PI * M_PI * 4.1 / (2.0 * 31.8 * 31.8) + 1e-3);
+  // Without jogs it is polyline_curvature itself.
+  const std::vector<Point2> bend = {{0, 0}, {50, 0}, {100, 10}, {150, 30}};
+  const auto plain = polyline_curvature(bend, 0.05, 0.0);
+  const auto read = lane_curvature_across_jogs(bend, [](double) { return 5.0; });
+  ASSERT_EQ(read.size(), plain.size());
+  for (std::size_t i = 0; i < plain.size(); ++i) EXPECT_DOUBLE_EQ(read[i].kappa, plain[i].kappa);
 }
 
 TEST(LaneJogs, CornersCurvesAndSmallOffsetsAreNoJogs) {

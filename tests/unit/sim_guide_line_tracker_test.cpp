@@ -191,6 +191,26 @@ TEST(GuideLineTracker, LaneCurvatureAtTheEgoAndInThePlanningCurvature) {
   EXPECT_LT(planning(s + 60.0).kappa, 3e-3);
 }
 
+TEST(GuideLineTracker, LaneCurvatureSitsOnTheLineWhenTheFirstLaneStartsFarBehind) {
+  // From lane position 290 the path starts at 250 m on r_0: r_0's joint with the bend
+  // has a span from 100 m behind the path start. Mapped onto the line it must not shift
+  // the bend's first spans (a10kw: a lane 664 m behind the start put the exit ramp's
+  // kappa 0.15 some 400 m off): the planning curvature reads 1/50 from the bend's start
+  // (the guide line's own kappa ramps up over a few metres there, and the projection's
+  // window let a wrong offset recover only 18 m per span).
+  TwoLaneRoad road;
+  GuideLineTracker tracker(short_lookahead(), phase_one_builder(), road.lookup());
+  tracker.update(ego_at("r_0", 290.0, 0.0));
+  ASSERT_LT(tracker.lane_curvature().front().s_begin_m, -99.0);
+  const CurvatureFunction planning = tracker.planning_curvature();
+  for (const double lane_pos : {0.5, 1.0, 2.0, 5.0, 10.0, 40.0, 70.0}) {
+    const double s = *tracker.s_of("b_0", lane_pos);
+    EXPECT_GE(planning(s).kappa, 0.0195) << lane_pos;
+    EXPECT_LT(planning(s).kappa, 0.0215) << lane_pos;  // the guide line's own overshoot
+  }
+  EXPECT_LT(planning(*tracker.s_of("r_0", 280.0)).kappa, 2e-3);
+}
+
 TEST(GuideLineTracker, LaneCurvatureDoesNotDependOnWhereTheLineStarts) {
   // Two builds whose paths start 75 m apart on r_0 read the bend the same (each lane's
   // shape is simplified alone, so the start cut changes nothing).
