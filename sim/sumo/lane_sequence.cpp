@@ -161,7 +161,11 @@ LaneSequence make_lane_sequence(const std::vector<std::string>& lane_ids, const 
       from = seq.first_lane_pos_m * scale;
     }
     double to = full;
-    if (s + (to - from) > min_length_m) to = std::min(full, from + (min_length_m - s));
+    // Cut inside this lane: the path ends here. (Decided here, not by s >= min_length_m
+    // below: to - from can round a hair short of min_length_m - s, and the next lane's
+    // first point would then be appended, a chord to this lane's far end.)
+    const bool cut = s + (to - from) > min_length_m;
+    if (cut) to = std::min(full, from + (min_length_m - s));
     const auto piece = cut_shape(info.shape, from, to);
     LaneSpan span;
     span.lane_id = info.id;
@@ -174,7 +178,7 @@ LaneSequence make_lane_sequence(const std::vector<std::string>& lane_ids, const 
     seq.lanes.push_back(span);
     points.insert(points.end(), piece.begin(), piece.end());
     s += span.shape_length_m;
-    if (s >= min_length_m) break;
+    if (cut || s >= min_length_m) break;
   }
   seq.path = Polyline(std::move(points));
   // Lane joints rarely coincide exactly; re-base the spans on the real arc length.

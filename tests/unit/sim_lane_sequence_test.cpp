@@ -112,6 +112,25 @@ TEST(LaneSequence, ConcatenatesShapesFromTheStartPositionAndCutsAtTheLength) {
   EXPECT_FALSE(seq.s_at("d_0", 0.0).has_value());
 }
 
+TEST(LaneSequence, ALaneCutShortIsTheLastOneWhateverTheRounding) {
+  // Cut inside a_0, the path ends there: the next lane must not follow (spreewaldring:
+  // start 350 m, length 935.2 m left the sum of pieces 1e-13 short of the length, the
+  // next lane's start was appended, a 290 m chord to the first lane's far end, and every
+  // lane position was stretched by 1.31 to fit).
+  FakeNet net;
+  const std::vector<std::string> ids = {"a_0", ":J_0_0", "b_0"};
+  int cases = 0;
+  for (double start = 0.0; start < 60.0; start += 0.7)
+    for (double length = 0.3; start + length < 100.0; length += 1.3) {
+      const LaneSequence seq = make_lane_sequence(ids, net.lookup(), start, length);
+      ASSERT_EQ(seq.lanes.size(), 1u) << start << " " << length;
+      EXPECT_NEAR(seq.length(), length, 1e-9) << start << " " << length;
+      EXPECT_NEAR(seq.lanes.front().path_m_per_lane_m, 1.0, 1e-9);
+      ++cases;
+    }
+  EXPECT_GT(cases, 1000);
+}
+
 TEST(LaneSequence, ScalesLanePositionsWhenSumoLengthDiffersFromTheShape) {
   FakeNet net;
   // :J_0_0's shape is ~7.8 m of polyline, its SUMO length 7.85 m: mid-lane maps mid-shape.
