@@ -18,6 +18,9 @@ struct BlockedExtra {
   double buffer_m = 0.0;
   double cos_relative_heading = 1.0;
   bool lower_applies = false;  // a PassAhead decision bounds s from below here
+  // Its near end is behind the ego's front now: no plan stays behind it (the ego cannot
+  // drive backwards), so it gives no upper bound and says nothing about yielding.
+  bool behind_front = false;
 };
 
 // graph.blocked[begin, end) are one obstacle's regions, in time order.
@@ -224,7 +227,7 @@ PathTimeGraph build_path_time_graph(const LineProjector& projector, const EgoGeo
       const double v_along = snapshot->vx * foot.centre.cos_theta + snapshot->vy * foot.centre.sin_theta;
       graph.blocked.push_back({static_cast<int>(j), i, grid.time(i), interval->s_lo, interval->s_hi});
       extra.push_back({options.standstill_buffer_m + options.time_gap_s * std::max(0.0, v_along),
-                       foot.cos_relative_heading, false});
+                       foot.cos_relative_heading, false, interval->s_lo < ego_s_front0});
       if (record.first_blocked_index < 0) record.first_blocked_index = i;
       record.last_blocked_index = i;
     }
@@ -258,6 +261,15 @@ PathTimeGraph build_path_time_graph(const LineProjector& projector, const EgoGeo
     ObstacleDecisionRecord& record = graph.decisions[j];
     BlockedRange& r = ranges[j];
     if (r.begin == r.end) continue;  // Ignore, NeverInCorridor
+    // Never ahead of the ego's front within the horizon: nothing to yield to or follow.
+    bool ever_ahead = false;
+    for (std::size_t b = r.begin; b < r.end && !ever_ahead; ++b) ever_ahead = !extra[b].behind_front;
+    if (!ever_ahead) {
+      record.decision = ObstacleDecision::Ignore;
+      record.reason = DecisionReason::BehindEgo;
+      record.decision_index = blocked[r.begin].time_index;
+      continue;
+    }
     auto run_end = [&](std::size_t b) {
       ++b;
       while (b < r.end && blocked[b].time_index == blocked[b - 1].time_index + 1) ++b;
@@ -304,7 +316,7 @@ PathTimeGraph build_path_time_graph(const LineProjector& projector, const EgoGeo
     };
     auto stays_behind = [&](const std::vector<double>& front) {
       for (std::size_t b = r.begin; b < r.end; ++b)
-        if (front[blocked[b].time_index] > blocked[b].s_lo - extra[b].buffer_m) return false;
+        if (!extra[b].behind_front && front[blocked[b].time_index] > blocked[b].s_lo - extra[b].buffer_m) return false;
       return true;
     };
     const RightOfWay right_of_way = predictions[j].right_of_way;
@@ -312,8 +324,9 @@ PathTimeGraph build_path_time_graph(const LineProjector& projector, const EgoGeo
     const double wait_cap = yield_line && *yield_line >= ego_s_front0 ? *yield_line : kNlpInfinity;
     auto waits_at_line = [&](const std::vector<double>& front) {
       for (std::size_t b = r.begin; b < r.end; ++b)
-        if (front[blocked[b].time_index] >
-            upper_bound_from(blocked[b].s_lo, extra[b].buffer_m, wait_cap) + options.right_of_way_stop_tolerance_m)
+        if (!extra[b].behind_front && front[blocked[b].time_index] > upper_bound_from(blocked[b].s_lo, extra[b].buffer_m,
+                                                                                      wait_cap) +
+                                                                         options.right_of_way_stop_tolerance_m)
           return false;
       return true;
     };
@@ -353,6 +366,7 @@ PathTimeGraph build_path_time_graph(const LineProjector& projector, const EgoGeo
     for (std::size_t j = 0; j < m; ++j) {
       if (!is_upper(graph.decisions[j].decision)) continue;
       for (std::size_t b = ranges[j].begin; b < ranges[j].end; ++b) {
+        if (extra[b].behind_front) continue;
         const double bound = upper_bound_from(blocked[b].s_lo, extra[b].buffer_m, yield_cap[j]);
         const int i = blocked[b].time_index;
         if (bound < graph.s_max[i]) {

@@ -135,7 +135,12 @@ std::string validate_input(const EgoGeometry& ego, double ego_s_front0, double e
 //   lies before the vehicle. A crossing vehicle that gives way (RightOfWay::Ego) is
 //   ignored unless it is already in the corridor at the first grid time (and not
 //   waits_at_link). A footprint interval outside [block_from_s, block_to_s] never blocks.
-// Upper bounds (Follow, Yield): s <= s_lo - buffer at every blocked time. Lower bounds
+// The ego cannot drive backwards (every plan's front stays at or beyond ego_s_front0):
+// a footprint whose near end s_lo is behind the ego's front gives no upper bound and is
+// left out of the can-stop-behind tests (a bound below the ego's own position only makes
+// it stand, which helps against nothing behind or beside it), and an obstacle never
+// ahead of the ego's front within the horizon is Ignore, BehindEgo.
+// Upper bounds (Follow, Yield): s <= s_lo - buffer at every other blocked time. Lower bounds
 // (PassAhead): s >= s_hi + buffer + ego length while the obstacle crosses (and at its
 // first blocked time); once it runs along the lane behind the ego it is the follower's
 // job. A lower bound above any upper bound turns that PassAhead into Yield, so

@@ -18,8 +18,26 @@ bool foe_holds_at_junction(const NeighbourRelations& relations, const WorldSnaps
     const LaneRelation r = a.lanes.relation;
     if (r != LaneRelation::Crossing && r != LaneRelation::Merge) continue;
     if (a.right_of_way == RightOfWay::Ego) continue;
-    const double v = world.neighbours[i].speed_mps;
+    const NeighbourState& n = world.neighbours[i];
+    const double v = n.speed_mps;
+    // Without priority known, a foe standing before its link does not take the junction
+    // from the ego (if SUMO's junction model holds the ego for it, sumo_held says so).
+    const bool inside = !n.lane_id.empty() && n.lane_id[0] == ':';
+    if (a.right_of_way == RightOfWay::Unknown && v < kStallSpeedMps && !inside) continue;
     if (a.meet_distance_m <= std::max(kStallExcuseRangeM, kFoeLookaheadS * v)) return true;
+  }
+  return false;
+}
+
+// A car merging into the ego's lanes whose front is nearer the merge point than the
+// ego's: it enters first, so it is the ego's leader there, although libsumo's getLeader
+// (which looks along the ego's own lanes) does not report it yet.
+bool merging_leader(const NeighbourRelations& relations, const WorldSnapshot& world) {
+  for (size_t i = 0; i < relations.neighbours.size(); ++i) {
+    const NeighbourAssessment& a = relations.neighbours[i];
+    if (a.lanes.relation != LaneRelation::Merge || a.ego_meet_distance_m < 0.0) continue;
+    const double gap = a.ego_meet_distance_m - a.meet_distance_m - world.neighbours[i].length_m;
+    if (a.meet_distance_m < a.ego_meet_distance_m && gap <= kStallExcuseRangeM) return true;
   }
   return false;
 }
@@ -30,6 +48,7 @@ std::string stand_reason(const WorldSnapshot& world, const NeighbourRelations& r
                          bool sumo_held) {
   if (sumo_held) return "sumo_rules";
   if (world.leader_gap_m >= 0.0 && world.leader_gap_m <= kStallExcuseRangeM) return "leader";
+  if (merging_leader(relations, world)) return "merging_leader";
   for (const auto& signal : world.signals)
     if (signal.distance_m <= kStallExcuseRangeM) return "signal";
   for (const auto& stop : world.stops)

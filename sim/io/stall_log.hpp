@@ -1,8 +1,11 @@
 #pragma once
 // Liveness: the ego must never wait where SUMO's driver would go. A step is "stalled"
 // when the ego stands (v < 0.1 m/s) with nothing that SUMO's rules make it wait for:
-// no leader within 10 m on its lanes, no red or yellow light within 10 m, no <stop>
-// within 10 m, no foe with priority in (or about to enter) the junction it waits at.
+// no leader within 10 m on its lanes (SUMO's getLeader, or a car merging into them that
+// is nearer the merge point than the ego), no red or yellow light within 10 m, no <stop>
+// within 10 m, no foe with priority in (or about to enter) the junction it waits at. A
+// neighbour that merges or crosses behind the ego (LaneRelation::Behind: it waits for the
+// ego) is no reason.
 // Stalls shorter than 1 s are not counted (a start from rest passes 0.1 m/s that late).
 // Each stall is one row of DIR/stalls.csv with what bounded the plan.
 #include <string>

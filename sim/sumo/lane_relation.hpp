@@ -19,6 +19,13 @@ enum class LaneRelation {
   Merge,     // its lanes lead into one of the ego's lanes (it joins the path at a junction)
   Crossing,  // one of its internal lanes is a foe of one of the ego's internal lanes
   CutIn,     // on a lane beside the ego's, changing into it (lane-change state, offset)
+  // Any of the above, but where it meets the path is behind the ego's front: on one of
+  // the ego's lanes behind it, merging into or crossing a lane the ego has already
+  // reached, or cutting in behind it. The ego cannot drive backwards, and the other
+  // driver keeps its gap (SUMO's car following and junction model): it never bounds
+  // the ego's plan, wherever its footprint projects (a guide line's kink can put a car
+  // that waits behind the ego ahead of it on the line, and the two wait for each other).
+  Behind,
   // SUMO reports no lane for it (or one we cannot look up): geometry is the only evidence,
   // so its footprint is intersected with the guide line everywhere, as before topology.
   GeometryOnly,
@@ -32,10 +39,20 @@ struct EgoPathLanes {
   std::unordered_set<std::string> edges;               // edges of those lanes
   // Internal lane that is a foe of an ego internal lane -> that ego lane's index.
   std::unordered_map<std::string, int> foe_to_ego_lane;
+  std::unordered_map<std::string, int> foe_to_last_ego_lane;  // a foe of several ego lanes
+  std::unordered_map<std::string, int> last_index_of_lane;  // a lane the path passes twice
+  // Where the ego is on the path (place_ego, every step): index of its lane in lane_ids
+  // (-1: not on the path, e.g. mid lane change; then nothing is classified Behind), its
+  // front's lane position and its length.
+  int ego_index = -1;
+  double ego_lane_pos_m = 0.0;
+  double ego_length_m = 0.0;
   bool has(const std::string& lane_id) const { return index_of_lane.count(lane_id) > 0; }
 };
 // Throws std::out_of_range (from `lanes`) for an unknown lane.
 EgoPathLanes make_ego_path_lanes(const std::vector<std::string>& lane_ids, const LaneLookup& lanes);
+// Sets ego_index (the first occurrence of lane_id), ego_lane_pos_m and ego_length_m.
+void place_ego(EgoPathLanes& ego, const std::string& lane_id, double lane_pos_m, double length_m);
 
 // What SUMO says about a neighbour's lanes.
 struct NeighbourLanes {
@@ -45,6 +62,7 @@ struct NeighbourLanes {
   std::string change_target_lane;
   // Lateral offset from its lane's centre, m, positive to the left (SUMO's sign).
   double lateral_offset_m = 0.0;
+  double lane_pos_m = 0.0;  // its front's position on lane_id
 };
 
 struct RelationResult {
@@ -64,7 +82,11 @@ constexpr double kCutInOffsetM = 0.5;
 // Rules, first match wins: no known lane -> GeometryOnly; its lane on the path -> Follow;
 // a lane change into a path lane (target lane, or an offset towards a path lane beside
 // its own) -> CutIn; a later lane of its chain on the path -> Merge; one of its internal
-// lanes a foe of an ego internal lane -> Crossing; else None.
+// lanes a foe of an ego internal lane -> Crossing; else None. Then, with the ego placed,
+// Follow, CutIn, Merge and Crossing become Behind when they meet the path behind the
+// ego: Follow on an earlier lane, or on the ego's lane with its front behind the ego's;
+// CutIn into an earlier lane, or into the ego's lane with its front behind the ego's
+// rear; Merge into a lane the ego is on or past; Crossing an ego lane the ego is past.
 RelationResult classify_neighbour(const EgoPathLanes& ego, const NeighbourLanes& neighbour,
                                   const LaneLookup& lanes);
 

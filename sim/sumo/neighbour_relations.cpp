@@ -1,11 +1,13 @@
 #include "sim/sumo/neighbour_relations.hpp"
 
+#include <algorithm>
 #include <exception>
 
 namespace inlane::sim {
 namespace {
 
 bool meets_at_junction(LaneRelation r) { return r == LaneRelation::Merge || r == LaneRelation::Crossing; }
+bool is_internal(const std::string& lane_id) { return !lane_id.empty() && lane_id[0] == ':'; }
 
 // Along its chain from its front to the start of chain lane k.
 double distance_to_chain_lane(const LaneChain& chain, int k, double lane_pos_m, const LaneLookup& lanes) {
@@ -22,6 +24,8 @@ NeighbourRelations NeighbourRelationAssessor::assess(const WorldSnapshot& world,
     ego_path_ = make_ego_path_lanes(guide.lanes().lane_ids(), lanes);
     have_path_ = true;
   }
+  place_ego(ego_path_, world.ego.lane_id, world.ego.lane_pos_m, world.ego.length_m);
+  world_ego_lane_ = world.ego.lane_id;
   NeighbourRelations out;
   if (world.neighbours.empty()) return out;
   const auto& ego = world.ego;
@@ -37,7 +41,7 @@ NeighbourRelations NeighbourRelationAssessor::assess(const WorldSnapshot& world,
   out.neighbours.reserve(world.neighbours.size());
   for (const auto& n : world.neighbours) {
     out.neighbours.push_back(assess_one(n, guide, lanes, out.ego_entry));
-    if (!out.neighbours.back().relevant()) ++out.dropped;
+    if (out.neighbours.back().lanes.relation == LaneRelation::None) ++out.dropped;
   }
   return out;
 }
@@ -47,7 +51,7 @@ NeighbourAssessment NeighbourRelationAssessor::assess_one(const NeighbourState& 
                                                           const std::optional<JunctionEntry>& ego_entry) const {
   NeighbourAssessment a;
   const double wanted = predicted_travel_m(n, options_.predictor) + n.length_m + 5.0;
-  NeighbourLanes facts{n.lane_id, {}, n.change_target_lane, n.lateral_offset_m};
+  NeighbourLanes facts{n.lane_id, {}, n.change_target_lane, n.lateral_offset_m, n.lane_pos_m};
   try {
     a.chain = chain_lanes(n.lane_id, n.continuation_lanes, lanes, n.route_edges_ahead, n.lane_pos_m + wanted);
     facts.chain = a.chain.lane_ids;
@@ -59,6 +63,7 @@ NeighbourAssessment NeighbourRelationAssessor::assess_one(const NeighbourState& 
   a.lanes = classify_neighbour(ego_path_, facts, lanes);
   switch (a.lanes.relation) {
     case LaneRelation::None:
+    case LaneRelation::Behind:
     case LaneRelation::GeometryOnly: return a;
     case LaneRelation::CutIn: {
       // Predicted along the lane it moves into, from the same lane position.
@@ -72,10 +77,25 @@ NeighbourAssessment NeighbourRelationAssessor::assess_one(const NeighbourState& 
     case LaneRelation::Crossing: break;
   }
   a.meet_distance_m = distance_to_chain_lane(a.chain, a.lanes.chain_index, n.lane_pos_m, lanes);
+  if (const auto s_meet = guide.s_of(ego_path_.lane_ids[a.lanes.ego_lane_index], 0.0))
+    a.ego_meet_distance_m = *s_meet - guide.ego_s();
   if (ego_entry && meets_at_junction(a.lanes.relation))
     a.right_of_way = right_of_way(ego_entry, next_junction_entry(a.chain.lane_ids, priority_, ego_entry->junction_id));
+  if (merges_behind(a, is_internal(n.lane_id), is_internal(world_ego_lane_), options_.merge_order_margin_m)) {
+    a.lanes.relation = LaneRelation::Behind;
+    return a;
+  }
   set_window(a, guide, lanes);
   return a;
+}
+
+bool merges_behind(const NeighbourAssessment& a, bool neighbour_inside, bool ego_inside, double margin_m) {
+  // Inside the junction (either car on an internal lane) the merge goes by distance to
+  // it; before it, by the links' priorities (right_of_way; a car with priority is
+  // yielded to however far it is) and the path-time graph.
+  if (a.lanes.relation != LaneRelation::Merge || a.right_of_way == RightOfWay::Obstacle) return false;
+  if (a.ego_meet_distance_m < 0.0 || !(neighbour_inside || ego_inside)) return false;
+  return a.meet_distance_m > a.ego_meet_distance_m + margin_m;
 }
 
 void NeighbourRelationAssessor::set_window(NeighbourAssessment& a, const GuideLineTracker& guide,
@@ -84,7 +104,14 @@ void NeighbourRelationAssessor::set_window(NeighbourAssessment& a, const GuideLi
   // A merge conflicts from the junction on: the ego's internal lane before the shared one.
   if (a.lanes.relation == LaneRelation::Merge && first > 0 && lanes(ego_path_.lane_ids[first - 1]).internal()) --first;
   const std::string& from_lane = ego_path_.lane_ids[first];
-  const std::string& to_lane = ego_path_.lane_ids[a.lanes.ego_lane_index];
+  int last = a.lanes.ego_lane_index;
+  // A crossing's zone spans every ego lane its conflicting lane is a foe of (consecutive
+  // internal lanes of one junction).
+  if (a.lanes.relation == LaneRelation::Crossing && a.lanes.chain_index >= 0) {
+    const auto it = ego_path_.foe_to_last_ego_lane.find(a.chain.lane_ids[a.lanes.chain_index]);
+    if (it != ego_path_.foe_to_last_ego_lane.end()) last = std::max(last, it->second);
+  }
+  const std::string& to_lane = ego_path_.lane_ids[last];
   const auto s_from = guide.s_of(from_lane, 0.0);
   if (s_from) a.block_from_s = *s_from - options_.conflict_margin_m;
   if (a.lanes.relation != LaneRelation::Crossing) return;

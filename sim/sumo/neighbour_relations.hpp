@@ -25,19 +25,23 @@ struct NeighbourAssessment {
   // Along its lanes from its front bumper to the start of the lane that meets the path
   // (0 when it is on it; -1 for None and GeometryOnly).
   double meet_distance_m = -1.0;
+  // Merge and Crossing: along the guide line from the ego's front to the start of the ego
+  // lane where they meet (the shared lane, the foe internal lane); -1 when unknown.
+  double ego_meet_distance_m = -1.0;
   RightOfWay right_of_way = RightOfWay::Unknown;
   // Guide-line s window its footprint may block (a crossing car only in the conflict
   // zone of the foe internal lanes; a merging car from the junction on).
   double block_from_s = -std::numeric_limits<double>::infinity();
   double block_to_s = std::numeric_limits<double>::infinity();
-  bool relevant() const { return lanes.relation != LaneRelation::None; }
+  // Predicted at all: None (another road) and Behind (never bounds the ego) are not.
+  bool relevant() const { return lanes.relation != LaneRelation::None && lanes.relation != LaneRelation::Behind; }
 };
 
 struct NeighbourRelations {
   std::vector<NeighbourAssessment> neighbours;  // one per world.neighbours, same order
   std::optional<JunctionEntry> ego_entry;       // the ego's next junction link
   std::optional<double> yield_line_s;           // where the ego waits when it gives way there
-  int dropped = 0;                              // neighbours with relation None
+  int dropped = 0;                              // neighbours with relation None (Behind: not counted)
 };
 
 struct NeighbourRelationOptions {
@@ -46,7 +50,19 @@ struct NeighbourRelationOptions {
   double horizon_s = 8.0;
   double stop_margin_m = 0.2;       // the yield line sits this far before the link
   double conflict_margin_m = 2.0;   // widens a crossing's conflict zone on each side
+  // Merging inside a junction, SUMO's drivers take the merge in the order they reach it
+  // (a foe on a merging internal lane is a leader when it is nearer the merge point):
+  // a merging car farther from it than the ego's front by more than this merges behind.
+  double merge_order_margin_m = 1.0;
 };
+
+// A Merge that SUMO's drivers settle with the ego ahead: inside the junction (the
+// neighbour or the ego on an internal lane), unless the neighbour has the right of way,
+// its front is farther from the merge than the ego's by more than margin_m. SUMO's
+// driver then follows the ego (a foe on a merging internal lane nearer the merge point
+// is its leader), so the assessor makes it Behind: waiting for it would have each wait
+// for the other (Braunschweig, study at c349dc9: 150 s at a merge, 0.4 m before it).
+bool merges_behind(const NeighbourAssessment& a, bool neighbour_inside, bool ego_inside, double margin_m);
 
 class NeighbourRelationAssessor {
  public:
@@ -66,6 +82,7 @@ class NeighbourRelationAssessor {
   LinkPriority priority_;
   EgoPathLanes ego_path_;
   bool have_path_ = false;
+  std::string world_ego_lane_;  // the ego's lane this step
 };
 
 }  // namespace inlane::sim

@@ -83,6 +83,51 @@ TEST_F(HandBuiltJunction, NoLaneOrAnUnknownLaneIsGeometryOnly) {
   EXPECT_EQ(classify({"teleport_target_0", {"teleport_target_0"}, "", 0.0}).relation, LaneRelation::GeometryOnly);
 }
 
+// The ego placed on its path (place_ego): what meets the path behind its front is
+// Behind, which never bounds the plan (Braunschweig, study at c349dc9: a car queued
+// behind the ego on the lane before it projected ahead of the ego on a kinked guide line,
+// and each waited for the other for 250 s).
+TEST_F(HandBuiltJunction, WhatMeetsThePathBehindTheEgoIsBehind) {
+  place_ego(ego_, ":c_0_0", 3.0, 5.0);  // in the junction
+  EXPECT_EQ(classify({"w_in_0", {"w_in_0", ":c_0_0"}, "", 0.0, 45.0}).relation, LaneRelation::Behind);
+  EXPECT_EQ(classify({":c_0_0", {":c_0_0"}, "", 0.0, 1.0}).relation, LaneRelation::Behind);
+  EXPECT_EQ(classify({":c_0_0", {":c_0_0"}, "", 0.0, 12.0}).relation, LaneRelation::Follow);
+  EXPECT_EQ(classify({"e_out_0", {"e_out_0"}, "", 0.0, 1.0}).relation, LaneRelation::Follow);
+  // Still ahead of it: the crossing conflicts with the ego's lane, the merge joins later.
+  EXPECT_EQ(classify({"s_in_0", {"s_in_0", ":c_1_0", "n_out_0"}, "", 0.0, 40.0}).relation, LaneRelation::Crossing);
+  EXPECT_EQ(classify({"s_in_0", {"s_in_0", ":c_2_0", "e_out_0"}, "", 0.0, 40.0}).relation, LaneRelation::Merge);
+
+  place_ego(ego_, "e_out_0", 20.0, 5.0);  // past the junction
+  EXPECT_EQ(classify({"s_in_0", {"s_in_0", ":c_1_0", "n_out_0"}, "", 0.0, 40.0}).relation, LaneRelation::Behind);
+  EXPECT_EQ(classify({"s_in_0", {"s_in_0", ":c_2_0", "e_out_0"}, "", 0.0, 40.0}).relation, LaneRelation::Behind);
+  // Changing into the ego's lane: behind its rear, or alongside and ahead (a cut-in).
+  EXPECT_EQ(classify({"e_out_1", {"e_out_1"}, "e_out_0", 0.0, 10.0}).relation, LaneRelation::Behind);
+  EXPECT_EQ(classify({"e_out_1", {"e_out_1"}, "e_out_0", 0.0, 18.0}).relation, LaneRelation::CutIn);
+  EXPECT_EQ(classify({"e_out_0", {"e_out_0"}, "", 0.0, 25.0}).relation, LaneRelation::Follow);
+
+  place_ego(ego_, "e_out_1", 20.0, 5.0);  // not on its path (changing lanes): no Behind
+  EXPECT_EQ(classify({"w_in_0", {"w_in_0", ":c_0_0"}, "", 0.0, 45.0}).relation, LaneRelation::Follow);
+}
+
+TEST_F(HandBuiltJunction, ALaneThePathPassesAgainAheadIsNotBehind) {
+  // A loop: the path comes back to w_in_0 after e_out_0.
+  ego_ = make_ego_path_lanes({"w_in_0", ":c_0_0", "e_out_0", "w_in_0"}, lookup());
+  place_ego(ego_, "e_out_0", 20.0, 5.0);
+  EXPECT_EQ(classify({"w_in_0", {"w_in_0"}, "", 0.0, 10.0}).relation, LaneRelation::Follow);
+  EXPECT_EQ(classify({":c_0_0", {":c_0_0"}, "", 0.0, 10.0}).relation, LaneRelation::Behind);
+}
+
+TEST_F(HandBuiltJunction, ACrossingOfTheLaneTheEgoIsOnIsNotBehindWhereItAlsoCrossedAnEarlierOne) {
+  // Two internal lanes of one junction in a row (SUMO's internal junctions), both foes of
+  // the crossing lane: on the second, the ego is still in the conflict.
+  add(":c_5_0", ":c_5", {":c_1_0"});
+  ego_ = make_ego_path_lanes({"w_in_0", ":c_0_0", ":c_5_0", "e_out_0"}, lookup());
+  place_ego(ego_, ":c_5_0", 2.0, 5.0);
+  EXPECT_EQ(classify({"s_in_0", {"s_in_0", ":c_1_0", "n_out_0"}, "", 0.0, 40.0}).relation, LaneRelation::Crossing);
+  place_ego(ego_, "e_out_0", 20.0, 5.0);
+  EXPECT_EQ(classify({"s_in_0", {"s_in_0", ":c_1_0", "n_out_0"}, "", 0.0, 40.0}).relation, LaneRelation::Behind);
+}
+
 TEST(LaneBeside, ChangesOnlyTheLaneIndex) {
   EXPECT_EQ(lane_beside("n2_1to2_2_1", 1), "n2_1to2_2_2");
   EXPECT_EQ(lane_beside("edge_0", -1), "");

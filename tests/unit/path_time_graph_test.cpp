@@ -457,6 +457,51 @@ TEST(PathTimeGraph, VehicleBehindTheEgoIsIgnored) {
   }
 }
 
+// A car standing crosswise (heading +y) with its centre on the line at s = 60 m: its
+// footprint covers s in [59.1, 60.9] of the corridor.
+PredictedVehicle standing_crosswise(const std::string& id) {
+  PredictedVehicle v{id, 5.0, 1.8, {}, RightOfWay::Unknown, std::nullopt};
+  for (int i = 0; i < kPoints; ++i) v.poses.push_back({i * kDt, 60.0, 0.0, kPi / 2});
+  return v;
+}
+
+TEST(PathTimeGraph, ACarStandingCrosswiseBehindTheEgoNeverBoundsIt) {
+  // Braunschweig (study at c349dc9): a queued car's corner reached the guide line behind
+  // the standing ego; decided as an unavoidable crossing it set s_max 23 m behind the
+  // ego's front, and the ego stood for the rest of the run.
+  const GuideLine line = straight_line(200.0);
+  const double s0 = 70.0;  // rear at 65 m
+  const PathTimeGraph g = build_path_time_graph(line, {}, s0, 0.0, {standing_crosswise("queued")}, grid81());
+  expect_consistent(g);
+  EXPECT_FALSE(g.blocked.empty());  // its footprint is in the corridor...
+  EXPECT_EQ(g.decisions[0].decision, ObstacleDecision::Ignore);  // ...behind the ego
+  EXPECT_EQ(g.decisions[0].reason, DecisionReason::BehindEgo);
+  for (int i = 0; i < kPoints; ++i) EXPECT_TRUE(free_above(g.s_max[i])) << i;
+}
+
+TEST(PathTimeGraph, AConflictUnderTheEgosBodyGivesNoBoundBehindItsFront) {
+  // The ego stands across a crossing lane (its body covers s in [57, 62]) and a car comes
+  // along that lane: standing cannot get the ego out of its way, only driving on can.
+  const GuideLine line = straight_line(200.0);
+  const double s0 = 62.0;
+  const PathTimeGraph g = build_path_time_graph(line, {}, s0, 0.0, {crossing_car("towards", 2.0, 5.0)}, grid81());
+  expect_consistent(g);
+  EXPECT_FALSE(g.blocked.empty());
+  EXPECT_EQ(g.decisions[0].decision, ObstacleDecision::Ignore);
+  for (int i = 0; i < kPoints; ++i) EXPECT_TRUE(free_above(g.s_max[i])) << i;
+}
+
+TEST(PathTimeGraph, ACarJustAheadOfTheEgoStillHoldsItWithinTheBuffer) {
+  // The rule above is about the ego's own position: a car whose near end is ahead of the
+  // ego's front bounds it even where the buffer puts the bound behind that front.
+  const GuideLine line = straight_line(200.0);
+  const double s0 = 57.0;  // 2.1 m before the crosswise car
+  const PathTimeGraph g = build_path_time_graph(line, {}, s0, 0.0, {standing_crosswise("ahead")}, grid81());
+  expect_consistent(g);
+  EXPECT_EQ(g.decisions[0].decision, ObstacleDecision::Yield);
+  for (int i = 0; i < kPoints; ++i) EXPECT_NEAR(g.s_max[i], 59.1 - kBuffer, 1e-6) << i;
+}
+
 TEST(PathTimeGraph, VehicleBehindThatOvertakesAndCutsInAheadIsFollowedFromItsCutIn) {
   const GuideLine line = straight_line(400.0);
   const double s0 = 50.0;
@@ -613,9 +658,10 @@ TEST(PathTimeGraph, RandomTrafficKeepsEveryBoundConsistentWithItsDecisions) {
       ASSERT_LE(b.s_hi, line.length());
       ++blocked_count[b.obstacle];
       const ObstacleDecision d = g.decisions[b.obstacle].decision;
-      // Every upper-bounding obstacle is respected with at least the standstill buffer.
+      // Every upper-bounding obstacle is respected with at least the standstill buffer
+      // where it is ahead of the ego's front (the ego cannot get behind one that is not).
       if ((d == ObstacleDecision::Follow || d == ObstacleDecision::Yield) &&
-          b.time_index >= g.decisions[b.obstacle].decision_index) {
+          b.time_index >= g.decisions[b.obstacle].decision_index && b.s_lo >= s0) {
         EXPECT_LE(g.s_max[b.time_index], b.s_lo - options.standstill_buffer_m + 1e-9);
       }
     }
@@ -628,6 +674,9 @@ TEST(PathTimeGraph, RandomTrafficKeepsEveryBoundConsistentWithItsDecisions) {
         EXPECT_LE(r.decision_index, r.last_blocked_index);
       }
     }
+    for (const BlockedRegion& b : g.blocked)  // no upper bound from behind the ego's front
+      EXPECT_FALSE(g.s_max_obstacle[b.time_index] == b.obstacle && b.s_lo < s0)
+          << "vehicle " << b.obstacle << " at " << b.time_index;
     for (int i = 0; i < kPoints; ++i) {
       if (g.s_min_obstacle[i] >= 0) {
         EXPECT_EQ(g.decisions[g.s_min_obstacle[i]].decision, ObstacleDecision::PassAhead);
