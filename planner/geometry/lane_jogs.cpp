@@ -18,7 +18,7 @@ double turn(double from, double to) { return std::remainder(to - from, 2.0 * kPi
 struct Jog {
   std::size_t first = 0, last = 0;  // the jog runs from point first to point last
   double gx = 0.0, gy = 0.0;        // its chord, carried across the bridge
-  double across_m = 0.0;            // the chord's part normal to the incoming heading
+  double across_m = 0.0;            // the chord's part normal to the incoming heading (left > 0)
   double half_m = 0.0;              // bridge half length on either side
 };
 
@@ -34,7 +34,7 @@ std::vector<Jog> find_jogs(const std::vector<Point2>& p, const std::vector<doubl
       const double c = std::cos(in), sn = std::sin(in);
       const double across = -dx * sn + dy * c;
       if (std::abs(across) < o.min_offset_m) continue;
-      jogs.push_back({i, j, dx, dy, std::abs(across), 0.0});
+      jogs.push_back({i, j, dx, dy, across, 0.0});
       i = j;  // the outgoing heading starts at j
       break;
     }
@@ -74,7 +74,8 @@ std::vector<Jog> jogs_of(const Distinct& d, const std::function<double(double)>&
   for (std::size_t k = 0; k < jogs.size(); ++k) {
     Jog& jog = jogs[k];
     const double v = speed_at_mps ? std::max(0.0, speed_at_mps(0.5 * (s[jog.first] + s[jog.last]))) : 0.0;
-    const double length = std::max(o.min_length_m, kPi * v * std::sqrt(jog.across_m / (2.0 * o.lateral_accel_mps2)));
+    const double offset = std::abs(jog.across_m);
+    const double length = std::max(o.min_length_m, kPi * v * std::sqrt(offset / (2.0 * o.lateral_accel_mps2)));
     // Room before and after: up to the neighbouring jogs' middles and short of the ends.
     const double before = k == 0 ? s[jog.first] - 1e-3 : 0.5 * (s[jog.first] - s[jogs[k - 1].last]);
     const double after =
@@ -104,17 +105,10 @@ std::vector<CurvatureSpan> add_spans(const std::vector<CurvatureSpan>& a, const 
   return out;
 }
 
-}  // namespace
-
-std::vector<CurvatureSpan> lane_curvature_across_jogs(const std::vector<Point2>& points,
-                                                      const std::function<double(double)>& speed_at_mps,
-                                                      const JogBridgeOptions& o) {
-  const Distinct d = distinct_points(points);
-  const std::vector<Jog> jogs = jogs_of(d, speed_at_mps, o);
-  if (jogs.empty()) return polyline_curvature(points, kMerge_m, 0.0);
-  // The polyline with each jog taken out (what follows moved back by its chord): the
-  // heading change across the jog stays at its first point, spread over the real
-  // segments either side; then s' (collapsed) -> s (input) adds the jogs' lengths.
+// The polyline's curvature with each jog taken out (what follows moved back by its
+// chord): the heading change across a jog stays at its first point, spread over the
+// real segments either side; s' (collapsed) -> s (input) adds the jogs' lengths back.
+std::vector<CurvatureSpan> collapsed_curvature(const Distinct& d, const std::vector<Jog>& jogs) {
   std::vector<Point2> collapsed;
   std::vector<double> joint_s, jog_length;  // collapsed s of each jog, its length
   double gx = 0.0, gy = 0.0, removed = 0.0;
@@ -138,31 +132,44 @@ std::vector<CurvatureSpan> lane_curvature_across_jogs(const std::vector<Point2>&
     for (std::size_t j = 0; j < joint_s.size() && joint_s[j] < s_collapsed; ++j) s += jog_length[j];
     return s;
   };
-  std::vector<CurvatureSpan> base = polyline_curvature(collapsed, kMerge_m, 0.0);
-  for (CurvatureSpan& c : base) {
+  std::vector<CurvatureSpan> spans = polyline_curvature(collapsed, kMerge_m, 0.0);
+  for (CurvatureSpan& c : spans) {
     c.s_begin_m = to_input(c.s_begin_m);
     c.s_end_m = to_input(c.s_end_m);
   }
-  // The cosine S of each bridge: y = g sigma(x), kappa = g (pi / L)^2 / 2 cos(pi x / L),
-  // L = 2h, x over h before the jog and h after it, in pieces of about 1 m.
-  std::vector<CurvatureSpan> shifts;
+  return spans;
+}
+
+// The cosine S of each bridge: y = g sigma(x), kappa = g (pi / L)^2 / 2 cos(pi x / L),
+// L = 2h, x over h before the jog and h after it, in pieces of about 1 m.
+std::vector<CurvatureSpan> bridge_curvature(const Distinct& d, const std::vector<Jog>& jogs) {
+  std::vector<CurvatureSpan> spans;
   for (const Jog& jog : jogs) {
     const double h = jog.half_m;
     if (h <= 0.0) continue;
-    const double in = std::atan2(d.p[jog.first].y - d.p[jog.first - 1].y, d.p[jog.first].x - d.p[jog.first - 1].x);
-    const double c = std::cos(in), sn = std::sin(in);
-    const double across = -jog.gx * sn + jog.gy * c;  // signed, left > 0
     const int pieces = std::max(2, static_cast<int>(std::ceil(h)));
-    const double L = 2.0 * h;
+    const double length = 2.0 * h;
     for (int side = 0; side < 2; ++side)
       for (int q = 0; q < pieces; ++q) {
         const double x0 = side * h + h * q / pieces, x1 = side * h + h * (q + 1) / pieces;
-        const double kappa = across * 0.5 * (kPi / L) * (kPi / L) * std::cos(kPi * 0.5 * (x0 + x1) / L);
-        const double base_s = side == 0 ? d.s[jog.first] - h : d.s[jog.last] - h;
-        shifts.push_back({base_s + x0, base_s + x1, kappa});
+        const double kappa =
+            jog.across_m * 0.5 * (kPi / length) * (kPi / length) * std::cos(kPi * 0.5 * (x0 + x1) / length);
+        const double s0 = side == 0 ? d.s[jog.first] - h : d.s[jog.last] - h;
+        spans.push_back({s0 + x0, s0 + x1, kappa});
       }
   }
-  return add_spans(base, shifts);
+  return spans;
+}
+
+}  // namespace
+
+std::vector<CurvatureSpan> lane_curvature_across_jogs(const std::vector<Point2>& points,
+                                                      const std::function<double(double)>& speed_at_mps,
+                                                      const JogBridgeOptions& o) {
+  const Distinct d = distinct_points(points);
+  const std::vector<Jog> jogs = jogs_of(d, speed_at_mps, o);
+  if (jogs.empty()) return polyline_curvature(points, kMerge_m, 0.0);
+  return add_spans(collapsed_curvature(d, jogs), bridge_curvature(d, jogs));
 }
 
 BridgedPolyline bridge_jogs(const std::vector<Point2>& points, const std::function<double(double)>& speed_at_mps,

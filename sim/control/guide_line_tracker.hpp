@@ -63,7 +63,8 @@ class GuideLineTracker {
   std::vector<SpeedLimitZone> speed_limit_zones() const;
   double speed_limit_at(double s) const;
   // Curvature of the lane shapes (planner/geometry/lane_curvature.hpp) in lanes().path arc length,
-  // and at the ego's lane position: what SUMO's drawing of the lanes makes it feel.
+  // and at the ego's lane position: what SUMO's drawing of the lanes makes it feel (a
+  // lateral jog read as the shift Phase I bridges it with, planner/geometry/lane_jogs.hpp).
   const std::vector<CurvatureSpan>& lane_curvature() const { return lane_curvature_; }
   double ego_lane_kappa() const { return curvature_at(lane_curvature_, ego_path_s_); }
   // What Phase II plans with on line(): a smooth envelope of |kappa| of the line and of
