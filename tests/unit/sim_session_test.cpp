@@ -1,6 +1,7 @@
 // The SUMO command line: our defaults only where neither the config nor the user set
 // the option, the user's arguments last and unchanged, unreadable configs named.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -16,7 +17,8 @@ namespace fs = std::filesystem;
 class SessionCommandLine : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / "inlane_sim_session_test";
+    // One folder per process: ctest runs the cases of this file in parallel.
+    dir_ = fs::temp_directory_path() / ("inlane_sim_session_test_" + std::to_string(::getpid()));
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
