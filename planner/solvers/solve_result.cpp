@@ -10,6 +10,7 @@ const char* to_string(SolverKind kind) {
   switch (kind) {
     case SolverKind::Ipopt: return "ipopt";
     case SolverKind::Slsqp: return "slsqp";
+    case SolverKind::Stagewise: return "stagewise";
   }
   return "unknown";
 }

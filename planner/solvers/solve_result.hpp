@@ -5,7 +5,7 @@
 
 namespace inlane {
 
-enum class SolverKind { Ipopt, Slsqp };
+enum class SolverKind { Ipopt, Slsqp, Stagewise };
 
 const char* to_string(SolverKind kind);
 
@@ -18,7 +18,7 @@ struct SolveResult {
   double objective = 0.0;
   double max_violation = 0.0; // largest bound or constraint violation at x
   std::vector<double> x;
-  // Multipliers (Ipopt only; empty otherwise), for warm-starting the next solve.
+  // Multipliers (Ipopt and Stagewise; empty otherwise), for warm-starting the next solve.
   std::vector<double> lambda;
   std::vector<double> z_lower;
   std::vector<double> z_upper;

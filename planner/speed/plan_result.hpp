@@ -6,11 +6,12 @@
 
 namespace inlane {
 
-// The fallback chain, in order: Ipopt, then NLopt SLSQP on the condensed problem, then
+// The fallback chain, in order: (optionally the stagewise interior-point solver,
+// planner/solvers/stagewise/), Ipopt, then NLopt SLSQP on the condensed problem, then
 // a jerk-limited braking profile that is feasible by construction. PreviousPlan comes
 // between Ipopt and SLSQP only for an online replan whose time budget ran out: the
 // previous plan's jerks replayed from the current state, used when they keep every limit.
-enum class Rung { Ipopt, Slsqp, Braking, PreviousPlan };
+enum class Rung { Ipopt, Slsqp, Braking, PreviousPlan, Stagewise };
 
 enum class PlanStatus {
   Optimal,         // a solver converged and every constraint holds (no slack used)
@@ -28,6 +29,7 @@ inline const char* to_string(Rung rung) {
     case Rung::Slsqp: return "slsqp";
     case Rung::Braking: return "braking";
     case Rung::PreviousPlan: return "previous_plan";
+    case Rung::Stagewise: return "stagewise";
   }
   return "unknown";
 }

@@ -101,6 +101,23 @@ int SpeedPlannerInput::num_points() const {
   return count > kMaxPoints ? kMaxPoints + 1 : static_cast<int>(count);
 }
 
+StagewiseSettings SpeedPlannerSettings::default_stagewise() {
+  StagewiseSettings s;
+  s.max_iterations = 150;
+  s.tolerance = 1e-6;  // as Ipopt's cold settings
+  s.acceptable_tolerance = 1e-4;
+  return s;
+}
+
+StagewiseSettings SpeedPlannerSettings::default_stagewise_warm() {
+  StagewiseSettings s = default_stagewise();
+  // From the shifted previous plan and its multipliers: a small barrier, a small push.
+  s.mu_init = 1e-4;
+  s.bound_push = 1e-6;
+  s.tolerance = 1e-4;  // as Ipopt's warm settings (feasibility is checked by the planner)
+  return s;
+}
+
 IpoptSettings SpeedPlannerSettings::default_ipopt() {
   IpoptSettings s;
   s.max_iterations = 150;

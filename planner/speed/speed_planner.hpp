@@ -7,7 +7,8 @@
 //   PlanResult plan = planner.plan(in);               // offline, cold start
 //   PlanResult next = planner.replan(in2, 0.1);       // online: warm start from `plan`
 //                                                     // shifted by the elapsed time
-// The fallback chain is Ipopt -> SLSQP (condensed) -> jerk-limited braking; an
+// The fallback chain is Ipopt -> SLSQP (condensed) -> jerk-limited braking, with the
+// stagewise interior-point solver as an optional first rung (use_stagewise); an
 // infeasible start is solved softened (slacks, L1 penalty) and flagged LeastViolation.
 #include <optional>
 #include <string>
@@ -17,6 +18,7 @@
 #include "planner/solvers/ipopt_solver.hpp"
 #include "planner/speed/plan_result.hpp"
 #include "planner/solvers/slsqp_solver.hpp"
+#include "planner/solvers/stagewise/stagewise_solver.hpp"
 #include "planner/solvers/solve_result.hpp"
 #include "planner/speed/speed_envelope.hpp"
 #include "planner/speed/speed_limits.hpp"
@@ -47,7 +49,7 @@ struct SpeedPlannerInput {
   int num_points() const;
 };
 
-enum class SolverChoice { Ipopt, Slsqp };
+enum class SolverChoice { Ipopt, Slsqp, Stagewise };
 
 // How far the start of a replan may be from where the previous plan said the car would
 // be for the previous solve's multipliers to be reused (warm_start_init_point).
@@ -58,7 +60,13 @@ struct WarmStartTolerance {
 };
 
 struct SpeedPlannerSettings {
-  bool use_ipopt = true;  // the first rung
+  // The stagewise interior-point solver as the first rung, Ipopt behind it (off: Ipopt
+  // is the first rung). The budget rules below apply to it as to Ipopt: it gets the
+  // budget, Ipopt what is left of it.
+  bool use_stagewise = false;
+  StagewiseSettings stagewise = default_stagewise();
+  StagewiseSettings stagewise_warm = default_stagewise_warm();
+  bool use_ipopt = true;  // the first rung (the second behind the stagewise solver)
   bool use_slsqp = true;  // the second rung (condensed problem)
   IpoptSettings ipopt = default_ipopt();
   IpoptSettings ipopt_warm = default_ipopt_warm();
@@ -85,6 +93,8 @@ struct SpeedPlannerSettings {
   // the between-grid margins) both above this.
   double slack_tolerance = 1e-4;
 
+  static StagewiseSettings default_stagewise();
+  static StagewiseSettings default_stagewise_warm();
   static IpoptSettings default_ipopt();
   static IpoptSettings default_ipopt_warm();
   static SlsqpSettings default_slsqp();
@@ -121,7 +131,8 @@ class SpeedPlanner {
   // The last Ipopt solve's multipliers moved `shift` grid points earlier onto `problem`
   // (warm_start_init_point), or nullopt when they do not correspond.
   std::optional<SolveResult> shifted_multipliers(const SpeedProblem& problem, int shift) const;
-  // Keeps a solve's iterate and multipliers for the next replan's warm start.
+  // Keeps a solve's iterate and multipliers for the next replan's warm start (Ipopt's
+  // or the stagewise solver's: both report them with the same meaning).
   void remember_ipopt(const SpeedProblem& problem, const SolveResult& solved);
 
   CurvatureFunction curvature_;

@@ -11,6 +11,7 @@
 #include "planner/speed/speed_planner.hpp"
 #include "planner/speed/speed_previous_plan.hpp"
 #include "planner/speed/speed_problem_guess.hpp"
+#include "planner/speed/speed_stagewise.hpp"
 
 namespace inlane {
 namespace {
@@ -96,10 +97,14 @@ class SpeedPlanner::Solve {
     if (!start_admits_plan_) {
       notes_ << "start v = " << in_.start.v << " m/s, a = " << in_.start.a
              << " m/s^2 cannot release its braking within the jerk limit before v < 0: no plan within the limits; ";
-    } else if (settings_.use_ipopt) {
-      run_ipopt();
     } else {
-      notes_ << "ipopt disabled; ";
+      if (settings_.use_stagewise) run_stagewise();
+      if (solved_) {
+      } else if (settings_.use_ipopt) {
+        run_ipopt();
+      } else {
+        notes_ << "ipopt disabled; ";
+      }
     }
     if (start_admits_plan_ && !soft_deadline_braking_ && !solved_) {
       if (settings_.use_slsqp) run_slsqp();
@@ -151,6 +156,29 @@ class SpeedPlanner::Solve {
     g.dt_s = in_.dt_s;
     g.num_points = n_;
     return envelope_following_guess(g);
+  }
+
+  // The stagewise interior-point solver on the problem as prepared (hard, or softened
+  // for an infeasible start), warm from the previous solve as Ipopt would be. When it
+  // fails or runs out of budget, Ipopt takes over with what is left.
+  void run_stagewise() {
+    SpeedProblem problem(def_);
+    std::optional<SolveResult> warm_start;
+    const double steps = elapsed_s_ / in_.dt_s;
+    if (warm_ && start_on_previous_plan_ && std::abs(steps - std::round(steps)) < 1e-6)
+      warm_start = planner_.shifted_multipliers(problem, static_cast<int>(std::lround(steps)));
+    StagewiseSettings sw = warm_start ? settings_.stagewise_warm : settings_.stagewise;
+    if (budgeted_ && timed()) sw.max_wall_ms = budget_left_s() * 1000.0;
+    if (budgeted_ && settings_.replan_budget_iterations > 0)
+      sw.max_iterations = std::min(sw.max_iterations, settings_.replan_budget_iterations);
+    const SolveResult r = solve_stagewise(problem, sw, warm_start ? &*warm_start : nullptr);
+    result_.solve_ms += r.solve_ms;
+    if (r.success && r.max_violation <= kFeasibleTolerance) {
+      finish(problem, r.x, Rung::Stagewise, r.iterations);
+      planner_.remember_ipopt(problem, r);
+      return;
+    }
+    notes_ << describe(r) << (def_.soft ? "" : " (hard)") << "; ";
   }
 
   // The hard problem, then (when it fails) its least-violation form.

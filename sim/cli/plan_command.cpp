@@ -25,7 +25,7 @@ const char* kUsage =
     "usage: inlane plan --knots FILE.csv [--v0 15] [--a0 0] [--vref 20] [--horizon 18] [--dt 0.1]\n"
     "                   [--preset comfort|sport] [--task cruise|stop] [--stop-s 130]\n"
     "                   [--lead S0,V,T_END] [--buffer 5] [--obstacles FILE.csv]\n"
-    "                   [--solver ipopt|slsqp] --out TRAJ.csv\n\n"
+    "                   [--solver ipopt|stagewise|slsqp] --out TRAJ.csv\n\n"
     "Runs Phase I (knots -> spiral guide line) and Phase II (speed plan along it from\n"
     "s = 0) offline, as in the paper's experiments. TRAJ.csv has one row per grid point:\n"
     "t,s,v,a,jerk,kappa,ac (ac = v^2 kappa). Stdout: one line of JSON with rung, status,\n"
@@ -110,7 +110,7 @@ int plan_command(int argc, char** argv) {
       ("ego-width", po::value<double>(&job.ego.width_m)->default_value(1.8, "1.8"), "ego width, m (with --obstacles)")
       ("time-gap", po::value<double>(&job.time_gap_s)->default_value(0.0, "0"), "with --obstacles: buffer + time gap * v, s")
       ("solver", po::value<std::string>(&solver_name)->default_value("ipopt"),
-       "first rung: ipopt (then slsqp, then braking) or slsqp (then braking)")
+       "first rung: ipopt (then slsqp, then braking), stagewise (then ipopt, slsqp, braking) or slsqp (then braking)")
       ("v-max", po::value<double>(&in.limits.v_max_mps)->default_value(30.0, "30"), "speed limit, m/s")
       ("a-min", po::value<double>(&in.limits.a_min_mps2)->default_value(-4.0, "-4"), "braking limit, m/s^2 (< 0)")
       ("a-max", po::value<double>(&in.limits.a_max_mps2)->default_value(2.0, "2"), "acceleration limit, m/s^2")
@@ -146,7 +146,9 @@ int plan_command(int argc, char** argv) {
   else if (task_name == "stop") in.task = SpeedTask::Stop;
   else return usage_error("--task: expected cruise or stop, got '" + task_name + "'");
   if (solver_name == "slsqp") job.settings.use_ipopt = false;
-  else if (solver_name != "ipopt") return usage_error("--solver: expected ipopt or slsqp, got '" + solver_name + "'");
+  else if (solver_name == "stagewise") job.settings.use_stagewise = true;
+  else if (solver_name != "ipopt")
+    return usage_error("--solver: expected ipopt, stagewise or slsqp, got '" + solver_name + "'");
   if (const std::string e = option_error(in, job.buffer_m, job.time_gap_s); !e.empty()) return usage_error(e);
   if (!lead_text.empty()) {
     sim::LeadVehicle lead;

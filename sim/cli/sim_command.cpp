@@ -29,7 +29,8 @@ constexpr double kMinKnotSpacing_m = 0.5;
 
 const char* kUsage =
     "usage: inlane sim --config SCENARIO.sumocfg [--ego ego] [--controller planner|sumo]\n"
-    "                  [--preset comfort|sport] [--horizon 8] [--end SECONDS] --out DIR\n"
+    "                  [--preset comfort|sport] [--solver ipopt|stagewise] [--horizon 8]\n"
+    "                  [--end SECONDS] --out DIR\n"
     "                  [-- SUMO_ARGS...]\n\n"
     "Drives the ego of a SUMO scenario with the two-phase planner (or leaves it to SUMO's\n"
     "own car-following model) and writes DIR/steps.csv, DIR/summary.json, and\n"
@@ -63,6 +64,7 @@ int sim_command(int argc, char** argv) {
 
   std::string controller = "planner";
   std::string preset = "comfort";
+  std::string solver = "ipopt";
   std::string prediction = "constant-speed";
   double end_s = -1.0;
   double plan_dt_s = 0.1;
@@ -78,6 +80,8 @@ int sim_command(int argc, char** argv) {
       ("controller", po::value<std::string>(&controller)->default_value("planner"),
        "planner (the two-phase planner commands the speed) or sumo (SUMO's own model)")
       ("preset", po::value<std::string>(&preset)->default_value("comfort"), "planner weights: comfort or sport")
+      ("solver", po::value<std::string>(&solver)->default_value("ipopt"),
+       "Phase II first rung: ipopt, or stagewise (the banded interior-point solver, Ipopt behind it)")
       ("horizon", po::value<double>(&options.horizon_s)->default_value(8.0, "8"), "planning horizon, s")
       ("end", po::value<double>(&end_s), "stop at this SUMO time, s (default: the config's end)")
       ("out", po::value<std::string>(&options.out_dir), "output folder (required; created)")
@@ -131,6 +135,8 @@ int sim_command(int argc, char** argv) {
     return usage_error("--controller: expected planner or sumo, got '" + controller + "'");
   const auto parsed_preset = parse_speed_preset(preset);
   if (!parsed_preset) return usage_error("--preset: expected comfort or sport, got '" + preset + "'");
+  if (solver != "ipopt" && solver != "stagewise")
+    return usage_error("--solver: expected ipopt or stagewise, got '" + solver + "'");
   if (!finite_positive(options.horizon_s) || options.horizon_s > 60.0)
     return usage_error("--horizon: expected seconds in (0, 60], got " + std::to_string(options.horizon_s));
   if (vm.count("end") && !(std::isfinite(end_s) && end_s >= 0.0))
@@ -178,6 +184,7 @@ int sim_command(int argc, char** argv) {
   planner_options.dt_s = plan_dt_s;
   planner_options.replan_budget_ms = replan_budget_ms;
   planner_options.replan_budget_iterations = replan_budget_iterations;
+  planner_options.use_stagewise = solver == "stagewise";
   planner_options.respect_right_of_way = right_of_way;
   planner_options.use_lane_relations = lane_relations;
   planner_options.limits = options.limits;

@@ -269,6 +269,7 @@ ControlOutput PlannerController::control(const ControlInput& input) {
     throw std::runtime_error("planner input: " + invalid);
   }
   planner_->settings().replan_budget_iterations = options_.replan_budget_iterations;
+  planner_->settings().use_stagewise = options_.use_stagewise;
   if (options_.replan_budget_ms > 0.0) {
     const double used_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     planner_->settings().replan_budget_ms = std::max(options_.replan_budget_ms - used_ms, 1.0);

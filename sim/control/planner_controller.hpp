@@ -56,6 +56,9 @@ struct PlannerControllerOptions {
   // are reproducible on a loaded machine (what an iteration costs varies with the
   // problem: README "Results" gives the resulting solve times).
   int replan_budget_iterations = 15;
+  // Phase II's first rung: the stagewise interior-point solver (Ipopt behind it) instead
+  // of Ipopt (inlane sim --solver stagewise).
+  bool use_stagewise = false;
   // Optional wall-clock budget of a step's planning (predictions, path-time graph,
   // Phase II), ms; 0: none. Same fallbacks; runs then depend on the machine's speed.
   double replan_budget_ms = 0.0;

@@ -1,0 +1,44 @@
+#pragma once
+// LDL^T of a symmetric banded matrix without pivoting (for quasi-definite KKT systems,
+// which have such a factorisation in any order). Storage is the lower band, row by row:
+// entry (i, j), i - b <= j <= i, at i * (b + 1) + (j - i + b). Cost O(N b^2); all storage
+// is allocated at construction.
+#include <vector>
+
+namespace inlane {
+
+struct Inertia {
+  int positive = 0;
+  int negative = 0;
+  int zero = 0;  // pivots below the singularity threshold
+};
+
+class BandedLdlt {
+ public:
+  BandedLdlt(int size, int half_bandwidth);
+
+  int size() const { return n_; }
+  int half_bandwidth() const { return b_; }
+  void set_zero();
+  // Adds to entry (i, j) of the matrix; either triangle may be named.
+  void add(int i, int j, double value) { a_[index(i, j)] += value; }
+  double at(int i, int j) const { return a_[index(i, j)]; }
+
+  // Factors the assembled matrix (kept: the factor goes into separate storage).
+  Inertia factor();
+  // Solves A x = rhs with the factor (in place).
+  void solve(double* x) const;
+  // out = A x with the assembled matrix.
+  void multiply(const double* x, double* out) const;
+
+ private:
+  int index(int i, int j) const { return i >= j ? i * (b_ + 1) + (j - i + b_) : j * (b_ + 1) + (i - j + b_); }
+
+  int n_, b_;
+  std::vector<double> a_;     // assembled matrix (lower band)
+  std::vector<double> l_;     // unit lower factor (lower band; diagonal unused)
+  std::vector<double> d_;     // pivots
+  std::vector<double> work_;  // one row of L times D
+};
+
+}  // namespace inlane

@@ -1,0 +1,225 @@
+// The stagewise interior-point solver's point-wise pieces: start, errors, merit
+// function, step lengths and the barrier parameter.
+#include <algorithm>
+#include <cmath>
+
+#include "planner/solvers/stagewise/stagewise_work.hpp"
+
+namespace inlane {
+namespace {
+
+constexpr double kBoundPushFraction = 1e-2;  // Ipopt's bound_frac
+constexpr double kScaleMax = 100.0;          // Ipopt's s_max for the error scaling
+constexpr double kKappaSigma = 1e10;         // bound multipliers kept within this of mu / slack
+
+// A point pushed inside [lo, hi] (Ipopt's bound_push / bound_frac).
+double pushed(double v, bool has_lo, double lo, bool has_hi, double hi, double push) {
+  const double width = has_lo && has_hi ? hi - lo : kNlpInfinity;
+  if (has_lo) v = std::max(v, lo + std::min(push * std::max(1.0, std::abs(lo)), kBoundPushFraction * width));
+  if (has_hi) v = std::min(v, hi - std::min(push * std::max(1.0, std::abs(hi)), kBoundPushFraction * width));
+  return v;
+}
+
+double clamp_multiplier(double z, double mu, double slack) {
+  return std::clamp(z, mu / (kKappaSigma * slack), kKappaSigma * mu / slack);
+}
+
+}  // namespace
+
+void PrimalDual::resize(int n, int ni, int m) {
+  for (auto* v : {&x, &zl, &zu}) v->assign(n, 0.0);
+  for (auto* v : {&s, &vl, &vu}) v->assign(ni, 0.0);
+  y.assign(m, 0.0);
+}
+
+void StagewiseWork::initialise(const SolveResult* warm) {
+  const bool warm_x = warm && static_cast<int>(warm->x.size()) == n;
+  const bool warm_duals = warm_x && static_cast<int>(warm->lambda.size()) == m &&
+                          static_cast<int>(warm->z_lower.size()) == n && static_cast<int>(warm->z_upper.size()) == n;
+  if (warm_x) std::copy(warm->x.begin(), warm->x.end(), it.x.begin());
+  else nlp.initial_point(it.x.data());
+  nlp.objective_gradient(it.x.data(), grad.data());
+  double grad_max = 0.0;
+  for (int j = 0; j < n; ++j)
+    if (!fixed[j]) grad_max = std::max(grad_max, std::abs(grad[j]));
+  obj_scale = grad_max > kScaleMax ? kScaleMax / grad_max : 1.0;
+  mu = set.mu_init;
+  const double push = set.bound_push;
+  for (int j = 0; j < n; ++j)
+    it.x[j] = fixed[j] ? xl[j] : pushed(it.x[j], has_xl[j], xl[j], has_xu[j], xu[j], push);
+  nlp.constraints(it.x.data(), g.data());
+  for (int i = 0; i < ni; ++i) it.s[i] = pushed(g[ineq_row[i]], has_sl[i], sl[i], has_su[i], su[i], push);
+  // Multipliers live in the scaled problem.
+  for (int r = 0; r < m; ++r) it.y[r] = warm_duals ? obj_scale * warm->lambda[r] : 0.0;
+  // Bound multipliers: the warm ones (at least mu / slack, on the central path), else 1.
+  for (int j = 0; j < n; ++j) {
+    it.zl[j] = has_xl[j] ? (warm_duals ? std::max(obj_scale * warm->z_lower[j], mu / (it.x[j] - xl[j])) : 1.0) : 0.0;
+    it.zu[j] = has_xu[j] ? (warm_duals ? std::max(obj_scale * warm->z_upper[j], mu / (xu[j] - it.x[j])) : 1.0) : 0.0;
+  }
+  for (int i = 0; i < ni; ++i) {
+    const double y = it.y[ineq_row[i]];  // y = vu - vl at a stationary point
+    it.vl[i] = has_sl[i] ? (warm_duals ? std::max(-y, mu / (it.s[i] - sl[i])) : 1.0) : 0.0;
+    it.vu[i] = has_su[i] ? (warm_duals ? std::max(y, mu / (su[i] - it.s[i])) : 1.0) : 0.0;
+  }
+  nu = 1.0;
+  delta_w_last = 0.0;
+  monotone = !set.adaptive_mu;
+}
+
+// Ipopt's scaled optimality error at the barrier parameter `barrier` (0: the NLP's).
+double StagewiseWork::kkt_error(double barrier) {
+  const SparsityPattern& jp = nlp.jacobian_pattern();
+  double dual = 0.0, primal = 0.0, compl_err = 0.0, sum_y = 0.0, sum_z = 0.0;
+  int count_z = 0;
+  std::vector<double>& gl_x = grad_lagrangian;  // grad f + J^T y
+  std::copy(grad.begin(), grad.end(), gl_x.begin());
+  for (int k = 0; k < jp.nonzeros(); ++k) gl_x[jp.cols[k]] += jac[k] * it.y[jp.rows[k]];
+  for (int j = 0; j < n; ++j) {
+    if (fixed[j]) continue;
+    dual = std::max(dual, std::abs(gl_x[j] - it.zl[j] + it.zu[j]));
+    if (has_xl[j]) compl_err = std::max(compl_err, std::abs((it.x[j] - xl[j]) * it.zl[j] - barrier)), ++count_z;
+    if (has_xu[j]) compl_err = std::max(compl_err, std::abs((xu[j] - it.x[j]) * it.zu[j] - barrier)), ++count_z;
+    sum_z += it.zl[j] + it.zu[j];
+  }
+  for (int i = 0; i < ni; ++i) {
+    dual = std::max(dual, std::abs(-it.y[ineq_row[i]] - it.vl[i] + it.vu[i]));
+    if (has_sl[i]) compl_err = std::max(compl_err, std::abs((it.s[i] - sl[i]) * it.vl[i] - barrier)), ++count_z;
+    if (has_su[i]) compl_err = std::max(compl_err, std::abs((su[i] - it.s[i]) * it.vu[i] - barrier)), ++count_z;
+    sum_z += it.vl[i] + it.vu[i];
+    primal = std::max(primal, std::abs(g[ineq_row[i]] - it.s[i]));
+  }
+  for (int r = 0; r < m; ++r) {
+    sum_y += std::abs(it.y[r]);
+    if (is_eq[r]) primal = std::max(primal, std::abs(g[r] - gl[r]));
+  }
+  const double total = static_cast<double>(m + count_z);
+  const double s_d = std::max(kScaleMax, (sum_y + sum_z) / std::max(1.0, total)) / kScaleMax;
+  const double s_c = std::max(kScaleMax, sum_z / std::max(1, count_z)) / kScaleMax;
+  return std::max({dual / s_d, primal, compl_err / s_c});
+}
+
+// l1 merit of the barrier problem: f - mu sum log(slacks) + nu (|c|_1 + |g_d - s|_1).
+double StagewiseWork::merit(const double* x, const double* s, const double* gx) const {
+  double phi = obj_scale * nlp.objective(x), theta = 0.0, logs = 0.0;
+  for (int j = 0; j < n; ++j) {
+    if (fixed[j]) continue;
+    if (has_xl[j]) logs += std::log(x[j] - xl[j]);
+    if (has_xu[j]) logs += std::log(xu[j] - x[j]);
+  }
+  for (int i = 0; i < ni; ++i) {
+    if (has_sl[i]) logs += std::log(s[i] - sl[i]);
+    if (has_su[i]) logs += std::log(su[i] - s[i]);
+    theta += std::abs(gx[ineq_row[i]] - s[i]);
+  }
+  for (int r = 0; r < m; ++r)
+    if (is_eq[r]) theta += std::abs(gx[r] - gl[r]);
+  return phi - mu * logs + nu * theta;
+}
+
+// Directional derivative of the barrier function along d (without the penalty term).
+double StagewiseWork::merit_slope() const {
+  double slope = 0.0;
+  for (int j = 0; j < n; ++j) {
+    if (fixed[j]) continue;
+    double gj = grad[j];
+    if (has_xl[j]) gj -= mu / (it.x[j] - xl[j]);
+    if (has_xu[j]) gj += mu / (xu[j] - it.x[j]);
+    slope += gj * d.x[j];
+  }
+  for (int i = 0; i < ni; ++i) {
+    double gi = 0.0;
+    if (has_sl[i]) gi -= mu / (it.s[i] - sl[i]);
+    if (has_su[i]) gi += mu / (su[i] - it.s[i]);
+    slope += gi * d.s[i];
+  }
+  return slope;
+}
+
+// Largest step in (0, 1] that keeps every slack at least (1 - tau) of its value.
+static double ftb(double alpha, double value, double step, double tau) {
+  return step < 0.0 ? std::min(alpha, -tau * value / step) : alpha;
+}
+
+double StagewiseWork::max_step_primal(double tau) const {
+  double a = 1.0;
+  for (int j = 0; j < n; ++j) {
+    if (fixed[j]) continue;
+    if (has_xl[j]) a = ftb(a, it.x[j] - xl[j], d.x[j], tau);
+    if (has_xu[j]) a = ftb(a, xu[j] - it.x[j], -d.x[j], tau);
+  }
+  for (int i = 0; i < ni; ++i) {
+    if (has_sl[i]) a = ftb(a, it.s[i] - sl[i], d.s[i], tau);
+    if (has_su[i]) a = ftb(a, su[i] - it.s[i], -d.s[i], tau);
+  }
+  return a;
+}
+
+double StagewiseWork::max_step_dual(double tau) const {
+  double a = 1.0;
+  for (int j = 0; j < n; ++j) {
+    if (has_xl[j]) a = ftb(a, it.zl[j], d.zl[j], tau);
+    if (has_xu[j]) a = ftb(a, it.zu[j], d.zu[j], tau);
+  }
+  for (int i = 0; i < ni; ++i) {
+    if (has_sl[i]) a = ftb(a, it.vl[i], d.vl[i], tau);
+    if (has_su[i]) a = ftb(a, it.vu[i], d.vu[i], tau);
+  }
+  return a;
+}
+
+void StagewiseWork::take_step(double alpha, double alpha_z) {
+  for (int j = 0; j < n; ++j) {
+    it.x[j] += alpha * d.x[j];
+    if (has_xl[j]) it.zl[j] = clamp_multiplier(it.zl[j] + alpha_z * d.zl[j], mu, it.x[j] - xl[j]);
+    if (has_xu[j]) it.zu[j] = clamp_multiplier(it.zu[j] + alpha_z * d.zu[j], mu, xu[j] - it.x[j]);
+  }
+  for (int i = 0; i < ni; ++i) {
+    it.s[i] += alpha * d.s[i];
+    if (has_sl[i]) it.vl[i] = clamp_multiplier(it.vl[i] + alpha_z * d.vl[i], mu, it.s[i] - sl[i]);
+    if (has_su[i]) it.vu[i] = clamp_multiplier(it.vu[i] + alpha_z * d.vu[i], mu, su[i] - it.s[i]);
+  }
+  for (int r = 0; r < m; ++r) it.y[r] += alpha * d.y[r];
+}
+
+double StagewiseWork::complementarity_average(double& min_product) const {
+  double sum = 0.0;
+  int count = 0;
+  min_product = kNlpInfinity;
+  const auto add = [&](double p) {
+    sum += p;
+    ++count;
+    min_product = std::min(min_product, p);
+  };
+  for (int j = 0; j < n; ++j) {
+    if (fixed[j]) continue;
+    if (has_xl[j]) add((it.x[j] - xl[j]) * it.zl[j]);
+    if (has_xu[j]) add((xu[j] - it.x[j]) * it.zu[j]);
+  }
+  for (int i = 0; i < ni; ++i) {
+    if (has_sl[i]) add((it.s[i] - sl[i]) * it.vl[i]);
+    if (has_su[i]) add((su[i] - it.s[i]) * it.vu[i]);
+  }
+  if (count == 0) min_product = 0.0;
+  return count > 0 ? sum / count : 0.0;
+}
+
+// Monotone: Fiacco-McCormick as Ipopt (kappa_eps 10, kappa_mu 0.2, theta_mu 1.5).
+// Adaptive: LOQO's rule mu = sigma * average complementarity, sigma from its spread.
+void StagewiseWork::update_mu() {
+  const double mu_min = set.tolerance / 10.0;
+  if (monotone) {
+    while (mu > mu_min && kkt_error(mu) <= 10.0 * mu) mu = std::max(mu_min, std::min(0.2 * mu, std::pow(mu, 1.5)));
+    return;
+  }
+  double min_product = 0.0;
+  const double avg = complementarity_average(min_product);
+  if (avg <= 0.0) {
+    mu = mu_min;
+    return;
+  }
+  const double xi = std::max(1e-300, min_product / avg);
+  const double sigma = 0.1 * std::pow(std::min(0.05 * (1.0 - xi) / xi, 2.0), 3.0);
+  mu = std::clamp(sigma * avg, mu_min, std::max(mu_min, set.mu_init));
+}
+
+}  // namespace inlane

@@ -1,0 +1,162 @@
+// The Newton step of the stagewise interior-point solver: assembly of the reduced,
+// stage-ordered KKT matrix, its factorisation with inertia correction, and the step.
+#include <algorithm>
+#include <cmath>
+
+#include "planner/solvers/stagewise/stagewise_work.hpp"
+
+namespace inlane {
+namespace {
+
+// Ipopt's inertia-correction constants (Wachter & Biegler 2006, Alg. IC).
+constexpr double kDeltaWFirst = 1e-4, kDeltaWMin = 1e-20, kDeltaWMax = 1e40;
+constexpr double kDeltaWDecrease = 1.0 / 3.0, kDeltaWGrow = 8.0, kDeltaWGrowFirst = 100.0;
+constexpr double kDeltaC = 1e-8;
+
+}  // namespace
+
+void StagewiseWork::evaluate() {
+  f = obj_scale * nlp.objective(it.x.data());
+  nlp.objective_gradient(it.x.data(), grad.data());
+  for (double& gj : grad) gj *= obj_scale;
+  nlp.constraints(it.x.data(), g.data());
+  nlp.jacobian_values(it.x.data(), jac.data());
+  nlp.hessian_values(it.x.data(), obj_scale, it.y.data(), hes.data());
+}
+
+// The barrier terms Sx on the primal diagonal; every row with its Jacobian and
+// -D on the diagonal: D = dc for an equality, 1 / Ss + dc for an inequality (its slack
+// eliminated), so that the matrix is quasi-definite once H + Sx + dw I is.
+static void assemble(StagewiseWork& w, double delta_w) {
+  BandedLdlt& K = w.kkt;
+  const std::vector<int>& vp = w.order.variable_position;
+  K.set_zero();
+  const SparsityPattern& hp = w.nlp.hessian_pattern();
+  for (int k = 0; k < hp.nonzeros(); ++k)
+    if (!w.fixed[hp.rows[k]] && !w.fixed[hp.cols[k]]) K.add(vp[hp.rows[k]], vp[hp.cols[k]], w.hes[k]);
+  for (int j = 0; j < w.n; ++j) {
+    if (w.fixed[j]) {
+      K.add(vp[j], vp[j], 1.0);
+      continue;
+    }
+    double sx = delta_w;
+    if (w.has_xl[j]) sx += w.it.zl[j] / (w.it.x[j] - w.xl[j]);
+    if (w.has_xu[j]) sx += w.it.zu[j] / (w.xu[j] - w.it.x[j]);
+    K.add(vp[j], vp[j], sx);
+  }
+  const SparsityPattern& jp = w.nlp.jacobian_pattern();
+  for (int k = 0; k < jp.nonzeros(); ++k) {
+    const int rp = w.order.row_position[jp.rows[k]];
+    if (rp >= 0 && !w.fixed[jp.cols[k]]) K.add(rp, vp[jp.cols[k]], w.jac[k]);
+  }
+  for (int r = 0; r < w.m; ++r) {
+    const int rp = w.order.row_position[r];
+    if (rp < 0) continue;
+    const int i = w.ineq_of[r];
+    K.add(rp, rp, -(i < 0 ? w.delta_c : 1.0 / w.sigma_s[i] + w.delta_c));
+  }
+}
+
+static void slack_weights(StagewiseWork& w) {
+  for (int i = 0; i < w.ni; ++i) {
+    double ss = 0.0;
+    if (w.has_sl[i]) ss += w.it.vl[i] / (w.it.s[i] - w.sl[i]);
+    if (w.has_su[i]) ss += w.it.vu[i] / (w.su[i] - w.it.s[i]);
+    w.sigma_s[i] = ss;
+  }
+}
+
+bool StagewiseWork::factor_with_inertia_correction() {
+  delta_c = 0.0;
+  slack_weights(*this);
+  assemble(*this, 0.0);
+  Inertia in = kkt.factor();
+  if (in.zero == 0 && in.negative == n_rows) return true;
+  if (in.zero > 0) {
+    delta_c = kDeltaC * std::pow(mu, 0.25);
+    slack_weights(*this);
+    assemble(*this, 0.0);
+    in = kkt.factor();
+    if (in.zero == 0 && in.negative == n_rows) return true;
+  }
+  double delta_w = delta_w_last == 0.0 ? kDeltaWFirst : std::max(kDeltaWMin, kDeltaWDecrease * delta_w_last);
+  for (;;) {
+    assemble(*this, delta_w);
+    in = kkt.factor();
+    if (in.zero == 0 && in.negative == n_rows) break;
+    delta_w *= delta_w_last == 0.0 ? kDeltaWGrowFirst : kDeltaWGrow;
+    if (delta_w > kDeltaWMax) return false;
+  }
+  delta_w_last = delta_w;
+  return true;
+}
+
+// Residuals of the barrier problem: r_x (primal), r_s (slacks), and each inequality
+// row's right-hand side e = (g - s) + r_s / Ss (its slack step eliminated).
+static void reduced_rhs(StagewiseWork& w) {
+  const std::vector<int>& vp = w.order.variable_position;
+  const SparsityPattern& jp = w.nlp.jacobian_pattern();
+  std::fill(w.rhs.begin(), w.rhs.end(), 0.0);
+  for (int j = 0; j < w.n; ++j) {
+    if (w.fixed[j]) continue;
+    double r = w.grad[j];
+    if (w.has_xl[j]) r -= w.mu / (w.it.x[j] - w.xl[j]);
+    if (w.has_xu[j]) r += w.mu / (w.xu[j] - w.it.x[j]);
+    w.rhs[vp[j]] = -r;
+  }
+  for (int k = 0; k < jp.nonzeros(); ++k)
+    if (!w.fixed[jp.cols[k]]) w.rhs[vp[jp.cols[k]]] -= w.jac[k] * w.it.y[jp.rows[k]];
+  for (int r = 0; r < w.m; ++r)
+    if (w.is_eq[r]) w.rhs[w.order.row_position[r]] = -(w.g[r] - w.gl[r]);
+  for (int i = 0; i < w.ni; ++i) {
+    const int r = w.ineq_row[i];
+    double rs = -w.it.y[r];
+    if (w.has_sl[i]) rs -= w.mu / (w.it.s[i] - w.sl[i]);
+    if (w.has_su[i]) rs += w.mu / (w.su[i] - w.it.s[i]);
+    w.r_s[i] = rs;
+    w.rhs[w.order.row_position[r]] = -((w.g[r] - w.it.s[i]) + rs / w.sigma_s[i]);
+  }
+}
+
+// Solve with iterative refinement against the factored matrix (rounding of the band).
+static void solve_refined(StagewiseWork& w) {
+  std::copy(w.rhs.begin(), w.rhs.end(), w.sol.begin());
+  w.kkt.solve(w.sol.data());
+  for (int step = 0; step < 2; ++step) {
+    w.kkt.multiply(w.sol.data(), w.res.data());
+    double norm = 0.0, rhs_norm = 0.0;
+    for (size_t k = 0; k < w.res.size(); ++k) {
+      w.res[k] = w.rhs[k] - w.res[k];
+      norm = std::max(norm, std::abs(w.res[k]));
+      rhs_norm = std::max(rhs_norm, std::abs(w.rhs[k]));
+    }
+    if (norm <= 1e-14 * std::max(1.0, rhs_norm)) break;
+    w.kkt.solve(w.res.data());
+    for (size_t k = 0; k < w.res.size(); ++k) w.sol[k] += w.res[k];
+  }
+}
+
+void StagewiseWork::direction() {
+  reduced_rhs(*this);
+  solve_refined(*this);
+  const std::vector<int>& vp = order.variable_position;
+  const SparsityPattern& jp = nlp.jacobian_pattern();
+  for (int j = 0; j < n; ++j) d.x[j] = fixed[j] ? 0.0 : sol[vp[j]];
+  for (int r = 0; r < m; ++r) d.y[r] = order.row_position[r] >= 0 ? sol[order.row_position[r]] : 0.0;
+  for (int i = 0; i < ni; ++i) {  // the row's linearisation J dx - ds - dc dy = -(g - s)
+    const int r = ineq_row[i];
+    double jd = 0.0;
+    for (int k = row_begin[r]; k < row_begin[r + 1]; ++k) jd += jac[row_entry[k]] * d.x[jp.cols[row_entry[k]]];
+    d.s[i] = jd + (g[r] - it.s[i]) - delta_c * d.y[r];
+  }
+  for (int j = 0; j < n; ++j) {
+    d.zl[j] = has_xl[j] ? (mu - it.zl[j] * d.x[j]) / (it.x[j] - xl[j]) - it.zl[j] : 0.0;
+    d.zu[j] = has_xu[j] ? (mu + it.zu[j] * d.x[j]) / (xu[j] - it.x[j]) - it.zu[j] : 0.0;
+  }
+  for (int i = 0; i < ni; ++i) {
+    d.vl[i] = has_sl[i] ? (mu - it.vl[i] * d.s[i]) / (it.s[i] - sl[i]) - it.vl[i] : 0.0;
+    d.vu[i] = has_su[i] ? (mu + it.vu[i] * d.s[i]) / (su[i] - it.s[i]) - it.vu[i] : 0.0;
+  }
+}
+
+}  // namespace inlane

@@ -1,0 +1,188 @@
+#include "planner/solvers/stagewise/stagewise_solver.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "planner/solvers/stagewise/stagewise_work.hpp"
+
+namespace inlane {
+namespace {
+
+constexpr double kArmijo = 1e-4;
+constexpr double kMinStep = 1e-12;
+constexpr double kPenaltyRho = 0.1;
+constexpr double kEps = 2.2e-16;
+
+bool finite_side(double v) { return std::abs(v) < kNlpInfinity * 0.99999; }
+
+}  // namespace
+
+StagewiseWork::StagewiseWork(const NlpProblem& problem, const std::vector<int>& variable_stage,
+                            const StagewiseSettings& settings)
+    : nlp(problem), set(settings), n(problem.num_variables()), m(problem.num_constraints()),
+      kkt(1, 0) {
+  xl.resize(n), xu.resize(n), gl.resize(m), gu.resize(m);
+  nlp.variable_bounds(xl.data(), xu.data());
+  nlp.constraint_bounds(gl.data(), gu.data());
+  fixed.assign(n, 0), has_xl.assign(n, 0), has_xu.assign(n, 0);
+  for (int j = 0; j < n; ++j) {
+    fixed[j] = xl[j] == xu[j];
+    has_xl[j] = !fixed[j] && finite_side(xl[j]);
+    has_xu[j] = !fixed[j] && finite_side(xu[j]);
+  }
+  is_eq.assign(m, 0), ineq_of.assign(m, -1);
+  for (int r = 0; r < m; ++r) {
+    is_eq[r] = gl[r] == gu[r];
+    if (!is_eq[r] && !finite_side(gl[r]) && !finite_side(gu[r])) continue;  // a free row is left out
+    ++n_rows;
+    if (is_eq[r]) continue;
+    ineq_of[r] = ni++;
+    ineq_row.push_back(r);
+    sl.push_back(gl[r]), su.push_back(gu[r]);
+    has_sl.push_back(finite_side(gl[r])), has_su.push_back(finite_side(gu[r]));
+  }
+  const SparsityPattern& jp = nlp.jacobian_pattern();
+  row_begin.assign(m + 1, 0);
+  for (int k = 0; k < jp.nonzeros(); ++k) ++row_begin[jp.rows[k] + 1];
+  for (int r = 0; r < m; ++r) row_begin[r + 1] += row_begin[r];
+  row_entry.assign(jp.nonzeros(), 0);
+  std::vector<int> cursor(row_begin.begin(), row_begin.end() - 1);
+  for (int k = 0; k < jp.nonzeros(); ++k) row_entry[cursor[jp.rows[k]]++] = k;
+  std::vector<char> in_kkt(m, 0);
+  for (int r = 0; r < m; ++r) in_kkt[r] = is_eq[r] || ineq_of[r] >= 0;
+  order = order_kkt(nlp, variable_stage, in_kkt, set.max_half_bandwidth);
+  kkt = BandedLdlt(order.size, order.half_bandwidth);
+  it.resize(n, ni, m), d.resize(n, ni, m);
+  xt.assign(n, 0.0), st.assign(ni, 0.0), gt.assign(m, 0.0);
+  grad.assign(n, 0.0), g.assign(m, 0.0), jac.assign(jp.nonzeros(), 0.0);
+  hes.assign(nlp.hessian_pattern().nonzeros(), 0.0), grad_lagrangian.assign(n, 0.0);
+  rhs.assign(order.size, 0.0), sol.assign(order.size, 0.0), res.assign(order.size, 0.0);
+  for (auto* v : {&sigma_s, &r_s}) v->assign(ni, 0.0);
+}
+
+StagewiseSolver::StagewiseSolver(const NlpProblem& problem, const std::vector<int>& variable_stage,
+                                 StagewiseSettings settings)
+    : w_(std::make_unique<StagewiseWork>(problem, variable_stage, settings)) {}
+
+StagewiseSolver::~StagewiseSolver() = default;
+
+const KktOrdering& StagewiseSolver::ordering() const { return w_->order; }
+
+size_t StagewiseSolver::workspace_bytes() const {
+  const StagewiseWork& w = *w_;
+  const size_t doubles = w.xl.capacity() * 2 + w.gl.capacity() * 2 + w.sl.capacity() * 2 +
+                         (w.it.x.capacity() * 3 + w.it.s.capacity() * 3 + w.it.y.capacity()) * 2 +
+                         w.xt.capacity() + w.st.capacity() + w.gt.capacity() + w.grad.capacity() * 2 +
+                         w.g.capacity() + w.jac.capacity() + w.hes.capacity() + w.rhs.capacity() * 3 +
+                         w.sigma_s.capacity() * 2 +
+                         static_cast<size_t>(w.order.size) * (w.order.half_bandwidth + 1) * 2;
+  return doubles * sizeof(double);
+}
+
+namespace {
+
+// Armijo backtracking on the l1 merit function from alpha_max; returns the accepted
+// step, or 0 when none is found. The penalty nu grows first so that d is a descent
+// direction (Nocedal & Wright, eq. 18.36, with the regularised curvature).
+double line_search(StagewiseWork& w, double alpha_max) {
+  double theta = 0.0;
+  for (int i = 0; i < w.ni; ++i) theta += std::abs(w.g[w.ineq_row[i]] - w.it.s[i]);
+  for (int r = 0; r < w.m; ++r)
+    if (w.is_eq[r]) theta += std::abs(w.g[r] - w.gl[r]);
+  const double slope = w.merit_slope();
+  if (theta > 0.0) {
+    const double nu_needed = slope / ((1.0 - kPenaltyRho) * theta);
+    if (w.nu < nu_needed) w.nu = nu_needed + 1.0;
+  }
+  const double dmerit = slope - w.nu * theta;
+  const double m0 = w.merit(w.it.x.data(), w.it.s.data(), w.g.data());
+  double step_size = 0.0;
+  for (int j = 0; j < w.n; ++j) step_size = std::max(step_size, std::abs(w.d.x[j]) / (1.0 + std::abs(w.it.x[j])));
+  if (step_size < 10.0 * kEps) return alpha_max;  // nothing left to decide
+  for (double alpha = alpha_max; alpha >= kMinStep; alpha *= 0.5) {
+    for (int j = 0; j < w.n; ++j) w.xt[j] = w.it.x[j] + alpha * w.d.x[j];
+    for (int i = 0; i < w.ni; ++i) w.st[i] = w.it.s[i] + alpha * w.d.s[i];
+    w.nlp.constraints(w.xt.data(), w.gt.data());
+    const double mt = w.merit(w.xt.data(), w.st.data(), w.gt.data());
+    if (std::isfinite(mt) && mt <= m0 + kArmijo * alpha * std::min(dmerit, 0.0) + 10.0 * kEps * std::abs(m0))
+      return alpha;
+  }
+  return 0.0;
+}
+
+double elapsed_ms(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
+}
+
+bool finite_point(const std::vector<double>& v) {
+  for (double x : v)
+    if (!std::isfinite(x)) return false;
+  return true;
+}
+
+}  // namespace
+
+SolveResult StagewiseSolver::solve(const SolveResult* warm_start) {
+  StagewiseWork& w = *w_;
+  const auto t0 = std::chrono::steady_clock::now();
+  SolveResult result;
+  result.solver = SolverKind::Stagewise;
+  result.status = "Maximum_Iterations_Exceeded";
+  w.initialise(warm_start);
+  int iter = 0, acceptable = 0;
+  for (;; ++iter) {
+    w.evaluate();
+    if (!std::isfinite(w.f) || !finite_point(w.g) || !finite_point(w.grad)) {
+      result.status = "Invalid_Number_Detected";
+      break;
+    }
+    const double error = w.kkt_error(0.0);
+    if (error <= w.set.tolerance) {
+      result.success = true;
+      result.status = "Solve_Succeeded";
+      break;
+    }
+    acceptable = error <= w.set.acceptable_tolerance ? acceptable + 1 : 0;
+    if (w.set.acceptable_iterations > 0 && acceptable >= w.set.acceptable_iterations) {
+      result.success = true;
+      result.status = "Solved_To_Acceptable_Level";
+      break;
+    }
+    if (iter >= w.set.max_iterations) break;
+    if (w.set.max_wall_ms > 0.0 && elapsed_ms(t0) > w.set.max_wall_ms) {
+      result.status = "Maximum_WallTime_Exceeded";
+      break;
+    }
+    w.update_mu();
+    if (!w.factor_with_inertia_correction()) {
+      result.status = "Regularization_Failed";
+      break;
+    }
+    w.direction();
+    const double tau = std::max(0.99, 1.0 - w.mu);
+    double alpha = line_search(w, w.max_step_primal(tau));
+    if (alpha == 0.0 && !w.monotone) {  // adaptive barrier lost: go on monotone from here
+      w.monotone = true;
+      continue;
+    }
+    if (alpha == 0.0) {
+      result.status = "Line_Search_Failed";
+      break;
+    }
+    w.take_step(alpha, w.max_step_dual(tau));
+  }
+  result.iterations = iter;
+  result.x = w.it.x;
+  result.lambda = w.it.y;
+  result.z_lower = w.it.zl;
+  result.z_upper = w.it.zu;
+  for (auto* v : {&result.lambda, &result.z_lower, &result.z_upper})
+    for (double& value : *v) value /= w.obj_scale;
+  result.objective = w.nlp.objective(w.it.x.data());
+  result.max_violation = max_violation(w.nlp, result.x);
+  result.solve_ms = elapsed_ms(t0);
+  return result;
+}
+
+}  // namespace inlane

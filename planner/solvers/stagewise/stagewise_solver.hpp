@@ -1,0 +1,61 @@
+#pragma once
+// A primal-dual interior-point solver for any NlpProblem whose rows and Hessian couple
+// neighbouring stages only (an optimal control problem on a grid), beside Ipopt:
+//   - log barrier on variable bounds and on inequality rows through slacks s = g(x);
+//   - the Newton system reduced to [W + Sx + Jd^T Ss Jd + dw I, Jc^T; Jc, -dc I] (the
+//     inequality rows condensed into the primal block, as HPIPM does) and ordered stage
+//     by stage (kkt_ordering.hpp), so that it is banded and factored by a banded LDL^T
+//     without pivoting in O(N b^2); negative pivots give the inertia, and dw grows
+//     (Ipopt's rule) until it is right;
+//   - fraction-to-boundary, an l1 merit function with Armijo backtracking and one
+//     second-order correction; monotone (Fiacco-McCormick) or LOQO-adaptive barrier.
+// Everything is allocated at construction; solve() allocates only its result. No
+// global or static mutable state: solvers on different problems run in parallel threads.
+#include <chrono>
+#include <memory>
+#include <vector>
+
+#include "planner/solvers/nlp.hpp"
+#include "planner/solvers/solve_result.hpp"
+#include "planner/solvers/stagewise/kkt_ordering.hpp"
+
+namespace inlane {
+
+struct StagewiseWork;  // stagewise_work.hpp
+
+struct StagewiseSettings {
+  int max_iterations = 100;
+  double tolerance = 1e-8;  // scaled KKT error, as Ipopt's tol
+  // Ipopt's acceptable_tol / acceptable_iter: this error held for so many iterations in a
+  // row also ends the solve (status Solved_To_Acceptable_Level, success).
+  double acceptable_tolerance = 1e-6;
+  int acceptable_iterations = 15;
+  double max_wall_ms = 0.0; // 0: none; checked after every iteration
+  bool adaptive_mu = true;  // LOQO's centring rule; false: monotone barrier
+  double mu_init = 0.1;     // monotone start (and adaptive upper cap)
+  double bound_push = 1e-2; // relative distance the start is pushed inside its bounds
+  int max_half_bandwidth = 64;
+};
+
+class StagewiseSolver {
+ public:
+  // variable_stage: the stage of each variable (see kkt_ordering.hpp). The problem must
+  // outlive the solver; its patterns are read once here.
+  StagewiseSolver(const NlpProblem& problem, const std::vector<int>& variable_stage, StagewiseSettings settings = {});
+  ~StagewiseSolver();
+  StagewiseSolver(const StagewiseSolver&) = delete;
+  StagewiseSolver& operator=(const StagewiseSolver&) = delete;
+
+  // From problem.initial_point(), or from warm_start's x (and its multipliers when they
+  // have the problem's sizes). Never throws for solver trouble: success=false, status.
+  SolveResult solve(const SolveResult* warm_start = nullptr);
+
+  const KktOrdering& ordering() const;
+  // Heap bytes held by the workspace (constant after construction).
+  size_t workspace_bytes() const;
+
+ private:
+  std::unique_ptr<StagewiseWork> w_;
+};
+
+}  // namespace inlane

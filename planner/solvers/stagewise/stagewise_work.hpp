@@ -1,0 +1,64 @@
+#pragma once
+// The solver's workspace (internal to planner/solvers/stagewise/): the problem's fixed
+// data, the iterate, the direction and the KKT factor, all sized at construction.
+#include <vector>
+
+#include "planner/solvers/stagewise/banded_ldlt.hpp"
+#include "planner/solvers/stagewise/kkt_ordering.hpp"
+#include "planner/solvers/stagewise/stagewise_solver.hpp"
+
+namespace inlane {
+
+// One primal-dual point: variables x, inequality slacks s, row multipliers y (the
+// NlpProblem's sign: L = f + y^T g), bound multipliers of x (zl, zu) and of s (vl, vu).
+struct PrimalDual {
+  std::vector<double> x, s, y, zl, zu, vl, vu;
+  void resize(int n, int ni, int m);
+};
+
+struct StagewiseWork {
+  StagewiseWork(const NlpProblem& problem, const std::vector<int>& variable_stage, const StagewiseSettings& settings);
+
+  // Problem data.
+  const NlpProblem& nlp;
+  StagewiseSettings set;
+  int n = 0, m = 0, ni = 0, n_rows = 0;  // n_rows: rows in the KKT system
+  std::vector<double> xl, xu, gl, gu;
+  std::vector<char> fixed, has_xl, has_xu, is_eq;
+  std::vector<int> ineq_row, ineq_of;  // inequality -> row, row -> inequality (-1: none)
+  std::vector<double> sl, su;          // bounds of each inequality's slack
+  std::vector<char> has_sl, has_su;
+  std::vector<int> row_begin, row_entry;  // Jacobian entries by row (CSR over the pattern)
+  KktOrdering order;
+  BandedLdlt kkt;
+
+  // Iterate, direction, trial point, evaluations at the iterate.
+  PrimalDual it, d;
+  std::vector<double> xt, st, gt;
+  double f = 0.0;
+  std::vector<double> grad, g, jac, hes, grad_lagrangian;
+  // Newton system pieces.
+  std::vector<double> rhs, sol, res, sigma_s, r_s;
+  // Ipopt's gradient-based objective scaling: f is multiplied by this (<= 1) so that
+  // its largest gradient entry at the start is at most 100.
+  double obj_scale = 1.0;
+  double mu = 0.1, nu = 1.0, delta_w_last = 0.0, delta_c = 0.0;
+  bool monotone = false;
+
+  // stagewise_newton.cpp
+  void evaluate();                        // f, grad, g, jac, hess at it.x with it.y
+  bool factor_with_inertia_correction();  // false: regularisation failed
+  void direction();                       // d from the factor and the current residuals
+  // stagewise_iterate.cpp
+  void initialise(const SolveResult* warm);
+  double kkt_error(double barrier);  // scaled, as Ipopt's E_mu
+  double merit(const double* x, const double* s, const double* gx) const;
+  double merit_slope() const;
+  double max_step_primal(double tau) const;
+  double max_step_dual(double tau) const;
+  void take_step(double alpha, double alpha_z);
+  void update_mu();
+  double complementarity_average(double& min_product) const;
+};
+
+}  // namespace inlane

@@ -1,0 +1,129 @@
+// The stagewise interior-point solver against Ipopt on the same SpeedProblem: random
+// Phase II problems (tests/support/random_speed_problems.hpp), the banded LDL^T alone,
+// and solvers running in parallel threads. tools: tests/bench/stagewise_compare_bench.cpp
+// runs the same comparison on 10 000 problems.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <thread>
+
+#include "planner/solvers/stagewise/banded_ldlt.hpp"
+#include "planner/speed/speed_stagewise.hpp"
+#include "tests/support/random_speed_problems.hpp"
+#include "tests/support/solver_comparison.hpp"
+
+namespace inlane {
+namespace {
+
+using test_problems::compare_solvers;
+using test_problems::random_case;
+
+// Banded LDL^T on a random quasi-definite band matrix: solve and inertia.
+TEST(BandedLdlt, SolvesQuasiDefiniteBandAndCountsNegativePivots) {
+  const int n = 40, b = 3;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  BandedLdlt K(n, b);
+  int negative_expected = 0;
+  for (int i = 0; i < n; ++i) {
+    const bool dual = i % 4 == 3;  // every fourth unknown a multiplier: -(1 + |u|) on the diagonal
+    negative_expected += dual;
+    K.add(i, i, dual ? -(1.0 + std::abs(u(rng))) : 4.0 + u(rng));
+    for (int j = std::max(0, i - b); j < i; ++j)
+      if (!(dual && j % 4 == 3)) K.add(i, j, u(rng));
+  }
+  const Inertia in = K.factor();
+  EXPECT_EQ(in.negative, negative_expected);
+  EXPECT_EQ(in.zero, 0);
+  std::vector<double> x(n), rhs(n), back(n);
+  for (double& v : x) v = u(rng);
+  K.multiply(x.data(), rhs.data());
+  back = rhs;
+  K.solve(back.data());
+  for (int i = 0; i < n; ++i) EXPECT_NEAR(back[i], x[i], 1e-10) << i;
+}
+
+TEST(StagewiseSolver, BandFollowsTheStagesOfSpeedProblems) {
+  for (std::uint64_t seed : {3u, 34u}) {  // a hard and a softened problem
+    const auto c = random_case(seed);
+    const SpeedProblem problem(c.definition);
+    const StagewiseSolver solver(problem, speed_variable_stages(problem));
+    EXPECT_LE(solver.ordering().half_bandwidth, c.definition.soft ? 24 : 12) << c.describe;
+    EXPECT_EQ(solver.ordering().size, problem.num_variables() + problem.num_constraints()) << c.describe;
+  }
+}
+
+// A few hundred seeded problems. Both converged: the same objective within 1e-6
+// relative, except where the two found different local optima (the centripetal rows
+// are nonconvex): those are counted and must stay rare; constraint violation <= 1e-6
+// whenever the stagewise solver reports success; same active centripetal rows.
+// Softened problems (infeasible starts) are counted apart: there the solver is weaker
+// (see the report in the test output), and the planner has Ipopt behind it.
+struct Tally {
+  int compared = 0, matched = 0, failed = 0;
+};
+
+TEST(StagewiseSolver, MatchesIpoptOnRandomProblems) {
+  Tally hard, soft;
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+    const auto c = random_case(seed);
+    const SpeedProblem problem(c.definition);
+    const auto r = compare_solvers(problem);
+    if (r.stagewise.success) {
+      EXPECT_LE(r.stagewise.max_violation, 1e-6) << c.describe;
+    }
+    if (!r.ipopt.success) continue;
+    Tally& t = c.definition.soft ? soft : hard;
+    ++t.compared;
+    if (!r.stagewise.success) {
+      ++t.failed;
+      std::printf("stagewise failed: %s: %s after %d iterations (ipopt %s)\n", c.describe.c_str(),
+                  r.stagewise.status.c_str(), r.stagewise.iterations, r.ipopt.status.c_str());
+      continue;
+    }
+    if (r.objective_rel <= 1e-6) {
+      ++t.matched;
+      EXPECT_EQ(r.centripetal_mismatches, 0) << c.describe;
+    } else {
+      std::printf("different optimum: %s: ipopt f %.10g stagewise f %.10g\n", c.describe.c_str(), r.ipopt.objective,
+                  r.stagewise.objective);
+    }
+  }
+  std::printf("[ report ] hard: %d compared, %d matched, %d failed; soft: %d compared, %d matched, %d failed\n",
+              hard.compared, hard.matched, hard.failed, soft.compared, soft.matched, soft.failed);
+  EXPECT_GE(hard.compared + soft.compared, 180);
+  EXPECT_GE(hard.matched, hard.compared * 98 / 100);
+  EXPECT_EQ(hard.failed, 0);
+  EXPECT_GE(soft.matched, soft.compared * 40 / 100);  // see the report line: the weak spot
+}
+
+// Different problems in parallel threads give bitwise the same answers as one by one.
+TEST(StagewiseSolver, ThreadsGiveBitwiseTheSerialResults) {
+  constexpr int kProblems = 8;
+  std::vector<test_problems::RandomCase> cases;
+  std::vector<std::unique_ptr<SpeedProblem>> problems, parallel_problems;
+  for (int k = 0; k < kProblems; ++k) {
+    cases.push_back(random_case(100 + k));
+    problems.push_back(std::make_unique<SpeedProblem>(cases.back().definition));
+    parallel_problems.push_back(std::make_unique<SpeedProblem>(cases.back().definition));
+  }
+  StagewiseSettings settings;
+  std::vector<SolveResult> serial(kProblems), parallel(kProblems);
+  for (int k = 0; k < kProblems; ++k) serial[k] = solve_stagewise(*problems[k], settings);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&, t] {
+      for (int k = t; k < kProblems; k += 4) parallel[k] = solve_stagewise(*parallel_problems[k], settings);
+    });
+  for (auto& th : threads) th.join();
+  for (int k = 0; k < kProblems; ++k) {
+    EXPECT_EQ(serial[k].iterations, parallel[k].iterations) << k;
+    EXPECT_EQ(serial[k].status, parallel[k].status) << k;
+    EXPECT_TRUE(serial[k].x == parallel[k].x) << k;  // bitwise
+    EXPECT_TRUE(serial[k].lambda == parallel[k].lambda) << k;
+  }
+}
+
+}  // namespace
+}  // namespace inlane
