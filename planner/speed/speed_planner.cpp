@@ -112,7 +112,7 @@ StagewiseSettings SpeedPlannerSettings::default_stagewise() {
 StagewiseSettings SpeedPlannerSettings::default_stagewise_warm() {
   StagewiseSettings s = default_stagewise();
   // From the shifted previous plan and its multipliers: a small barrier, a small push.
-  s.mu_init = 1e-4;
+  s.mu_init = 1e-6;  // closed-loop U-turn, 81 points: 3.0 iterations per replan (1e-4: 3.9)
   s.bound_push = 1e-6;
   s.tolerance = 1e-4;  // as Ipopt's warm settings (feasibility is checked by the planner)
   return s;

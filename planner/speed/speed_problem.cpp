@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <stdexcept>
 #include <utility>
 
@@ -92,30 +91,37 @@ SpeedProblem::SpeedProblem(SpeedProblemDefinition definition) : def_(std::move(d
     num_constraints_ += set->rows();
   }
 
-  // Hessian: every piece's entries merged into unique lower-triangle slots.
-  std::map<std::pair<int, int>, int> slot_of;
-  const auto add_entries = [&](const Triplets& t) {
-    for (size_t k = 0; k < t.rows.size(); ++k) {
-      const int r = std::max(t.rows[k], t.cols[k]), c = std::min(t.rows[k], t.cols[k]);
-      auto [it, inserted] = slot_of.emplace(std::make_pair(r, c), hessian_.nonzeros());
-      if (inserted) {
-        hessian_.rows.push_back(r);
-        hessian_.cols.push_back(c);
-      }
-      hessian_slot_.push_back(it->second);
-    }
-  };
+  // Hessian: every piece's entries merged into unique lower-triangle slots, numbered in
+  // order of first occurrence (sorted, not a std::map: this runs for every plan).
+  Triplets all;
   for (const auto& cost : costs_) {
-    cost_hess_offsets_.push_back(static_cast<int>(hessian_slot_.size()));
-    Triplets t;
-    cost->hessian_structure(t);
-    add_entries(t);
+    cost_hess_offsets_.push_back(static_cast<int>(all.rows.size()));
+    cost->hessian_structure(all);
   }
   for (const auto& set : sets_) {
-    set_hess_offsets_.push_back(static_cast<int>(hessian_slot_.size()));
-    Triplets t;
-    set->hessian_structure(t);
-    add_entries(t);
+    set_hess_offsets_.push_back(static_cast<int>(all.rows.size()));
+    set->hessian_structure(all);
+  }
+  const int entries = static_cast<int>(all.rows.size());
+  std::vector<long long> keys(entries);
+  for (int e = 0; e < entries; ++e)
+    keys[e] = static_cast<long long>(std::max(all.rows[e], all.cols[e])) * num_variables_ + std::min(all.rows[e], all.cols[e]);
+  const auto key = [&](int e) { return keys[e]; };
+  std::vector<int> by_key(entries);
+  for (int e = 0; e < entries; ++e) by_key[e] = e;
+  std::sort(by_key.begin(), by_key.end(), [&](int a, int b) { return keys[a] != keys[b] ? keys[a] < keys[b] : a < b; });
+  std::vector<int> first_of(entries), slot_of_first(entries, -1);
+  for (int k = 0; k < entries; ++k)
+    first_of[by_key[k]] = k > 0 && key(by_key[k]) == key(by_key[k - 1]) ? first_of[by_key[k - 1]] : by_key[k];
+  hessian_slot_.resize(entries);
+  for (int e = 0; e < entries; ++e) {
+    int& slot = slot_of_first[first_of[e]];
+    if (slot < 0) {
+      slot = hessian_.nonzeros();
+      hessian_.rows.push_back(std::max(all.rows[e], all.cols[e]));
+      hessian_.cols.push_back(std::min(all.rows[e], all.cols[e]));
+    }
+    hessian_slot_[e] = slot;
   }
   piece_hessian_entries_ = static_cast<int>(hessian_slot_.size());
   hessian_scratch_.assign(piece_hessian_entries_, 0.0);

@@ -2,11 +2,15 @@
 //   cold Ipopt and SLSQP (condensed) plans for 41, 81, 181, 361 points, and the
 //   closed-loop case: replans 0.1 s apart, warm-started from the shifted previous plan
 //   (the first one after a cold plan, and the steady state along the U-turn).
+//   The same with the stagewise interior-point solver as the first rung (BM_Stagewise*,
+//   planner/solvers/stagewise/): the planner's whole plan()/replan() call in both.
 // Run: speed_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // Counters: iterations of the solver, solver_ms (inside the solver), total_ms (plan()).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <chrono>
+#include <vector>
 #include <stdexcept>
 
 #include "planner/smoothing/guide_line_smoother.hpp"
@@ -61,6 +65,37 @@ void BM_IpoptColdSport(benchmark::State& state) {
 }
 BENCHMARK(BM_IpoptColdSport)->Arg(81)->Arg(151)->Unit(benchmark::kMillisecond);
 
+SpeedPlannerSettings stagewise_first() {
+  SpeedPlannerSettings s;
+  s.use_stagewise = true;
+  return s;
+}
+
+void BM_StagewiseCold(benchmark::State& state) {
+  const auto in = paper_input(static_cast<int>(state.range(0)));
+  SpeedPlanner planner(fixtures::smoothed_uturn(), stagewise_first());
+  PlanResult r;
+  for (auto _ : state) {
+    r = planner.plan(in);
+    benchmark::DoNotOptimize(r.objective);
+  }
+  report(state, r, Rung::Stagewise);
+}
+BENCHMARK(BM_StagewiseCold)->Arg(41)->Arg(81)->Arg(181)->Arg(361)->Unit(benchmark::kMillisecond);
+
+void BM_StagewiseColdSport(benchmark::State& state) {
+  auto in = paper_input(static_cast<int>(state.range(0)));
+  in.weights = preset_weights(SpeedPreset::Sport);
+  SpeedPlanner planner(fixtures::smoothed_uturn(), stagewise_first());
+  PlanResult r;
+  for (auto _ : state) {
+    r = planner.plan(in);
+    benchmark::DoNotOptimize(r.objective);
+  }
+  report(state, r, Rung::Stagewise);
+}
+BENCHMARK(BM_StagewiseColdSport)->Arg(81)->Arg(151)->Unit(benchmark::kMillisecond);
+
 void BM_SlsqpCold(benchmark::State& state) {
   const auto in = paper_input(static_cast<int>(state.range(0)));
   SpeedPlannerSettings settings;
@@ -78,9 +113,9 @@ void BM_SlsqpCold(benchmark::State& state) {
 BENCHMARK(BM_SlsqpCold)->Arg(41)->Arg(81)->Arg(181)->Arg(361)->Unit(benchmark::kMillisecond);
 
 // The first replan after a cold plan: 0.1 s later, from the state the plan reached.
-void BM_IpoptWarmReplanAfterCold(benchmark::State& state) {
+void warm_replan_after_cold(benchmark::State& state, bool stagewise) {
   const auto in = paper_input(static_cast<int>(state.range(0)));
-  SpeedPlanner planner(fixtures::smoothed_uturn());
+  SpeedPlanner planner(fixtures::smoothed_uturn(), stagewise ? stagewise_first() : SpeedPlannerSettings{});
   const PlanResult first = planner.plan(in);
   auto next = in;
   next.start = {first.trajectory[1].s, first.trajectory[1].v, first.trajectory[1].a};
@@ -92,17 +127,22 @@ void BM_IpoptWarmReplanAfterCold(benchmark::State& state) {
     r = planner.replan(next, in.dt_s);
     benchmark::DoNotOptimize(r.objective);
   }
-  report(state, r, Rung::Ipopt);
+  report(state, r, stagewise ? Rung::Stagewise : Rung::Ipopt);
 }
+void BM_IpoptWarmReplanAfterCold(benchmark::State& state) { warm_replan_after_cold(state, false); }
 BENCHMARK(BM_IpoptWarmReplanAfterCold)->Arg(41)->Arg(81)->Arg(181)->Unit(benchmark::kMillisecond);
+void BM_StagewiseWarmReplanAfterCold(benchmark::State& state) { warm_replan_after_cold(state, true); }
+BENCHMARK(BM_StagewiseWarmReplanAfterCold)->Arg(41)->Arg(81)->Arg(181)->Unit(benchmark::kMillisecond);
 
 // The closed loop: every timed iteration is one replan, 0.1 s after the previous one,
 // from the state it reached (as the car would drive it); back to the start, untimed,
-// once past the U-turn.
-void closed_loop_replans(benchmark::State& state, SpeedPreset preset) {
+// once past the U-turn. Counters p50_ms / p99_ms: percentiles of the replans' wall time.
+void closed_loop_replans(benchmark::State& state, SpeedPreset preset, bool stagewise = false) {
   auto start = paper_input(static_cast<int>(state.range(0)));
   start.weights = preset_weights(preset);
-  SpeedPlanner planner(fixtures::smoothed_uturn());
+  SpeedPlanner planner(fixtures::smoothed_uturn(), stagewise ? stagewise_first() : SpeedPlannerSettings{});
+  const Rung expected = stagewise ? Rung::Stagewise : Rung::Ipopt;
+  std::vector<double> replan_ms;
   PlanResult r = planner.plan(start);
   auto in = start;
   int iterations = 0, replans = 0, max_iterations = 0;
@@ -114,14 +154,22 @@ void closed_loop_replans(benchmark::State& state, SpeedPreset preset) {
       state.ResumeTiming();
     }
     in.start = {r.trajectory[1].s, r.trajectory[1].v, r.trajectory[1].a};
+    const auto t0 = std::chrono::steady_clock::now();
     r = planner.replan(in, in.dt_s);
-    if (r.rung != Rung::Ipopt || r.status != PlanStatus::Optimal) state.SkipWithError(("replan failed: " + r.message).c_str());
+    replan_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    if (r.rung != expected || r.status != PlanStatus::Optimal) state.SkipWithError(("replan failed: " + r.message).c_str());
     iterations += r.iterations;
     max_iterations = std::max(max_iterations, r.iterations);
     ++replans;
   }
   state.counters["mean_iterations"] = replans ? static_cast<double>(iterations) / replans : 0.0;
   state.counters["max_iterations"] = max_iterations;
+  if (!replan_ms.empty()) {
+    std::sort(replan_ms.begin(), replan_ms.end());
+    const auto at = [&](double q) { return replan_ms[static_cast<size_t>(q * (replan_ms.size() - 1))]; };
+    state.counters["p50_ms"] = at(0.5);
+    state.counters["p99_ms"] = at(0.99);
+  }
 }
 
 void BM_IpoptClosedLoopReplan(benchmark::State& state) { closed_loop_replans(state, SpeedPreset::Comfort); }
@@ -130,5 +178,10 @@ BENCHMARK(BM_IpoptClosedLoopReplan)->Arg(81)->Unit(benchmark::kMillisecond);
 // The same with the sport preset, which rides its acceleration and jerk bounds.
 void BM_IpoptClosedLoopReplanSport(benchmark::State& state) { closed_loop_replans(state, SpeedPreset::Sport); }
 BENCHMARK(BM_IpoptClosedLoopReplanSport)->Arg(81)->Unit(benchmark::kMillisecond);
+
+void BM_StagewiseClosedLoopReplan(benchmark::State& state) { closed_loop_replans(state, SpeedPreset::Comfort, true); }
+BENCHMARK(BM_StagewiseClosedLoopReplan)->Arg(81)->Unit(benchmark::kMillisecond);
+void BM_StagewiseClosedLoopReplanSport(benchmark::State& state) { closed_loop_replans(state, SpeedPreset::Sport, true); }
+BENCHMARK(BM_StagewiseClosedLoopReplanSport)->Arg(81)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -49,6 +49,8 @@ TEST(StagewiseSolver, BandFollowsTheStagesOfSpeedProblems) {
     const auto c = random_case(seed);
     const SpeedProblem problem(c.definition);
     const StagewiseSolver solver(problem, speed_variable_stages(problem));
+    std::printf("[ report ] %s: KKT size %d, half-bandwidth %d\n", c.describe.c_str(), solver.ordering().size,
+                solver.ordering().half_bandwidth);
     EXPECT_LE(solver.ordering().half_bandwidth, c.definition.soft ? 24 : 12) << c.describe;
     EXPECT_EQ(solver.ordering().size, problem.num_variables() + problem.num_constraints()) << c.describe;
   }

@@ -14,45 +14,63 @@ constexpr double kZeroPivotRelative = 1e-14;
 
 BandedLdlt::BandedLdlt(int size, int half_bandwidth)
     : n_(size), b_(half_bandwidth), a_(static_cast<size_t>(size) * (half_bandwidth + 1), 0.0),
-      l_(a_.size(), 0.0), d_(size, 0.0), work_(half_bandwidth + 1, 0.0) {
+      l_(a_.size(), 0.0), d_(size, 0.0), dinv_(size, 0.0), work_(half_bandwidth + 1, 0.0) {
   if (size < 1 || half_bandwidth < 0) throw std::invalid_argument("banded ldlt: needs size >= 1, bandwidth >= 0");
 }
 
 void BandedLdlt::set_zero() { std::fill(a_.begin(), a_.end(), 0.0); }
 
-// Row-oriented (left-looking): row i of L from rows i-b..i-1 already done.
-Inertia BandedLdlt::factor() {
+namespace {
+
+// Row-oriented (left-looking): row i of L from rows i-b..i-1 already done. kB > 0 fixes
+// the bandwidth at compile time (the loops then unroll); 0 takes b at run time.
+template <int kB>
+Inertia factor_band(int n, int b_runtime, const double* a, double* l, double* d, double* dinv, double* work) {
+  const int b = kB > 0 ? kB : b_runtime;
+  const int w = b + 1;
   Inertia inertia;
-  const int w = b_ + 1;
-  for (int i = 0; i < n_; ++i) {
-    const int j0 = std::max(0, i - b_);
-    const double* arow = &a_[static_cast<size_t>(i) * w];
-    double* lrow = &l_[static_cast<size_t>(i) * w];
+  for (int i = 0; i < n; ++i) {
+    const int j0 = std::max(0, i - b);
+    const double* arow = a + static_cast<size_t>(i) * w;
+    double* lrow = l + static_cast<size_t>(i) * w;
     double scale = 0.0;
     for (int j = j0; j <= i; ++j) {
-      double t = arow[j - i + b_];
+      double t = arow[j - i + b];
       scale = std::max(scale, std::abs(t));
-      // sum over k in [max(j0, j - b), j): L(i,k) D(k) L(j,k); work holds L(i,k) D(k)
-      const double* ljrow = &l_[static_cast<size_t>(j) * w];
-      const int k0 = std::max(j0, j - b_);
-      for (int k = k0; k < j; ++k) t -= work_[k - i + b_] * ljrow[k - j + b_];
+      // sum over k in [j0, j): L(i,k) D(k) L(j,k), with work holding L(i,k) D(k)
+      const double* ljrow = l + static_cast<size_t>(j) * w;
+      for (int k = j0; k < j; ++k) t -= work[k - i + b] * ljrow[k - j + b];
       if (j < i) {
-        lrow[j - i + b_] = t / d_[j];
-        work_[j - i + b_] = t;  // L(i,j) D(j)
+        lrow[j - i + b] = t * dinv[j];  // a division per entry would cost more than the rest
+        work[j - i + b] = t;  // L(i,j) D(j)
       } else {
-        d_[i] = t;
+        d[i] = t;
       }
     }
-    if (std::abs(d_[i]) <= kZeroPivotRelative * std::max(scale, 1.0)) {
-      ++inertia.zero;
-      d_[i] = d_[i] < 0.0 ? -kZeroPivotRelative : kZeroPivotRelative;  // keeps solve() finite
-    } else if (d_[i] > 0.0) {
-      ++inertia.positive;
+    if (std::abs(d[i]) <= kZeroPivotRelative * std::max(scale, 1.0)) {
+      if (inertia.zero++ == 0) inertia.first_zero = i;
+      d[i] = d[i] < 0.0 ? -kZeroPivotRelative : kZeroPivotRelative;  // keeps solve() finite
     } else {
-      ++inertia.negative;
+      ++(d[i] > 0.0 ? inertia.positive : inertia.negative);
     }
+    dinv[i] = 1.0 / d[i];
   }
   return inertia;
+}
+
+}  // namespace
+
+Inertia BandedLdlt::factor() {
+  double* l = l_.data();
+  double* d = d_.data();
+  double* dinv = dinv_.data();
+  double* work = work_.data();
+  switch (b_) {
+    case 8: return factor_band<8>(n_, b_, a_.data(), l, d, dinv, work);
+    case 12: return factor_band<12>(n_, b_, a_.data(), l, d, dinv, work);
+    case 16: return factor_band<16>(n_, b_, a_.data(), l, d, dinv, work);
+    default: return factor_band<0>(n_, b_, a_.data(), l, d, dinv, work);
+  }
 }
 
 void BandedLdlt::solve(double* x) const {
@@ -63,7 +81,7 @@ void BandedLdlt::solve(double* x) const {
     for (int j = std::max(0, i - b_); j < i; ++j) t -= lrow[j - i + b_] * x[j];
     x[i] = t;
   }
-  for (int i = 0; i < n_; ++i) x[i] /= d_[i];
+  for (int i = 0; i < n_; ++i) x[i] *= dinv_[i];
   for (int i = n_ - 1; i >= 0; --i) {  // L^T x = y: column i of L^T is row i of L
     const double* lrow = &l_[static_cast<size_t>(i) * w];
     const double xi = x[i];

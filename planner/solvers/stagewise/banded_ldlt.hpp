@@ -11,6 +11,7 @@ struct Inertia {
   int positive = 0;
   int negative = 0;
   int zero = 0;  // pivots below the singularity threshold
+  int first_zero = -1;  // the position of the first of them
 };
 
 class BandedLdlt {
@@ -38,6 +39,7 @@ class BandedLdlt {
   std::vector<double> a_;     // assembled matrix (lower band)
   std::vector<double> l_;     // unit lower factor (lower band; diagonal unused)
   std::vector<double> d_;     // pivots
+  std::vector<double> dinv_;  // their inverses
   std::vector<double> work_;  // one row of L times D
 };
 

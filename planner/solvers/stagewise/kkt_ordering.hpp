@@ -17,10 +17,12 @@ struct KktOrdering {
   int half_bandwidth = 0;
 };
 
-// variable_stage: one stage index (>= 0) per variable; in_kkt: per row, whether it has
-// a multiplier in the system (rows without finite bounds do not).
+// variable_stage: one stage index (>= 0) per variable; fixed: per variable, whether its
+// bounds fix it (its column is not assembled: it neither places a row nor widens the
+// band; a row placed by it alone would meet a zero pivot); in_kkt: per row, whether it
+// has a multiplier in the system (rows without finite bounds do not).
 // Throws std::invalid_argument when the band is wider than max_half_bandwidth.
 KktOrdering order_kkt(const NlpProblem& problem, const std::vector<int>& variable_stage,
-                      const std::vector<char>& in_kkt, int max_half_bandwidth);
+                      const std::vector<char>& fixed, const std::vector<char>& in_kkt, int max_half_bandwidth);
 
 }  // namespace inlane

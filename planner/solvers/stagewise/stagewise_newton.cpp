@@ -12,6 +12,11 @@ namespace {
 constexpr double kDeltaWFirst = 1e-4, kDeltaWMin = 1e-20, kDeltaWMax = 1e40;
 constexpr double kDeltaWDecrease = 1.0 / 3.0, kDeltaWGrow = 8.0, kDeltaWGrowFirst = 100.0;
 constexpr double kDeltaC = 1e-8;
+// Every equality row is factored with at least this on its -D diagonal, so that the
+// system is quasi-definite in any order (an equality row pinned by earlier ones meets a
+// zero pivot otherwise, e.g. the first continuity rows with the start state fixed); the
+// iterative refinement then solves the system without it.
+constexpr double kDeltaCFactor = 1e-9;
 
 }  // namespace
 
@@ -53,7 +58,7 @@ static void assemble(StagewiseWork& w, double delta_w) {
     const int rp = w.order.row_position[r];
     if (rp < 0) continue;
     const int i = w.ineq_of[r];
-    K.add(rp, rp, -(i < 0 ? w.delta_c : 1.0 / w.sigma_s[i] + w.delta_c));
+    K.add(rp, rp, -(i < 0 ? w.delta_c + kDeltaCFactor : 1.0 / w.sigma_s[i] + w.delta_c));
   }
 }
 
@@ -71,18 +76,21 @@ bool StagewiseWork::factor_with_inertia_correction() {
   slack_weights(*this);
   assemble(*this, 0.0);
   Inertia in = kkt.factor();
+  ++factorizations;
   if (in.zero == 0 && in.negative == n_rows) return true;
   if (in.zero > 0) {
     delta_c = kDeltaC * std::pow(mu, 0.25);
     slack_weights(*this);
     assemble(*this, 0.0);
     in = kkt.factor();
+    ++factorizations;
     if (in.zero == 0 && in.negative == n_rows) return true;
   }
   double delta_w = delta_w_last == 0.0 ? kDeltaWFirst : std::max(kDeltaWMin, kDeltaWDecrease * delta_w_last);
   for (;;) {
     assemble(*this, delta_w);
     in = kkt.factor();
+    ++factorizations;
     if (in.zero == 0 && in.negative == n_rows) break;
     delta_w *= delta_w_last == 0.0 ? kDeltaWGrowFirst : kDeltaWGrow;
     if (delta_w > kDeltaWMax) return false;
@@ -118,19 +126,21 @@ static void reduced_rhs(StagewiseWork& w) {
   }
 }
 
-// Solve with iterative refinement against the factored matrix (rounding of the band).
+// Solve with iterative refinement against the matrix without kDeltaCFactor.
 static void solve_refined(StagewiseWork& w) {
   std::copy(w.rhs.begin(), w.rhs.end(), w.sol.begin());
   w.kkt.solve(w.sol.data());
   for (int step = 0; step < 2; ++step) {
     w.kkt.multiply(w.sol.data(), w.res.data());
+    for (int r = 0; r < w.m; ++r)
+      if (w.is_eq[r]) w.res[w.order.row_position[r]] += kDeltaCFactor * w.sol[w.order.row_position[r]];
     double norm = 0.0, rhs_norm = 0.0;
     for (size_t k = 0; k < w.res.size(); ++k) {
       w.res[k] = w.rhs[k] - w.res[k];
       norm = std::max(norm, std::abs(w.res[k]));
       rhs_norm = std::max(rhs_norm, std::abs(w.rhs[k]));
     }
-    if (norm <= 1e-14 * std::max(1.0, rhs_norm)) break;
+    if (norm <= 1e-12 * std::max(1.0, rhs_norm)) break;
     w.kkt.solve(w.res.data());
     for (size_t k = 0; k < w.res.size(); ++k) w.sol[k] += w.res[k];
   }

@@ -51,7 +51,7 @@ StagewiseWork::StagewiseWork(const NlpProblem& problem, const std::vector<int>& 
   for (int k = 0; k < jp.nonzeros(); ++k) row_entry[cursor[jp.rows[k]]++] = k;
   std::vector<char> in_kkt(m, 0);
   for (int r = 0; r < m; ++r) in_kkt[r] = is_eq[r] || ineq_of[r] >= 0;
-  order = order_kkt(nlp, variable_stage, in_kkt, set.max_half_bandwidth);
+  order = order_kkt(nlp, variable_stage, fixed, in_kkt, set.max_half_bandwidth);
   kkt = BandedLdlt(order.size, order.half_bandwidth);
   it.resize(n, ni, m), d.resize(n, ni, m);
   xt.assign(n, 0.0), st.assign(ni, 0.0), gt.assign(m, 0.0);
@@ -130,6 +130,7 @@ SolveResult StagewiseSolver::solve(const SolveResult* warm_start) {
   result.solver = SolverKind::Stagewise;
   result.status = "Maximum_Iterations_Exceeded";
   w.initialise(warm_start);
+  w.factorizations = 0;
   int iter = 0, acceptable = 0;
   for (;; ++iter) {
     w.evaluate();

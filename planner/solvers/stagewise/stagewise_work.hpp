@@ -44,6 +44,7 @@ struct StagewiseWork {
   double obj_scale = 1.0;
   double mu = 0.1, nu = 1.0, delta_w_last = 0.0, delta_c = 0.0;
   bool monotone = false;
+  int factorizations = 0;  // in the current solve (with the inertia corrections)
 
   // stagewise_newton.cpp
   void evaluate();                        // f, grad, g, jac, hess at it.x with it.y
