@@ -61,6 +61,10 @@ void StagewiseWork::initialise(const SolveResult* warm) {
     it.vl[i] = has_sl[i] ? (warm_duals ? std::max(-y, mu / (it.s[i] - sl[i])) : 1.0) : 0.0;
     it.vu[i] = has_su[i] ? (warm_duals ? std::max(y, mu / (su[i] - it.s[i])) : 1.0) : 0.0;
   }
+  if (!warm_duals) {
+    evaluate();
+    least_squares_multipliers();
+  }
   nu = 1.0;
   delta_w_last = 0.0;
   monotone = !set.adaptive_mu;

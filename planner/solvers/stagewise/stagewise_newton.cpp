@@ -99,6 +99,37 @@ bool StagewiseWork::factor_with_inertia_correction() {
   return true;
 }
 
+// Ipopt's starting multipliers: y minimising |grad f - zl + zu + J^T y|^2 + |vu - vl - y_d|^2,
+// from the quasi-definite system [I, J^T; J, -E] [w; y] = [-(grad f - zl + zu); vl - vu]
+// (E: 1 on inequality rows, a regularisation on equalities). Kept when no entry exceeds
+// kMaxInitialMultiplier (Ipopt's constr_mult_init_max), else y = 0.
+constexpr double kMaxInitialMultiplier = 1e3;
+
+void StagewiseWork::least_squares_multipliers() {
+  const std::vector<int>& vp = order.variable_position;
+  const SparsityPattern& jp = nlp.jacobian_pattern();
+  kkt.set_zero();
+  std::fill(rhs.begin(), rhs.end(), 0.0);
+  for (int j = 0; j < n; ++j) {
+    kkt.add(vp[j], vp[j], 1.0);
+    if (!fixed[j]) rhs[vp[j]] = -(grad[j] - it.zl[j] + it.zu[j]);
+  }
+  for (int k = 0; k < jp.nonzeros(); ++k) {
+    const int rp = order.row_position[jp.rows[k]];
+    if (rp >= 0 && !fixed[jp.cols[k]]) kkt.add(rp, vp[jp.cols[k]], jac[k]);
+  }
+  for (int r = 0; r < m; ++r)
+    if (order.row_position[r] >= 0) kkt.add(order.row_position[r], order.row_position[r], is_eq[r] ? -kDeltaCFactor : -1.0);
+  for (int i = 0; i < ni; ++i) rhs[order.row_position[ineq_row[i]]] = it.vl[i] - it.vu[i];
+  kkt.factor();
+  std::copy(rhs.begin(), rhs.end(), sol.begin());
+  kkt.solve(sol.data());
+  double largest = 0.0;
+  for (int r = 0; r < m; ++r) largest = std::max(largest, order.row_position[r] >= 0 ? std::abs(sol[order.row_position[r]]) : 0.0);
+  for (int r = 0; r < m; ++r)
+    it.y[r] = largest <= kMaxInitialMultiplier && order.row_position[r] >= 0 ? sol[order.row_position[r]] : 0.0;
+}
+
 // Residuals of the barrier problem: r_x (primal), r_s (slacks), and each inequality
 // row's right-hand side e = (g - s) + r_s / Ss (its slack step eliminated).
 static void reduced_rhs(StagewiseWork& w) {
@@ -115,14 +146,14 @@ static void reduced_rhs(StagewiseWork& w) {
   for (int k = 0; k < jp.nonzeros(); ++k)
     if (!w.fixed[jp.cols[k]]) w.rhs[vp[jp.cols[k]]] -= w.jac[k] * w.it.y[jp.rows[k]];
   for (int r = 0; r < w.m; ++r)
-    if (w.is_eq[r]) w.rhs[w.order.row_position[r]] = -(w.g[r] - w.gl[r]);
+    if (w.is_eq[r]) w.rhs[w.order.row_position[r]] = -w.c_resid[r];
   for (int i = 0; i < w.ni; ++i) {
     const int r = w.ineq_row[i];
     double rs = -w.it.y[r];
     if (w.has_sl[i]) rs -= w.mu / (w.it.s[i] - w.sl[i]);
     if (w.has_su[i]) rs += w.mu / (w.su[i] - w.it.s[i]);
     w.r_s[i] = rs;
-    w.rhs[w.order.row_position[r]] = -((w.g[r] - w.it.s[i]) + rs / w.sigma_s[i]);
+    w.rhs[w.order.row_position[r]] = -(w.c_resid[r] + rs / w.sigma_s[i]);
   }
 }
 
@@ -146,6 +177,11 @@ static void solve_refined(StagewiseWork& w) {
   }
 }
 
+void StagewiseWork::constraint_residuals() {
+  for (int r = 0; r < m; ++r) c_resid[r] = is_eq[r] ? g[r] - gl[r] : 0.0;
+  for (int i = 0; i < ni; ++i) c_resid[ineq_row[i]] = g[ineq_row[i]] - it.s[i];
+}
+
 void StagewiseWork::direction() {
   reduced_rhs(*this);
   solve_refined(*this);
@@ -157,7 +193,7 @@ void StagewiseWork::direction() {
     const int r = ineq_row[i];
     double jd = 0.0;
     for (int k = row_begin[r]; k < row_begin[r + 1]; ++k) jd += jac[row_entry[k]] * d.x[jp.cols[row_entry[k]]];
-    d.s[i] = jd + (g[r] - it.s[i]) - delta_c * d.y[r];
+    d.s[i] = jd + c_resid[r] - delta_c * d.y[r];
   }
   for (int j = 0; j < n; ++j) {
     d.zl[j] = has_xl[j] ? (mu - it.zl[j] * d.x[j]) / (it.x[j] - xl[j]) - it.zl[j] : 0.0;

@@ -53,7 +53,8 @@ StagewiseWork::StagewiseWork(const NlpProblem& problem, const std::vector<int>& 
   for (int r = 0; r < m; ++r) in_kkt[r] = is_eq[r] || ineq_of[r] >= 0;
   order = order_kkt(nlp, variable_stage, fixed, in_kkt, set.max_half_bandwidth);
   kkt = BandedLdlt(order.size, order.half_bandwidth);
-  it.resize(n, ni, m), d.resize(n, ni, m);
+  it.resize(n, ni, m), d.resize(n, ni, m), d_saved.resize(n, ni, m);
+  c_resid.assign(m, 0.0);
   xt.assign(n, 0.0), st.assign(ni, 0.0), gt.assign(m, 0.0);
   grad.assign(n, 0.0), g.assign(m, 0.0), jac.assign(jp.nonzeros(), 0.0);
   hes.assign(nlp.hessian_pattern().nonzeros(), 0.0), grad_lagrangian.assign(n, 0.0);
@@ -82,14 +83,47 @@ size_t StagewiseSolver::workspace_bytes() const {
 
 namespace {
 
+double infeasibility(const StagewiseWork& w, const double* gx, const double* s) {
+  double theta = 0.0;
+  for (int i = 0; i < w.ni; ++i) theta += std::abs(gx[w.ineq_row[i]] - s[i]);
+  for (int r = 0; r < w.m; ++r)
+    if (w.is_eq[r]) theta += std::abs(gx[r] - w.gl[r]);
+  return theta;
+}
+
+// The trial point x + alpha d (and its constraints); its merit.
+double trial(StagewiseWork& w, double alpha) {
+  for (int j = 0; j < w.n; ++j) w.xt[j] = w.it.x[j] + alpha * w.d.x[j];
+  for (int i = 0; i < w.ni; ++i) w.st[i] = w.it.s[i] + alpha * w.d.s[i];
+  w.nlp.constraints(w.xt.data(), w.gt.data());
+  return w.merit(w.xt.data(), w.st.data(), w.gt.data());
+}
+
+bool armijo(double trial_merit, double merit0, double alpha, double dmerit) {
+  return std::isfinite(trial_merit) &&
+         trial_merit <= merit0 + kArmijo * alpha * std::min(dmerit, 0.0) + 10.0 * kEps * std::abs(merit0);
+}
+
+// Second-order correction (Ipopt's): the full step was rejected with the constraints
+// worse; the same factor with the residuals alpha c(x) + c(x + alpha d) gives a step
+// that bends along the nonlinear rows. Keeps it (returns its step length) when its
+// trial point passes the Armijo test, else restores d and returns 0.
+double second_order_correction(StagewiseWork& w, double alpha, double merit0, double dmerit, double tau) {
+  w.d_saved = w.d;
+  for (int r = 0; r < w.m; ++r) w.c_resid[r] = alpha * w.c_resid[r] + (w.is_eq[r] ? w.gt[r] - w.gl[r] : 0.0);
+  for (int i = 0; i < w.ni; ++i) w.c_resid[w.ineq_row[i]] += w.gt[w.ineq_row[i]] - w.st[i];
+  w.direction();
+  const double alpha_soc = w.max_step_primal(tau);
+  if (armijo(trial(w, alpha_soc), merit0, alpha_soc, dmerit)) return alpha_soc;
+  w.d = w.d_saved;
+  return 0.0;
+}
+
 // Armijo backtracking on the l1 merit function from alpha_max; returns the accepted
 // step, or 0 when none is found. The penalty nu grows first so that d is a descent
-// direction (Nocedal & Wright, eq. 18.36, with the regularised curvature).
-double line_search(StagewiseWork& w, double alpha_max) {
-  double theta = 0.0;
-  for (int i = 0; i < w.ni; ++i) theta += std::abs(w.g[w.ineq_row[i]] - w.it.s[i]);
-  for (int r = 0; r < w.m; ++r)
-    if (w.is_eq[r]) theta += std::abs(w.g[r] - w.gl[r]);
+// direction (Nocedal & Wright, eq. 18.36, without the curvature term).
+double line_search(StagewiseWork& w, double alpha_max, double tau) {
+  const double theta = infeasibility(w, w.g.data(), w.it.s.data());
   const double slope = w.merit_slope();
   if (theta > 0.0) {
     const double nu_needed = slope / ((1.0 - kPenaltyRho) * theta);
@@ -101,12 +135,11 @@ double line_search(StagewiseWork& w, double alpha_max) {
   for (int j = 0; j < w.n; ++j) step_size = std::max(step_size, std::abs(w.d.x[j]) / (1.0 + std::abs(w.it.x[j])));
   if (step_size < 10.0 * kEps) return alpha_max;  // nothing left to decide
   for (double alpha = alpha_max; alpha >= kMinStep; alpha *= 0.5) {
-    for (int j = 0; j < w.n; ++j) w.xt[j] = w.it.x[j] + alpha * w.d.x[j];
-    for (int i = 0; i < w.ni; ++i) w.st[i] = w.it.s[i] + alpha * w.d.s[i];
-    w.nlp.constraints(w.xt.data(), w.gt.data());
-    const double mt = w.merit(w.xt.data(), w.st.data(), w.gt.data());
-    if (std::isfinite(mt) && mt <= m0 + kArmijo * alpha * std::min(dmerit, 0.0) + 10.0 * kEps * std::abs(m0))
-      return alpha;
+    if (armijo(trial(w, alpha), m0, alpha, dmerit)) return alpha;
+    if (alpha == alpha_max && infeasibility(w, w.gt.data(), w.st.data()) >= theta) {
+      const double alpha_soc = second_order_correction(w, alpha, m0, dmerit, tau);
+      if (alpha_soc > 0.0) return alpha_soc;
+    }
   }
   return 0.0;
 }
@@ -160,9 +193,10 @@ SolveResult StagewiseSolver::solve(const SolveResult* warm_start) {
       result.status = "Regularization_Failed";
       break;
     }
+    w.constraint_residuals();
     w.direction();
     const double tau = std::max(0.99, 1.0 - w.mu);
-    double alpha = line_search(w, w.max_step_primal(tau));
+    double alpha = line_search(w, w.max_step_primal(tau), tau);
     if (alpha == 0.0 && !w.monotone) {  // adaptive barrier lost: go on monotone from here
       w.monotone = true;
       continue;
@@ -170,6 +204,11 @@ SolveResult StagewiseSolver::solve(const SolveResult* warm_start) {
     if (alpha == 0.0) {
       result.status = "Line_Search_Failed";
       break;
+    }
+    if (w.set.on_iteration) {
+      StagewiseIteration log{iter, w.mu, error, alpha, w.max_step_primal(tau), w.delta_w_last, w.nu, w.f, 0.0};
+      log.infeasibility = infeasibility(w, w.g.data(), w.it.s.data());
+      w.set.on_iteration(log);
     }
     w.take_step(alpha, w.max_step_dual(tau));
   }

@@ -12,6 +12,7 @@
 // Everything is allocated at construction; solve() allocates only its result. No
 // global or static mutable state: solvers on different problems run in parallel threads.
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -22,6 +23,14 @@
 namespace inlane {
 
 struct StagewiseWork;  // stagewise_work.hpp
+
+// One iteration, for a caller's trace (tests, tools; the solver itself prints nothing).
+struct StagewiseIteration {
+  int iteration = 0;
+  double mu = 0.0, error = 0.0, alpha = 0.0, alpha_max = 0.0, delta_w = 0.0, nu = 0.0;
+  double objective = 0.0;  // scaled
+  double infeasibility = 0.0;  // l1 norm of the rows' residuals
+};
 
 struct StagewiseSettings {
   int max_iterations = 100;
@@ -35,6 +44,7 @@ struct StagewiseSettings {
   double mu_init = 0.1;     // monotone start (and adaptive upper cap)
   double bound_push = 1e-2; // relative distance the start is pushed inside its bounds
   int max_half_bandwidth = 64;
+  std::function<void(const StagewiseIteration&)> on_iteration;  // empty: no trace
 };
 
 class StagewiseSolver {

@@ -33,12 +33,15 @@ struct StagewiseWork {
   BandedLdlt kkt;
 
   // Iterate, direction, trial point, evaluations at the iterate.
-  PrimalDual it, d;
+  PrimalDual it, d, d_saved;
   std::vector<double> xt, st, gt;
   double f = 0.0;
   std::vector<double> grad, g, jac, hes, grad_lagrangian;
   // Newton system pieces.
   std::vector<double> rhs, sol, res, sigma_s, r_s;
+  // The rows' residuals the step is to remove: c(x) for equalities, g(x) - s for
+  // inequalities; a second-order correction replaces them (stagewise_solver.cpp).
+  std::vector<double> c_resid;
   // Ipopt's gradient-based objective scaling: f is multiplied by this (<= 1) so that
   // its largest gradient entry at the start is at most 100.
   double obj_scale = 1.0;
@@ -49,7 +52,9 @@ struct StagewiseWork {
   // stagewise_newton.cpp
   void evaluate();                        // f, grad, g, jac, hess at it.x with it.y
   bool factor_with_inertia_correction();  // false: regularisation failed
-  void direction();                       // d from the factor and the current residuals
+  void least_squares_multipliers();       // it.y for a cold start (needs grad, jac)
+  void constraint_residuals();            // c_resid at the iterate
+  void direction();                       // d from the factor and c_resid
   // stagewise_iterate.cpp
   void initialise(const SolveResult* warm);
   double kkt_error(double barrier);  // scaled, as Ipopt's E_mu
