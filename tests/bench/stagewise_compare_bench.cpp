@@ -1,0 +1,87 @@
+// The stagewise interior-point solver against Ipopt on many seeded random Phase II
+// problems (tests/support/random_speed_problems.hpp), both solved tight
+// (tests/support/solver_comparison.hpp). Not a timing: one pass, statistics on stdout:
+// cases where both converged, objective agreement (1e-6 relative), violations, active
+// centripetal rows, failures of either solver (seeds listed, for regression tests).
+// Run: stagewise_compare_bench --benchmark_filter=BM_StagewiseVsIpopt/10000
+// (about 10 minutes on a 2-core machine); first_seed shifts the seed range.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "tests/support/random_speed_problems.hpp"
+#include "tests/support/solver_comparison.hpp"
+
+namespace {
+
+using namespace inlane;
+
+struct Stats {
+  int cases = 0, ipopt_failed = 0, stagewise_failed = 0, both_failed = 0, compared = 0, matched = 0;
+  int violation_over = 0, active_set_differs = 0;
+  double worst_rel = 0.0, worst_violation = 0.0;
+  std::vector<double> rels;
+  std::vector<std::string> notes;
+  void print(const char* label) const {
+    std::vector<double> sorted = rels;
+    std::sort(sorted.begin(), sorted.end());
+    const auto q = [&](double p) { return sorted.empty() ? 0.0 : sorted[static_cast<size_t>(p * (sorted.size() - 1))]; };
+    std::printf("%s: %d cases; ipopt failed %d, stagewise failed %d, both %d; both converged %d: objective within "
+                "1e-6 rel %d (%.2f %%), rel diff median %.1e p99 %.1e max %.1e; stagewise violation > 1e-6: %d (max "
+                "%.1e); centripetal active set differs (among matched): %d\n",
+                label, cases, ipopt_failed, stagewise_failed, both_failed, compared, matched,
+                compared ? 100.0 * matched / compared : 0.0, q(0.5), q(0.99), worst_rel, violation_over,
+                worst_violation, active_set_differs);
+  }
+};
+
+void tally(Stats& s, const test_problems::RandomCase& c, const test_problems::Comparison& r) {
+  ++s.cases;
+  if (r.stagewise.success) {
+    s.worst_violation = std::max(s.worst_violation, r.stagewise.max_violation);
+    if (r.stagewise.max_violation > 1e-6) ++s.violation_over;
+  }
+  if (!r.ipopt.success || !r.stagewise.success) {
+    ++(!r.ipopt.success && !r.stagewise.success ? s.both_failed : !r.ipopt.success ? s.ipopt_failed : s.stagewise_failed);
+    s.notes.push_back(c.describe + ": ipopt " + r.ipopt.status + ", stagewise " + r.stagewise.status);
+    return;
+  }
+  ++s.compared;
+  s.rels.push_back(r.objective_rel);
+  s.worst_rel = std::max(s.worst_rel, r.objective_rel);
+  if (r.objective_rel <= 1e-6) {
+    ++s.matched;
+    if (r.centripetal_mismatches > 0) ++s.active_set_differs;
+  } else {
+    s.notes.push_back(c.describe + ": objectives differ, ipopt " + std::to_string(r.ipopt.objective) + ", stagewise " +
+                      std::to_string(r.stagewise.objective));
+  }
+}
+
+void BM_StagewiseVsIpopt(benchmark::State& state) {
+  const int count = static_cast<int>(state.range(0));
+  const std::uint64_t first_seed = 1;
+  Stats hard, soft;
+  for (auto _ : state) {
+    for (int k = 0; k < count; ++k) {
+      const std::uint64_t seed = first_seed + k;
+      const auto c = test_problems::random_case(seed, seed % 3 == 0 ? 41 : 81);
+      const SpeedProblem problem(c.definition);
+      tally(c.definition.soft ? soft : hard, c, test_problems::compare_solvers(problem));
+    }
+  }
+  hard.print("hard");
+  soft.print("softened");
+  for (const Stats* s : {&hard, &soft})
+    for (const std::string& note : s->notes) std::printf("  %s\n", note.c_str());
+  state.counters["hard_matched"] = hard.matched;
+  state.counters["hard_compared"] = hard.compared;
+  state.counters["soft_matched"] = soft.matched;
+  state.counters["soft_compared"] = soft.compared;
+}
+BENCHMARK(BM_StagewiseVsIpopt)->Arg(200)->Arg(10000)->Iterations(1)->Unit(benchmark::kSecond);
+
+}  // namespace
