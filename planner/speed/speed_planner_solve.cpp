@@ -21,6 +21,9 @@ constexpr double kMinSolverTimeS = 1e-3;
 // Largest violation of a plan that was stopped early and is still called feasible
 // (Ipopt's constr_viol_tol).
 constexpr double kFeasibleTolerance = 1e-6;
+// An iteration budget counted in Ipopt iterations allows the stagewise solver this many
+// of its own per Ipopt iteration (one costs about a tenth: speed_bench).
+constexpr int kStagewiseIterationsPerIpoptIteration = 4;
 
 // The previous plan's constant-jerk motion at time t; beyond its end the last speed is
 // held.
@@ -99,11 +102,9 @@ class SpeedPlanner::Solve {
              << " m/s^2 cannot release its braking within the jerk limit before v < 0: no plan within the limits; ";
     } else {
       if (settings_.use_stagewise) run_stagewise();
-      if (solved_) {
-      } else if (settings_.use_ipopt) {
-        run_ipopt();
-      } else {
-        notes_ << "ipopt disabled; ";
+      if (!solved_ && !soft_deadline_braking_) {
+        if (settings_.use_ipopt) run_ipopt();
+        else notes_ << "ipopt disabled; ";
       }
     }
     if (start_admits_plan_ && !soft_deadline_braking_ && !solved_) {
@@ -170,12 +171,19 @@ class SpeedPlanner::Solve {
     StagewiseSettings sw = warm_start ? settings_.stagewise_warm : settings_.stagewise;
     if (budgeted_ && timed()) sw.max_wall_ms = budget_left_s() * 1000.0;
     if (budgeted_ && settings_.replan_budget_iterations > 0)
-      sw.max_iterations = std::min(sw.max_iterations, settings_.replan_budget_iterations);
+      sw.max_iterations =
+          std::min(sw.max_iterations, kStagewiseIterationsPerIpoptIteration * settings_.replan_budget_iterations);
     const SolveResult r = solve_stagewise(problem, sw, warm_start ? &*warm_start : nullptr);
     result_.solve_ms += r.solve_ms;
     if (r.success && r.max_violation <= kFeasibleTolerance) {
       finish(problem, r.x, Rung::Stagewise, r.iterations);
       planner_.remember_ipopt(problem, r);
+      return;
+    }
+    // Out of budget: the same rules as for Ipopt (its iterate, the previous plan, or
+    // Ipopt solving on past the budget).
+    if (budgeted_ && stopped_early(r)) {
+      at_budget(problem, r, Rung::Stagewise);
       return;
     }
     notes_ << describe(r) << (def_.soft ? "" : " (hard)") << "; ";
@@ -205,7 +213,7 @@ class SpeedPlanner::Solve {
       planner_.remember_ipopt(problem, r);
       return Attempt::Done;
     }
-    if (budgeted_ && stopped_early(r)) return at_budget(problem, r);
+    if (budgeted_ && stopped_early(r)) return at_budget(problem, r, Rung::Ipopt);
     notes_ << describe(r) << (def_.soft ? "" : " (hard)") << "; ";
     planner_.last_ipopt_.reset();
     if (def_.soft) return Attempt::GiveUp;
@@ -213,8 +221,9 @@ class SpeedPlanner::Solve {
     return Attempt::Retry;
   }
 
-  // Ipopt stopped at the budget: see planner/speed/speed_deadline.hpp.
-  Attempt at_budget(const SpeedProblem& problem, const SolveResult& r) {
+  // A solver (`rung`: Ipopt or the stagewise one) stopped at the budget: see
+  // planner/speed/speed_deadline.hpp. Solving on past the budget is Ipopt's.
+  Attempt at_budget(const SpeedProblem& problem, const SolveResult& r, Rung rung) {
     notes_ << describe(r) << " (budget";
     if (timed()) notes_ << " " << settings_.replan_budget_ms << " ms";
     if (settings_.replan_budget_iterations > 0) notes_ << " " << settings_.replan_budget_iterations << " iterations";
@@ -240,7 +249,7 @@ class SpeedPlanner::Solve {
     }
     const bool from_iterate =
         choice.answer == DeadlineAnswer::Iterate || choice.answer == DeadlineAnswer::LeastViolatingIterate;
-    finish(problem, point_of(problem, *choice.trajectory), from_iterate ? Rung::Ipopt : Rung::PreviousPlan,
+    finish(problem, point_of(problem, *choice.trajectory), from_iterate ? rung : Rung::PreviousPlan,
            from_iterate ? r.iterations : 0);
     const bool least = choice.answer == DeadlineAnswer::LeastViolatingIterate ||
                        choice.answer == DeadlineAnswer::LeastViolatingReplay;

@@ -91,6 +91,15 @@ double infeasibility(const StagewiseWork& w, const double* gx, const double* s) 
   return theta;
 }
 
+// Largest residual of a row: |c(x)| of an equality, |g(x) - s| of an inequality.
+double max_residual(const StagewiseWork& w) {
+  double worst = 0.0;
+  for (int i = 0; i < w.ni; ++i) worst = std::max(worst, std::abs(w.g[w.ineq_row[i]] - w.it.s[i]));
+  for (int r = 0; r < w.m; ++r)
+    if (w.is_eq[r]) worst = std::max(worst, std::abs(w.g[r] - w.gl[r]));
+  return worst;
+}
+
 // The trial point x + alpha d (and its constraints); its merit.
 double trial(StagewiseWork& w, double alpha) {
   for (int j = 0; j < w.n; ++j) w.xt[j] = w.it.x[j] + alpha * w.d.x[j];
@@ -172,12 +181,13 @@ SolveResult StagewiseSolver::solve(const SolveResult* warm_start) {
       break;
     }
     const double error = w.kkt_error(0.0);
-    if (error <= w.set.tolerance) {
+    const bool feasible = max_residual(w) <= w.set.constraint_violation_tolerance;
+    if (error <= w.set.tolerance && feasible) {
       result.success = true;
       result.status = "Solve_Succeeded";
       break;
     }
-    acceptable = error <= w.set.acceptable_tolerance ? acceptable + 1 : 0;
+    acceptable = error <= w.set.acceptable_tolerance && feasible ? acceptable + 1 : 0;
     if (w.set.acceptable_iterations > 0 && acceptable >= w.set.acceptable_iterations) {
       result.success = true;
       result.status = "Solved_To_Acceptable_Level";

@@ -39,6 +39,9 @@ struct StagewiseSettings {
   // row also ends the solve (status Solved_To_Acceptable_Level, success).
   double acceptable_tolerance = 1e-6;
   int acceptable_iterations = 15;
+  // Both ends also need the rows' residuals (unscaled) below this (Ipopt's
+  // constr_viol_tol): a warm start can meet a loose tolerance at its first point.
+  double constraint_violation_tolerance = 1e-6;
   double max_wall_ms = 0.0; // 0: none; checked after every iteration
   bool adaptive_mu = true;  // LOQO's centring rule; false: monotone barrier
   double mu_init = 0.1;     // monotone start (and adaptive upper cap)
