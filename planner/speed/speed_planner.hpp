@@ -66,6 +66,10 @@ struct SpeedPlannerSettings {
   bool use_stagewise = false;
   StagewiseSettings stagewise = default_stagewise();
   StagewiseSettings stagewise_warm = default_stagewise_warm();
+  // Softened problems (infeasible starts): the monotone barrier and Ipopt's filter line
+  // search, which fail less often there than the adaptive barrier with the merit
+  // function (stagewise_solver_test's report), cold or warm.
+  bool stagewise_soft_filter = true;
   bool use_ipopt = true;  // the first rung (the second behind the stagewise solver)
   bool use_slsqp = true;  // the second rung (condensed problem)
   IpoptSettings ipopt = default_ipopt();

@@ -169,6 +169,7 @@ class SpeedPlanner::Solve {
     if (warm_ && start_on_previous_plan_ && std::abs(steps - std::round(steps)) < 1e-6)
       warm_start = planner_.shifted_multipliers(problem, static_cast<int>(std::lround(steps)));
     StagewiseSettings sw = warm_start ? settings_.stagewise_warm : settings_.stagewise;
+    if (def_.soft && settings_.stagewise_soft_filter) sw.filter = true, sw.adaptive_mu = false;
     if (budgeted_ && timed()) sw.max_wall_ms = budget_left_s() * 1000.0;
     if (budgeted_ && settings_.replan_budget_iterations > 0)
       sw.max_iterations =

@@ -20,10 +20,13 @@ inline IpoptSettings reference_ipopt() {
   return s;
 }
 
-inline StagewiseSettings tight_stagewise() {
+// As the planner does (SpeedPlannerSettings::stagewise_soft): softened problems with
+// the monotone barrier and the filter line search.
+inline StagewiseSettings tight_stagewise(bool soft = false) {
   StagewiseSettings s;
   s.tolerance = 1e-9;
   s.max_iterations = 300;
+  if (soft) s.filter = true, s.adaptive_mu = false;
   return s;
 }
 
@@ -68,7 +71,7 @@ inline int centripetal_mismatches(const SpeedProblem& problem, const std::vector
 inline Comparison compare_solvers(const SpeedProblem& problem) {
   Comparison c;
   c.ipopt = solve_ipopt(problem, reference_ipopt());
-  c.stagewise = solve_stagewise(problem, tight_stagewise());
+  c.stagewise = solve_stagewise(problem, tight_stagewise(problem.definition().soft));
   c.objective_rel = std::abs(c.stagewise.objective - c.ipopt.objective) / std::max(1.0, std::abs(c.ipopt.objective));
   c.centripetal_mismatches = centripetal_mismatches(problem, c.ipopt.x, c.stagewise.x);
   return c;

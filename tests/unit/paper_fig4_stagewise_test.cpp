@@ -89,9 +89,8 @@ TEST(PaperFig4Stagewise, SlowLead) {
 TEST(PaperFig4Stagewise, InfeasibleStart) {
   auto in = paper_input(SpeedPreset::Comfort, 18.0);
   in.start = {fixtures::uturn_line().arc_start_s() - 20.0, 25.0, 0.0};
-  // Known weakness: on this softened problem the stagewise solver stalls (its l1 merit
-  // function crawls, ~2e-3 steps); Ipopt behind it gives the plan.
-  const PlanResult plan = plan_both(in, PlanStatus::LeastViolation, "infeasible start", false, Rung::Ipopt);
+  // Softened: solved with the monotone barrier and the filter line search.
+  const PlanResult plan = plan_both(in, PlanStatus::LeastViolation, "infeasible start", false);
   EXPECT_GT(plan.slack_used, 0.0);
   EXPECT_GT(plan.max_violation, 0.1);
 }

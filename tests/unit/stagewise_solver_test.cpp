@@ -98,7 +98,7 @@ TEST(StagewiseSolver, MatchesIpoptOnRandomProblems) {
   EXPECT_GE(hard.compared + soft.compared, 180);
   EXPECT_GE(hard.matched, hard.compared * 98 / 100);
   EXPECT_EQ(hard.failed, 0);
-  EXPECT_GE(soft.matched, soft.compared * 40 / 100);  // see the report line: the weak spot
+  EXPECT_GE(soft.matched, soft.compared * 45 / 100);  // see the report line: the weak spot
 }
 
 // Different problems in parallel threads give bitwise the same answers as one by one.
@@ -137,11 +137,16 @@ TEST(StagewiseSolver, TraceOnRequest) {
   if (!seed) GTEST_SKIP() << "set STAGEWISE_TRACE_SEED";
   const auto c = inlane::test_problems::random_case(std::stoull(seed));
   const inlane::SpeedProblem problem(c.definition);
-  auto settings = inlane::test_problems::tight_stagewise();
+  auto settings = inlane::test_problems::tight_stagewise(problem.definition().soft);
   settings.on_iteration = [](const inlane::StagewiseIteration& it) {
     std::printf("%3d mu %.1e err %.2e alpha %.2e/%.2e dw %.1e nu %.1e f %.10g theta %.2e\n", it.iteration, it.mu,
                 it.error, it.alpha, it.alpha_max, it.delta_w, it.nu, it.objective, it.infeasibility);
   };
   const auto r = inlane::solve_stagewise(problem, settings);
   std::printf("%s: %s after %d iterations, f %.10g\n", c.describe.c_str(), r.status.c_str(), r.iterations, r.objective);
+  if (std::getenv("STAGEWISE_TRACE_IPOPT")) {  // Ipopt's own iteration output, for comparison
+    auto ipopt = inlane::test_problems::reference_ipopt();
+    ipopt.print_level = 5;
+    inlane::solve_ipopt(problem, ipopt);
+  }
 }

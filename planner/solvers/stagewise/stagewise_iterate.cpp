@@ -67,6 +67,11 @@ void StagewiseWork::initialise(const SolveResult* warm) {
   }
   nu = 1.0;
   delta_w_last = 0.0;
+  filter.clear();
+  nlp.constraints(it.x.data(), g.data());
+  const double theta0 = infeasibility(g.data(), it.s.data());
+  theta_max = 1e4 * std::max(1.0, theta0);
+  theta_min = 1e-4 * std::max(1.0, theta0);
   monotone = !set.adaptive_mu;
 }
 
@@ -102,9 +107,9 @@ double StagewiseWork::kkt_error(double barrier) {
   return std::max({dual / s_d, primal, compl_err / s_c});
 }
 
-// l1 merit of the barrier problem: f - mu sum log(slacks) + nu (|c|_1 + |g_d - s|_1).
-double StagewiseWork::merit(const double* x, const double* s, const double* gx) const {
-  double phi = obj_scale * nlp.objective(x), theta = 0.0, logs = 0.0;
+// The barrier function f - mu sum log(slacks) (scaled f).
+double StagewiseWork::barrier(const double* x, const double* s) const {
+  double logs = 0.0;
   for (int j = 0; j < n; ++j) {
     if (fixed[j]) continue;
     if (has_xl[j]) logs += std::log(x[j] - xl[j]);
@@ -113,11 +118,22 @@ double StagewiseWork::merit(const double* x, const double* s, const double* gx) 
   for (int i = 0; i < ni; ++i) {
     if (has_sl[i]) logs += std::log(s[i] - sl[i]);
     if (has_su[i]) logs += std::log(su[i] - s[i]);
-    theta += std::abs(gx[ineq_row[i]] - s[i]);
   }
+  return obj_scale * nlp.objective(x) - mu * logs;
+}
+
+// |c|_1 + |g_d - s|_1.
+double StagewiseWork::infeasibility(const double* gx, const double* s) const {
+  double theta = 0.0;
+  for (int i = 0; i < ni; ++i) theta += std::abs(gx[ineq_row[i]] - s[i]);
   for (int r = 0; r < m; ++r)
     if (is_eq[r]) theta += std::abs(gx[r] - gl[r]);
-  return phi - mu * logs + nu * theta;
+  return theta;
+}
+
+// l1 merit of the barrier problem: barrier + nu (|c|_1 + |g_d - s|_1).
+double StagewiseWork::merit(const double* x, const double* s, const double* gx) const {
+  return barrier(x, s) + nu * infeasibility(gx, s);
 }
 
 // Directional derivative of the barrier function along d (without the penalty term).
@@ -210,6 +226,12 @@ double StagewiseWork::complementarity_average(double& min_product) const {
 // Monotone: Fiacco-McCormick as Ipopt (kappa_eps 10, kappa_mu 0.2, theta_mu 1.5).
 // Adaptive: LOQO's rule mu = sigma * average complementarity, sigma from its spread.
 void StagewiseWork::update_mu() {
+  const double mu_before = mu;
+  update_mu_value();
+  if (mu != mu_before) filter.clear();  // the filter holds values of one barrier function
+}
+
+void StagewiseWork::update_mu_value() {
   const double mu_min = set.tolerance / 10.0;
   if (monotone) {
     while (mu > mu_min && kkt_error(mu) <= 10.0 * mu) mu = std::max(mu_min, std::min(0.2 * mu, std::pow(mu, 1.5)));

@@ -13,6 +13,7 @@ constexpr double kArmijo = 1e-4;
 constexpr double kMinStep = 1e-12;
 constexpr double kPenaltyRho = 0.1;
 constexpr double kEps = 2.2e-16;
+constexpr size_t kFilterCapacity = 256;
 
 bool finite_side(double v) { return std::abs(v) < kNlpInfinity * 0.99999; }
 
@@ -55,6 +56,7 @@ StagewiseWork::StagewiseWork(const NlpProblem& problem, const std::vector<int>& 
   kkt = BandedLdlt(order.size, order.half_bandwidth);
   it.resize(n, ni, m), d.resize(n, ni, m), d_saved.resize(n, ni, m);
   c_resid.assign(m, 0.0);
+  filter.reserve(kFilterCapacity);
   xt.assign(n, 0.0), st.assign(ni, 0.0), gt.assign(m, 0.0);
   grad.assign(n, 0.0), g.assign(m, 0.0), jac.assign(jp.nonzeros(), 0.0);
   hes.assign(nlp.hessian_pattern().nonzeros(), 0.0), grad_lagrangian.assign(n, 0.0);
@@ -82,14 +84,6 @@ size_t StagewiseSolver::workspace_bytes() const {
 }
 
 namespace {
-
-double infeasibility(const StagewiseWork& w, const double* gx, const double* s) {
-  double theta = 0.0;
-  for (int i = 0; i < w.ni; ++i) theta += std::abs(gx[w.ineq_row[i]] - s[i]);
-  for (int r = 0; r < w.m; ++r)
-    if (w.is_eq[r]) theta += std::abs(gx[r] - w.gl[r]);
-  return theta;
-}
 
 // Largest residual of a row: |c(x)| of an equality, |g(x) - s| of an inequality.
 double max_residual(const StagewiseWork& w) {
@@ -132,7 +126,7 @@ double second_order_correction(StagewiseWork& w, double alpha, double merit0, do
 // step, or 0 when none is found. The penalty nu grows first so that d is a descent
 // direction (Nocedal & Wright, eq. 18.36, without the curvature term).
 double line_search(StagewiseWork& w, double alpha_max, double tau) {
-  const double theta = infeasibility(w, w.g.data(), w.it.s.data());
+  const double theta = w.infeasibility(w.g.data(), w.it.s.data());
   const double slope = w.merit_slope();
   if (theta > 0.0) {
     const double nu_needed = slope / ((1.0 - kPenaltyRho) * theta);
@@ -145,7 +139,7 @@ double line_search(StagewiseWork& w, double alpha_max, double tau) {
   if (step_size < 10.0 * kEps) return alpha_max;  // nothing left to decide
   for (double alpha = alpha_max; alpha >= kMinStep; alpha *= 0.5) {
     if (armijo(trial(w, alpha), m0, alpha, dmerit)) return alpha;
-    if (alpha == alpha_max && infeasibility(w, w.gt.data(), w.st.data()) >= theta) {
+    if (alpha == alpha_max && w.infeasibility(w.gt.data(), w.st.data()) >= theta) {
       const double alpha_soc = second_order_correction(w, alpha, m0, dmerit, tau);
       if (alpha_soc > 0.0) return alpha_soc;
     }
@@ -206,7 +200,8 @@ SolveResult StagewiseSolver::solve(const SolveResult* warm_start) {
     w.constraint_residuals();
     w.direction();
     const double tau = std::max(0.99, 1.0 - w.mu);
-    double alpha = line_search(w, w.max_step_primal(tau), tau);
+    double alpha = w.set.filter ? w.filter_line_search(w.max_step_primal(tau), tau)
+                                : line_search(w, w.max_step_primal(tau), tau);
     if (alpha == 0.0 && !w.monotone) {  // adaptive barrier lost: go on monotone from here
       w.monotone = true;
       continue;
@@ -217,7 +212,7 @@ SolveResult StagewiseSolver::solve(const SolveResult* warm_start) {
     }
     if (w.set.on_iteration) {
       StagewiseIteration log{iter, w.mu, error, alpha, w.max_step_primal(tau), w.delta_w_last, w.nu, w.f, 0.0};
-      log.infeasibility = infeasibility(w, w.g.data(), w.it.s.data());
+      log.infeasibility = w.infeasibility(w.g.data(), w.it.s.data());
       w.set.on_iteration(log);
     }
     w.take_step(alpha, w.max_step_dual(tau));

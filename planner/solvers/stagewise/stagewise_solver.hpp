@@ -44,6 +44,8 @@ struct StagewiseSettings {
   double constraint_violation_tolerance = 1e-6;
   double max_wall_ms = 0.0; // 0: none; checked after every iteration
   bool adaptive_mu = true;  // LOQO's centring rule; false: monotone barrier
+  // Ipopt's filter line search instead of the l1 merit function.
+  bool filter = false;
   double mu_init = 0.1;     // monotone start (and adaptive upper cap)
   double bound_push = 1e-2; // relative distance the start is pushed inside its bounds
   int max_half_bandwidth = 64;

@@ -1,6 +1,7 @@
 #pragma once
 // The solver's workspace (internal to planner/solvers/stagewise/): the problem's fixed
 // data, the iterate, the direction and the KKT factor, all sized at construction.
+#include <utility>
 #include <vector>
 
 #include "planner/solvers/stagewise/banded_ldlt.hpp"
@@ -47,6 +48,9 @@ struct StagewiseWork {
   double obj_scale = 1.0;
   double mu = 0.1, nu = 1.0, delta_w_last = 0.0, delta_c = 0.0;
   bool monotone = false;
+  // Filter line search (stagewise_filter.cpp): (theta, barrier) pairs, capacity fixed.
+  std::vector<std::pair<double, double>> filter;
+  double theta_max = 0.0, theta_min = 0.0;
   int factorizations = 0;  // in the current solve (with the inertia corrections)
 
   // stagewise_newton.cpp
@@ -58,12 +62,16 @@ struct StagewiseWork {
   // stagewise_iterate.cpp
   void initialise(const SolveResult* warm);
   double kkt_error(double barrier);  // scaled, as Ipopt's E_mu
+  double barrier(const double* x, const double* s) const;
+  double infeasibility(const double* gx, const double* s) const;
   double merit(const double* x, const double* s, const double* gx) const;
   double merit_slope() const;
   double max_step_primal(double tau) const;
   double max_step_dual(double tau) const;
   void take_step(double alpha, double alpha_z);
   void update_mu();
+  void update_mu_value();
+  double filter_line_search(double alpha_max, double tau);  // stagewise_filter.cpp; 0: failed
   double complementarity_average(double& min_product) const;
 };
 

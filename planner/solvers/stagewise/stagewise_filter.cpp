@@ -1,0 +1,79 @@
+// Ipopt's filter line search (Waechter & Biegler 2006, section 2.3) for the stagewise
+// interior-point solver: a trial point is taken when it improves the infeasibility theta
+// or the barrier function phi enough against the current point and the filter, with
+// Armijo on phi when the step is mainly an optimality step (switching condition).
+#include <algorithm>
+#include <cmath>
+
+#include "planner/solvers/stagewise/stagewise_work.hpp"
+
+namespace inlane {
+namespace {
+
+constexpr double kGammaTheta = 1e-5, kGammaPhi = 1e-8, kDelta = 1.0, kSTheta = 1.1, kSPhi = 2.3;
+constexpr double kEta = 1e-4, kMinStep = 1e-12, kEps = 2.2e-16;
+
+enum class Verdict { Reject, Armijo, Decrease };
+
+struct Point {
+  double theta, phi, slope;  // at the iterate; slope: grad phi^T d
+};
+
+Verdict judge(const StagewiseWork& w, const Point& p, double theta_t, double phi_t, double alpha) {
+  if (!std::isfinite(phi_t) || !std::isfinite(theta_t) || theta_t > w.theta_max) return Verdict::Reject;
+  for (const auto& [theta_j, phi_j] : w.filter)
+    if (theta_t >= theta_j && phi_t >= phi_j) return Verdict::Reject;
+  const bool switching = p.slope < 0.0 && alpha * std::pow(-p.slope, kSPhi) > kDelta * std::pow(p.theta, kSTheta);
+  const double tolerance = 10.0 * kEps * std::abs(p.phi);
+  if (p.theta <= w.theta_min && switching)
+    return phi_t <= p.phi + kEta * alpha * p.slope + tolerance ? Verdict::Armijo : Verdict::Reject;
+  if (theta_t <= (1.0 - kGammaTheta) * p.theta || phi_t <= p.phi - kGammaPhi * p.theta + tolerance)
+    return Verdict::Decrease;
+  return Verdict::Reject;
+}
+
+void evaluate_trial(StagewiseWork& w, double alpha, double& theta_t, double& phi_t) {
+  for (int j = 0; j < w.n; ++j) w.xt[j] = w.it.x[j] + alpha * w.d.x[j];
+  for (int i = 0; i < w.ni; ++i) w.st[i] = w.it.s[i] + alpha * w.d.s[i];
+  w.nlp.constraints(w.xt.data(), w.gt.data());
+  theta_t = w.infeasibility(w.gt.data(), w.st.data());
+  phi_t = w.barrier(w.xt.data(), w.st.data());
+}
+
+// Accepting a step that was not an Armijo step puts the current point into the filter
+// (the oldest entry leaves a full filter: its capacity is fixed at construction).
+void augment(StagewiseWork& w, const Point& p) {
+  if (w.filter.size() == w.filter.capacity()) w.filter.erase(w.filter.begin());
+  w.filter.emplace_back((1.0 - kGammaTheta) * p.theta, p.phi - kGammaPhi * p.theta);
+}
+
+}  // namespace
+
+double StagewiseWork::filter_line_search(double alpha_max, double tau) {
+  const Point p{infeasibility(g.data(), it.s.data()), barrier(it.x.data(), it.s.data()), merit_slope()};
+  double step_size = 0.0;
+  for (int j = 0; j < n; ++j) step_size = std::max(step_size, std::abs(d.x[j]) / (1.0 + std::abs(it.x[j])));
+  if (step_size < 10.0 * kEps) return alpha_max;  // nothing left to decide
+  double theta_t = 0.0, phi_t = 0.0;
+  for (double alpha = alpha_max; alpha >= kMinStep; alpha *= 0.5) {
+    evaluate_trial(*this, alpha, theta_t, phi_t);
+    Verdict v = judge(*this, p, theta_t, phi_t, alpha);
+    double accepted = alpha;
+    if (v == Verdict::Reject && alpha == alpha_max && theta_t >= p.theta) {  // second-order correction
+      d_saved = d;
+      for (int r = 0; r < m; ++r) c_resid[r] = alpha * c_resid[r] + (is_eq[r] ? gt[r] - gl[r] : 0.0);
+      for (int i = 0; i < ni; ++i) c_resid[ineq_row[i]] += gt[ineq_row[i]] - st[i];
+      direction();
+      accepted = max_step_primal(tau);
+      evaluate_trial(*this, accepted, theta_t, phi_t);
+      v = judge(*this, p, theta_t, phi_t, accepted);
+      if (v == Verdict::Reject) d = d_saved;
+    }
+    if (v == Verdict::Reject) continue;
+    if (v == Verdict::Decrease) augment(*this, p);
+    return accepted;
+  }
+  return 0.0;
+}
+
+}  // namespace inlane
