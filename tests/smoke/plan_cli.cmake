@@ -30,6 +30,7 @@ plan_cli_test(sport "^optimal$" 151 ARGS ${K} --preset sport --horizon 15)
 plan_cli_test(stop "^optimal$" 181 ARGS ${K} --task stop --stop-s 130)
 plan_cli_test(lead "^optimal$" 181 ARGS ${K} --lead 40,3,10 --buffer 5)
 plan_cli_test(slsqp "^optimal$" 181 ARGS ${K} --solver slsqp JSON_MATCH "\"rung\":\"slsqp\"")
+plan_cli_test(stagewise "^optimal$" 181 ARGS ${K} --solver stagewise JSON_MATCH "\"rung\":\"stagewise\"")
 plan_cli_test(infeasible_start "^least_violation$" 81 ARGS ${K} --v0 25 --horizon 8)
 plan_cli_test(weights "^optimal$" 81 ARGS ${K} --horizon 8 --weights jerk=5,ref_speed=0.5 --a-min -3 --ac-max 1.5)
 

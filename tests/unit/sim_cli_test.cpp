@@ -82,7 +82,7 @@ int count_lines(const fs::path& path) {
 TEST_F(SimCli, HelpListsTheOptions) {
   const Result r = run("--help");
   EXPECT_EQ(r.exit_code, 0);
-  for (const char* option : {"--config", "--ego", "--controller", "--preset", "--horizon", "--end", "--out"})
+  for (const char* option : {"--config", "--ego", "--controller", "--preset", "--solver", "--horizon", "--end", "--out"})
     EXPECT_NE(r.out.find(option), std::string::npos) << option;
 }
 
@@ -125,7 +125,8 @@ TEST_F(SimCli, BadOptionValuesNameTheOption) {
                                  std::string("--plan-dt 0.00001"), std::string("--knot-spacing 0.01"),
                                  std::string("--end nan"), std::string("--neighbour-radius -1"),
                                  std::string("--replan-iterations -3"), std::string("--replan-budget -5"),
-                                 std::string("--replan-budget inf"), std::string("--right-of-way maybe")}) {
+                                 std::string("--replan-budget inf"), std::string("--right-of-way maybe"),
+                                 std::string("--solver slsqp")}) {
     const Result r = run("--config routes/uturn.sumocfg --out " + out_dir() + " " + bad);
     EXPECT_EQ(r.exit_code, 2) << bad;
     const std::string option = bad.substr(0, bad.find(' '));
