@@ -73,12 +73,14 @@ void SoftenableConstraintSet::hessian_structure(Triplets& out) const {
 }
 
 void SoftenableConstraintSet::hessian_values(const double* x, const double* lambda, double* values) const {
-  // Both sides of a softened constraint share h_k: their multipliers add up.
-  std::vector<double> weight(logical_count(), 0.0);
-  for (size_t r = 0; r < rows_.size(); ++r) weight[rows_[r].k] += lambda[r];
+  // Both sides of a softened constraint share h_k: their multipliers add up (the rows
+  // of one k are consecutive, build_rows; no scratch vector: this runs every iteration).
   int at = 0;
+  size_t r = 0;
   for (int k = 0; k < logical_count(); ++k) {
-    logical_hessian_values(x, k, weight[k], values + at);
+    double weight = 0.0;
+    while (r < rows_.size() && rows_[r].k == k) weight += lambda[r++];
+    logical_hessian_values(x, k, weight, values + at);
     at += hessian_per_logical_[k];
   }
 }

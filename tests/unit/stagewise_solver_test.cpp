@@ -4,7 +4,9 @@
 // runs the same comparison on 10 000 problems.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <new>
 #include <cstdlib>
 #include <random>
 #include <thread>
@@ -13,6 +15,18 @@
 #include "planner/speed/speed_stagewise.hpp"
 #include "tests/support/random_speed_problems.hpp"
 #include "tests/support/solver_comparison.hpp"
+
+// Counts heap allocations (this test binary only), to show that an iteration makes none.
+// GCC takes the replaced operators' malloc/free for a mismatch at inlined call sites.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+static std::atomic<long> g_allocations{0};
+void* operator new(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace inlane {
 namespace {
@@ -99,6 +113,29 @@ TEST(StagewiseSolver, MatchesIpoptOnRandomProblems) {
   EXPECT_GE(hard.matched, hard.compared * 98 / 100);
   EXPECT_EQ(hard.failed, 0);
   EXPECT_GE(soft.matched, soft.compared * 45 / 100);  // see the report line: the weak spot
+}
+
+// A solve allocates its result only: the count does not grow with the iterations.
+TEST(StagewiseSolver, IterationsAllocateNothing) {
+  for (std::uint64_t seed : {3u, 34u}) {  // hard and softened
+    const auto c = random_case(seed);
+    const SpeedProblem problem(c.definition);
+    StagewiseSettings few, many;
+    few.max_iterations = 2;
+    many.max_iterations = 12;
+    StagewiseSolver solver_few(problem, speed_variable_stages(problem), few);
+    StagewiseSolver solver_many(problem, speed_variable_stages(problem), many);
+    const long before_few = g_allocations.load();
+    const SolveResult r_few = solver_few.solve();
+    const long allocations_few = g_allocations.load() - before_few;
+    const long before_many = g_allocations.load();
+    const SolveResult r_many = solver_many.solve();
+    const long allocations_many = g_allocations.load() - before_many;
+    ASSERT_GT(r_many.iterations, r_few.iterations + 5) << c.describe;
+    EXPECT_EQ(allocations_few, allocations_many) << c.describe;
+    // The result's vectors and status, max_violation's scratch: a few dozen, per solve.
+    EXPECT_LE(allocations_many, 64) << c.describe;
+  }
 }
 
 // Different problems in parallel threads give bitwise the same answers as one by one.
