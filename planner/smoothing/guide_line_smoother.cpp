@@ -138,8 +138,11 @@ SmoothResult smooth_guide_line(const std::vector<Point2>& knots, const SmootherS
   local_settings.max_deviation_m = settings.max_deviation_m / frame.unit_m;
 
   std::vector<SolveOutcome> runs;
-  if (settings.solver == SmootherSolver::Ipopt) {
-    runs.push_back(solve_once(local, local_settings, local_start, SolverKind::Ipopt));
+  if (settings.solver != SmootherSolver::Slsqp) {
+    if (settings.solver == SmootherSolver::Stagewise)
+      runs.push_back(solve_once(local, local_settings, local_start, SolverKind::Stagewise));
+    if (runs.empty() || !runs.back().success)
+      runs.push_back(solve_once(local, local_settings, local_start, SolverKind::Ipopt));
     if (!runs.back().success && settings.ipopt_retry) {
       SmootherSettings retry = local_settings;
       retry.ipopt = *settings.ipopt_retry;

@@ -16,6 +16,7 @@
 #include "planner/solvers/ipopt_solver.hpp"
 #include "planner/geometry/point2.hpp"
 #include "planner/solvers/slsqp_solver.hpp"
+#include "planner/solvers/stagewise/stagewise_solver.hpp"
 #include "planner/smoothing/smoother_objective.hpp"
 #include "planner/smoothing/smoother_problem.hpp"
 #include "planner/solvers/solve_result.hpp"
@@ -25,6 +26,7 @@ namespace inlane {
 enum class SmootherSolver {
   Ipopt,  // Ipopt; if it fails, Ipopt again with ipopt_retry, then SLSQP (fallback_to_slsqp)
   Slsqp,  // SLSQP only
+  Stagewise,  // the banded interior point (stagewise_solver.hpp), then as Ipopt
 };
 
 struct SmootherSettings {
@@ -39,6 +41,7 @@ struct SmootherSettings {
   // first one stalls (e.g. knots 1 km apart with 0.1 m discs); none: straight to SLSQP.
   std::optional<IpoptSettings> ipopt_retry = default_ipopt_retry();
   SlsqpSettings slsqp = default_slsqp();
+  StagewiseSettings stagewise;
   // SLSQP is dense: more knots than this are solved in overlapping windows joined C2
   // (each window pinned to the previous one's state at a shared knot).
   int slsqp_window_knots = 25;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planner/solvers/stagewise/stagewise_solver.hpp"
+
 namespace inlane {
 
 namespace {
@@ -18,8 +20,15 @@ bool finite_solution(const std::vector<double>& x) {
 SolveOutcome solve_once(const std::vector<Point2>& knots, const SmootherSettings& settings,
                         const std::optional<SmootherStartPose>& start, SolverKind solver) {
   const SmootherProblem problem(knots, settings.max_deviation_m, settings.weights, start);
-  const SolveResult run =
-      solver == SolverKind::Ipopt ? solve_ipopt(problem, settings.ipopt) : solve_slsqp(problem, settings.slsqp);
+  SolveResult run;
+  if (solver == SolverKind::Stagewise) {
+    std::vector<int> stage(problem.num_variables());
+    for (int v = 0; v < problem.num_variables(); ++v) stage[v] = v / SmootherLayout::kPerKnot;
+    StagewiseSolver stagewise(problem, stage, settings.stagewise);
+    run = stagewise.solve();
+  } else {
+    run = solver == SolverKind::Ipopt ? solve_ipopt(problem, settings.ipopt) : solve_slsqp(problem, settings.slsqp);
+  }
   SolveOutcome outcome;
   outcome.solver = solver;
   outcome.status = run.status;

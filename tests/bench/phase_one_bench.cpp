@@ -8,6 +8,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <optional>
 #include <stdexcept>
 #include <vector>
@@ -89,8 +90,34 @@ void BM_OsmIpopt(benchmark::State& state) {
   state.counters["knots"] = static_cast<double>(knots.size());
 }
 
+// The same knots with the banded interior point first (stagewise_solver.hpp), no Ipopt.
+void BM_OsmStagewise(benchmark::State& state) {
+  inlane::KnotSettings knot_settings;
+  knot_settings.spacing_m = inlane::sim::PhaseOneOptions{}.knot_spacing_m;
+  const std::vector<Point2> knots = inlane::prepare_knots(osm_lanes(), knot_settings);
+  inlane::SmootherSettings settings;
+  settings.solver = inlane::SmootherSolver::Stagewise;
+  if (const char* e = std::getenv("SW_MU")) settings.stagewise.mu_init = std::atof(e);
+  if (const char* e = std::getenv("SW_ADAPT")) settings.stagewise.adaptive_mu = std::atoi(e) != 0;
+  if (const char* e = std::getenv("SW_TOL")) settings.stagewise.tolerance = std::atof(e);
+  if (const char* e = std::getenv("SW_PUSH")) settings.stagewise.bound_push = std::atof(e);
+  settings.stagewise.max_iterations = 300;
+  settings.fallback_to_slsqp = false;
+  settings.ipopt_retry.reset();
+  inlane::SmoothResult result;
+  for (auto _ : state) {
+    result = inlane::smooth_guide_line(knots, settings);
+    if (!result.ok() || result.solver != inlane::SolverKind::Stagewise)
+      state.SkipWithError(("stagewise: " + result.attempts.front().status).c_str());
+  }
+  state.counters["iterations"] = result.iterations;
+  state.counters["knots"] = static_cast<double>(knots.size());
+  state.counters["max_dev_m"] = result.max_deviation_m;
+}
+
 BENCHMARK(BM_OsmFree)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OsmPinned)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OsmIpopt)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OsmStagewise)->Unit(benchmark::kMillisecond);
 
 }  // namespace
