@@ -62,9 +62,12 @@ static void assemble(StagewiseWork& w, double delta_w) {
   }
 }
 
-static void slack_weights(StagewiseWork& w) {
+// Sigma_s + dw: the primal regularisation dw is on the slacks too, as Ipopt's delta_s =
+// delta_x (Wachter & Biegler 2006, eq. 13); without it, a regularised step moves the
+// slacks freely (on 1 km of OSM lanes: 96 iterations instead of Ipopt's 20).
+static void slack_weights(StagewiseWork& w, double delta_w) {
   for (int i = 0; i < w.ni; ++i) {
-    double ss = 0.0;
+    double ss = delta_w;
     if (w.has_sl[i]) ss += w.it.vl[i] / (w.it.s[i] - w.sl[i]);
     if (w.has_su[i]) ss += w.it.vu[i] / (w.su[i] - w.it.s[i]);
     w.sigma_s[i] = ss;
@@ -73,14 +76,14 @@ static void slack_weights(StagewiseWork& w) {
 
 bool StagewiseWork::factor_with_inertia_correction() {
   delta_c = 0.0;
-  slack_weights(*this);
+  slack_weights(*this, 0.0);
   assemble(*this, 0.0);
   Inertia in = kkt.factor();
   ++factorizations;
   if (in.zero == 0 && in.negative == n_rows) return true;
   if (in.zero > 0) {
     delta_c = kDeltaC * std::pow(mu, 0.25);
-    slack_weights(*this);
+    slack_weights(*this, 0.0);
     assemble(*this, 0.0);
     in = kkt.factor();
     ++factorizations;
@@ -88,6 +91,7 @@ bool StagewiseWork::factor_with_inertia_correction() {
   }
   double delta_w = delta_w_last == 0.0 ? kDeltaWFirst : std::max(kDeltaWMin, kDeltaWDecrease * delta_w_last);
   for (;;) {
+    slack_weights(*this, delta_w);
     assemble(*this, delta_w);
     in = kkt.factor();
     ++factorizations;

@@ -164,6 +164,7 @@ SolveResult StagewiseSolver::solve(const SolveResult* warm_start) {
   result.status = "Maximum_Iterations_Exceeded";
   w.initialise(warm_start);
   w.factorizations = 0;
+  w.filter.clear();
   int iter = 0, acceptable = 0;
   for (;; ++iter) {
     w.evaluate();
@@ -196,7 +197,8 @@ SolveResult StagewiseSolver::solve(const SolveResult* warm_start) {
     w.constraint_residuals();
     w.direction();
     const double tau = std::max(0.99, 1.0 - w.mu);
-    double alpha = line_search(w, w.max_step_primal(tau), tau);
+    const double alpha_max = w.max_step_primal(tau);
+    double alpha = w.set.filter_line_search ? filter_line_search(w, w.filter, alpha_max, tau) : line_search(w, alpha_max, tau);
     if (alpha == 0.0 && !w.monotone) {  // adaptive barrier lost: go on monotone from here
       w.monotone = true;
       continue;

@@ -44,6 +44,8 @@ struct StagewiseSettings {
   double mu_init = 0.1;     // monotone start (and adaptive upper cap)
   double bound_push = 1e-2; // relative distance the start is pushed inside its bounds
   int max_half_bandwidth = 64;
+  // Ipopt's filter line search (stagewise_filter.hpp) instead of the l1-merit one.
+  bool filter_line_search = false;
   std::function<void(const StagewiseIteration&)> on_iteration;  // empty: no trace
 };
 

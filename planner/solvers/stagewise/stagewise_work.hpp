@@ -5,6 +5,7 @@
 
 #include "planner/solvers/stagewise/banded_ldlt.hpp"
 #include "planner/solvers/stagewise/kkt_ordering.hpp"
+#include "planner/solvers/stagewise/stagewise_filter.hpp"
 #include "planner/solvers/stagewise/stagewise_solver.hpp"
 
 namespace inlane {
@@ -48,6 +49,7 @@ struct StagewiseWork {
   double mu = 0.1, nu = 1.0, delta_w_last = 0.0, delta_c = 0.0;
   bool monotone = false;
   int factorizations = 0;  // in the current solve (with the inertia corrections)
+  StagewiseFilter filter;  // set.filter_line_search only
 
   // stagewise_newton.cpp
   void evaluate();                        // f, grad, g, jac, hess at it.x with it.y
