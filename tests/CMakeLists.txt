@@ -15,8 +15,8 @@ foreach(bench_source ${BENCHMARKS})
   target_link_libraries(${bench_name} PRIVATE inlane_sim benchmark::benchmark_main)
 endforeach()
 
-# phase_one_bench and planning_step_bench read 1 km of lane shapes of SUMO's OSM town, extracted at build time
-# (sumolib; nothing large is committed).
+# phase_one_bench, planning_step_bench and smoother_stagewise_test read 1 km of lane shapes of SUMO's OSM
+# town, extracted at build time (sumolib; nothing large is committed).
 set(INLANE_SUMO_TOOLS /usr/share/sumo/tools)
 set(OSM_LANES_CSV ${CMAKE_CURRENT_BINARY_DIR}/osm_1km_lanes.csv)
 add_custom_command(
@@ -26,7 +26,7 @@ add_custom_command(
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/osm_lane_route.py
   COMMENT "Extracting 1 km of OSM lane shapes for phase_one_bench")
 add_custom_target(osm_lanes_csv DEPENDS ${OSM_LANES_CSV})
-foreach(bench_name phase_one_bench planning_step_bench)
+foreach(bench_name phase_one_bench planning_step_bench smoother_stagewise_test)
   add_dependencies(${bench_name} osm_lanes_csv)
   target_compile_definitions(${bench_name} PRIVATE INLANE_OSM_LANES_CSV="${OSM_LANES_CSV}")
 endforeach()

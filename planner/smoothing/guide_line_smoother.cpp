@@ -45,6 +45,21 @@ IpoptSettings SmootherSettings::default_ipopt_retry() {
   return settings;
 }
 
+// Ipopt's algorithm as default_ipopt() runs it: monotone barrier from 1e-3, filter line
+// search; tol as Ipopt's (its primal part, here unscaled, ends below Ipopt's
+// constr_viol_tol 1e-8 on the cases measured). 1 km of OSM lanes: 22 iterations (Ipopt
+// 20), each a banded factorisation instead of MUMPS's.
+StagewiseSettings SmootherSettings::default_stagewise() {
+  StagewiseSettings settings;
+  settings.max_iterations = 100;  // Ipopt behind it
+  settings.tolerance = 1e-6;
+  settings.acceptable_tolerance = 1e-4;  // Ipopt's acceptable_tol in default_ipopt()
+  settings.adaptive_mu = false;
+  settings.mu_init = 1e-3;
+  settings.filter_line_search = true;
+  return settings;
+}
+
 SlsqpSettings SmootherSettings::default_slsqp() {
   SlsqpSettings settings;
   settings.max_evaluations = 2000;
@@ -171,6 +186,7 @@ SmoothResult smooth_guide_line(const std::vector<Point2>& knots, const SmootherS
   result.solver_status = chosen->status;
   result.iterations = chosen->iterations;
   result.max_violation = chosen->max_violation;
+  result.objective = chosen->objective;
   result.max_deviation_m = chosen->max_deviation_m * frame.unit_m;
   if (chosen->success) {
     result.status = chosen == &runs.front() ? SmoothStatus::Solved : SmoothStatus::SolvedByFallback;

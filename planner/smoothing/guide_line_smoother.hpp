@@ -41,7 +41,7 @@ struct SmootherSettings {
   // first one stalls (e.g. knots 1 km apart with 0.1 m discs); none: straight to SLSQP.
   std::optional<IpoptSettings> ipopt_retry = default_ipopt_retry();
   SlsqpSettings slsqp = default_slsqp();
-  StagewiseSettings stagewise;
+  StagewiseSettings stagewise = default_stagewise();
   // SLSQP is dense: more knots than this are solved in overlapping windows joined C2
   // (each window pinned to the previous one's state at a shared knot).
   int slsqp_window_knots = 25;
@@ -51,11 +51,12 @@ struct SmootherSettings {
   static IpoptSettings default_ipopt();
   static IpoptSettings default_ipopt_retry();
   static SlsqpSettings default_slsqp();
+  static StagewiseSettings default_stagewise();
 };
 
 enum class SmoothStatus {
   Solved,              // the first solver run converged
-  SolvedByFallback,    // the first Ipopt run failed, a later rung (Ipopt retry, SLSQP) converged
+  SolvedByFallback,    // the first run failed, a later rung (Ipopt, its retry, SLSQP) converged
   NotConverged,        // no solver converged; line is the least-violating point, flagged
   ErrorInvalidInput,   // nothing solved; message names the problem
 };
@@ -80,6 +81,7 @@ struct SmoothResult {
   double solve_ms = 0.0;              // all attempts together
   double max_deviation_m = 0.0;       // largest knot distance from its input
   double max_violation = 0.0;         // of the NLP's bounds and constraints (solver units, smoother_frame.hpp)
+  double objective = 0.0;             // the NLP's at the line (solver units; 0 for SLSQP in windows)
   std::vector<SolveAttempt> attempts; // in the order they ran
 
   bool ok() const { return status == SmoothStatus::Solved || status == SmoothStatus::SolvedByFallback; }

@@ -45,6 +45,7 @@ SolveOutcome solve_once(const std::vector<Point2>& knots, const SmootherSettings
   outcome.success = outcome.finite && run.success;
   outcome.max_violation = outcome.finite ? run.max_violation : max_violation(problem, x);
   outcome.max_deviation_m = problem.max_deviation(x);
+  outcome.objective = problem.objective(x.data());
   outcome.solution = problem.unpack(x);
   return outcome;
 }

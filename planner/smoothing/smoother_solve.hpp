@@ -18,6 +18,7 @@ struct SolveOutcome {
   int iterations = 0;
   double solve_ms = 0.0;
   double max_violation = 0.0;
+  double objective = 0.0;  // the NLP's, solver units (0 for SLSQP in windows)
   double max_deviation_m = 0.0;
   int windows = 0;
   SmootherGuess solution;   // the initial guess when no finite point came back

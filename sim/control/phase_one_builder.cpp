@@ -17,6 +17,9 @@ GuideLineBuilder phase_one_builder(const PhaseOneOptions& options) {
     const std::vector<Point2> knots = prepare_knots(polyline, knot_settings);
     SmootherSettings settings;
     settings.max_deviation_m = options.max_deviation_m;
+    // The banded interior point first (Ipopt's algorithm, a banded factorisation instead of
+    // MUMPS: phase_one_bench), Ipopt behind it when it fails.
+    settings.solver = SmootherSolver::Stagewise;
     const SmoothResult result = smooth_guide_line(knots, settings, start);
     // NotConverged still gives the least-violating line (flagged by the smoother); only
     // an input the smoother refuses leaves us without a line.

@@ -1,5 +1,5 @@
 // Phase I as the closed loop builds it (sim/control/phase_one_builder.cpp: knots 8 m apart with
-// corners kept, Ipopt, SLSQP fallback) on 1 km of real OpenStreetMap lanes: the lane
+// corners kept, the stagewise interior point, Ipopt and SLSQP behind it) on 1 km of real OpenStreetMap lanes: the lane
 // shapes of a route through SUMO's OSM town (tools/game/DRT/osm.net.xml, internal
 // junction lanes included), written at build time by osm_lane_route.py. Issue 11's bar:
 // one build <= 50 ms. Free: the first line of a run; pinned: a rebuild continuing the
@@ -8,6 +8,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <optional>
 #include <stdexcept>
@@ -57,10 +58,29 @@ void report(benchmark::State& state, const std::vector<Point2>& polyline) {
   state.counters["lanes_m"] = inlane::polyline_length(polyline);
 }
 
+// The builder's smoother run once more, with phase_one_builder.cpp's settings copied
+// (keep in step), for its iterations and the solver that gave the line (2: Ipopt).
+void report_solve(benchmark::State& state, const std::vector<Point2>& polyline,
+                  const std::optional<inlane::SmootherStartPose>& start) {
+  const inlane::sim::PhaseOneOptions options;
+  inlane::KnotSettings knots;
+  knots.spacing_m = options.knot_spacing_m;
+  knots.max_turn_per_knot_rad = options.knot_max_turn_rad;
+  knots.min_spacing_m = options.knot_min_spacing_m;
+  knots.round_coarse_arcs = true;
+  inlane::SmootherSettings settings;
+  settings.max_deviation_m = options.max_deviation_m;
+  settings.solver = inlane::SmootherSolver::Stagewise;
+  const inlane::SmoothResult result = inlane::smooth_guide_line(inlane::prepare_knots(polyline, knots), settings, start);
+  state.counters["iterations"] = result.iterations;
+  state.counters["stagewise"] = result.solver == inlane::SolverKind::Stagewise ? 1.0 : 2.0;
+}
+
 void BM_OsmFree(benchmark::State& state) {
   const auto build = inlane::sim::phase_one_builder();
   for (auto _ : state) benchmark::DoNotOptimize(build(osm_lanes(), std::nullopt).length());
   report(state, osm_lanes());
+  report_solve(state, osm_lanes(), std::nullopt);
 }
 
 void BM_OsmPinned(benchmark::State& state) {
@@ -68,6 +88,7 @@ void BM_OsmPinned(benchmark::State& state) {
   const Rebuild rebuild = rebuild_from(build(osm_lanes(), std::nullopt), osm_lanes(), 100.0);
   for (auto _ : state) benchmark::DoNotOptimize(build(rebuild.polyline, rebuild.start).length());
   report(state, rebuild.polyline);
+  report_solve(state, rebuild.polyline, rebuild.start);
 }
 
 // The first Ipopt run alone, with no CPU-time limit, so that valgrind's slowdown does
@@ -97,11 +118,11 @@ void BM_OsmStagewise(benchmark::State& state) {
   const std::vector<Point2> knots = inlane::prepare_knots(osm_lanes(), knot_settings);
   inlane::SmootherSettings settings;
   settings.solver = inlane::SmootherSolver::Stagewise;
-  if (const char* e = std::getenv("SW_MU")) settings.stagewise.mu_init = std::atof(e);
-  if (const char* e = std::getenv("SW_ADAPT")) settings.stagewise.adaptive_mu = std::atoi(e) != 0;
-  if (const char* e = std::getenv("SW_TOL")) settings.stagewise.tolerance = std::atof(e);
-  if (const char* e = std::getenv("SW_PUSH")) settings.stagewise.bound_push = std::atof(e);
-  settings.stagewise.max_iterations = 300;
+  if (std::getenv("SW_TRACE"))
+    settings.stagewise.on_iteration = [](const inlane::StagewiseIteration& i) {
+      std::fprintf(stderr, "%3d mu %.2e err %.3e f %.10e inf %.3e a %.3e amax %.3e dw %.1e nu %.2e\n", i.iteration, i.mu, i.error,
+                   i.objective, i.infeasibility, i.alpha, i.alpha_max, i.delta_w, i.nu);
+    };
   settings.fallback_to_slsqp = false;
   settings.ipopt_retry.reset();
   inlane::SmoothResult result;
@@ -113,6 +134,7 @@ void BM_OsmStagewise(benchmark::State& state) {
   state.counters["iterations"] = result.iterations;
   state.counters["knots"] = static_cast<double>(knots.size());
   state.counters["max_dev_m"] = result.max_deviation_m;
+  state.counters["max_violation"] = result.max_violation;
 }
 
 BENCHMARK(BM_OsmFree)->Unit(benchmark::kMillisecond);
