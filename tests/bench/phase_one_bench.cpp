@@ -8,8 +8,6 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <optional>
 #include <stdexcept>
 #include <vector>
@@ -111,18 +109,14 @@ void BM_OsmIpopt(benchmark::State& state) {
   state.counters["knots"] = static_cast<double>(knots.size());
 }
 
-// The same knots with the banded interior point first (stagewise_solver.hpp), no Ipopt.
+// The same knots with the banded interior point alone (stagewise_solver.hpp, as
+// SmootherSettings::default_stagewise() runs it), no Ipopt behind it.
 void BM_OsmStagewise(benchmark::State& state) {
   inlane::KnotSettings knot_settings;
   knot_settings.spacing_m = inlane::sim::PhaseOneOptions{}.knot_spacing_m;
   const std::vector<Point2> knots = inlane::prepare_knots(osm_lanes(), knot_settings);
   inlane::SmootherSettings settings;
   settings.solver = inlane::SmootherSolver::Stagewise;
-  if (std::getenv("SW_TRACE"))
-    settings.stagewise.on_iteration = [](const inlane::StagewiseIteration& i) {
-      std::fprintf(stderr, "%3d mu %.2e err %.3e f %.10e inf %.3e a %.3e amax %.3e dw %.1e nu %.2e\n", i.iteration, i.mu, i.error,
-                   i.objective, i.infeasibility, i.alpha, i.alpha_max, i.delta_w, i.nu);
-    };
   settings.fallback_to_slsqp = false;
   settings.ipopt_retry.reset();
   inlane::SmoothResult result;
