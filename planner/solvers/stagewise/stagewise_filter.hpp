@@ -5,7 +5,8 @@
 // and no earlier iterate of this barrier problem was better in both; once theta is
 // small and the step a descent direction for phi, only an Armijo decrease of phi
 // counts. Phase I's smoother takes long h-type steps through larger theta that an l1
-// merit rejects (1 km of OSM lanes: 20 iterations with it, as Ipopt, against 96).
+// merit rejects (1 km of OSM lanes, monotone mu from 1e-3: 20 iterations with it, as
+// Ipopt; more than 300 with the l1 merit, steps cut to 1e-3..1e-2).
 // No feasibility restoration: when the step falls below alpha_min it returns 0 (the
 // caller then goes monotone or fails, and Ipopt behind it takes over).
 #include <utility>

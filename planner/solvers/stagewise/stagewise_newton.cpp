@@ -64,7 +64,7 @@ static void assemble(StagewiseWork& w, double delta_w) {
 
 // Sigma_s + dw: the primal regularisation dw is on the slacks too, as Ipopt's delta_s =
 // delta_x (Wachter & Biegler 2006, eq. 13); without it, a regularised step moves the
-// slacks freely (on 1 km of OSM lanes: 96 iterations instead of Ipopt's 20).
+// slacks freely (1 km of OSM lanes: the iterates left Ipopt's at the 2nd step, not the 5th).
 static void slack_weights(StagewiseWork& w, double delta_w) {
   for (int i = 0; i < w.ni; ++i) {
     double ss = delta_w;
