@@ -115,6 +115,47 @@ TEST(StagewiseSolver, MatchesIpoptOnRandomProblems) {
   EXPECT_GE(soft.matched, soft.compared * 45 / 100);  // see the report line: the weak spot
 }
 
+// Regression cases from the random runs (seed, grid points). Where the stagewise solver
+// fails, Ipopt's answer is checked: feasible, and no worse than a feasible point the
+// stagewise solver stopped at. Where both converge to different objectives (another
+// local optimum: the centripetal rows are nonconvex), both are feasible and close.
+struct RegressionCase {
+  std::uint64_t seed;
+  int points;
+};
+constexpr double kIpoptViolation = 2e-6;
+constexpr RegressionCase kStagewiseFailed[] = {{17, 81}, {26, 81}, {27, 81}, {35, 81}, {38, 81}, {39, 81},
+                                               {42, 81}, {50, 81}, {61, 81}, {82, 81}, {85, 81}, {93, 81}};
+constexpr RegressionCase kOtherOptimum[] = {{18, 81}, {51, 81}, {71, 81}, {72, 81}, {79, 81}, {87, 81}, {100, 81}};
+
+TEST(StagewiseSolver, RegressionCasesIpoptsAnswerChecked) {
+  for (const RegressionCase& rc : kStagewiseFailed) {
+    const auto c = random_case(rc.seed, rc.points);
+    const SpeedProblem problem(c.definition);
+    const auto r = compare_solvers(problem);
+    ASSERT_TRUE(r.ipopt.success) << c.describe;
+    // Ipopt relaxes every bound by bound_relax_factor 1e-8 times max(1, |bound|): s
+    // bounds near 100 m allow it 1.1e-6 (seed 93).
+    EXPECT_LE(r.ipopt.max_violation, kIpoptViolation) << c.describe;
+    if (r.stagewise.max_violation <= 1e-6) {
+      EXPECT_LE(r.ipopt.objective, r.stagewise.objective + 1e-6 * std::abs(r.stagewise.objective)) << c.describe;
+    }
+    if (r.stagewise.success) {  // fixed: then it must agree
+      EXPECT_LE(r.objective_rel, 1e-6) << c.describe;
+    }
+  }
+  for (const RegressionCase& rc : kOtherOptimum) {
+    const auto c = random_case(rc.seed, rc.points);
+    const SpeedProblem problem(c.definition);
+    const auto r = compare_solvers(problem);
+    ASSERT_TRUE(r.ipopt.success) << c.describe;
+    EXPECT_LE(r.ipopt.max_violation, kIpoptViolation) << c.describe;
+    if (!r.stagewise.success) continue;
+    EXPECT_LE(r.stagewise.max_violation, 1e-6) << c.describe;
+    EXPECT_LE(r.objective_rel, 1e-3) << c.describe;
+  }
+}
+
 // A solve allocates its result only: the count does not grow with the iterations.
 TEST(StagewiseSolver, IterationsAllocateNothing) {
   for (std::uint64_t seed : {3u, 34u}) {  // hard and softened
