@@ -2,13 +2,17 @@
 // A primal-dual interior-point solver for any NlpProblem whose rows and Hessian couple
 // neighbouring stages only (an optimal control problem on a grid), beside Ipopt:
 //   - log barrier on variable bounds and on inequality rows through slacks s = g(x);
-//   - the Newton system reduced to [W + Sx + Jd^T Ss Jd + dw I, Jc^T; Jc, -dc I] (the
-//     inequality rows condensed into the primal block, as HPIPM does) and ordered stage
-//     by stage (kkt_ordering.hpp), so that it is banded and factored by a banded LDL^T
-//     without pivoting in O(N b^2); negative pivots give the inertia, and dw grows
+//   - the Newton system with the bound multipliers and the row slacks eliminated,
+//     [W + Sx + dw I, J^T; J, -D] (Sx: bound barrier terms, D: dc on equalities, the
+//     inverse slack barrier term on inequalities), ordered stage by stage
+//     (kkt_ordering.hpp) so that it is banded, and factored by a banded LDL^T without
+//     pivoting in O(N b^2) (quasi-definite: the equality rows carry a 1e-9 that
+//     iterative refinement removes); negative pivots give the inertia, and dw grows
 //     (Ipopt's rule) until it is right;
-//   - fraction-to-boundary, an l1 merit function with Armijo backtracking and one
-//     second-order correction; monotone (Fiacco-McCormick) or LOQO-adaptive barrier.
+//   - fraction-to-boundary; an l1 merit function with Armijo backtracking, or Ipopt's
+//     filter line search; Ipopt's second-order correction; the LOQO-adaptive or the
+//     monotone (Fiacco-McCormick) barrier; Ipopt's objective scaling and least-squares
+//     starting multipliers.
 // Everything is allocated at construction; solve() allocates only its result. No
 // global or static mutable state: solvers on different problems run in parallel threads.
 #include <chrono>
