@@ -1,5 +1,5 @@
 // Phase I as the closed loop builds it (sim/control/phase_one_builder.cpp: knots 8 m apart with
-// corners kept, Ipopt, SLSQP fallback) on 1 km of real OpenStreetMap lanes: the lane
+// corners kept, the stagewise interior point, Ipopt and SLSQP behind it) on 1 km of real OpenStreetMap lanes: the lane
 // shapes of a route through SUMO's OSM town (tools/game/DRT/osm.net.xml, internal
 // junction lanes included), written at build time by osm_lane_route.py. Issue 11's bar:
 // one build <= 50 ms. Free: the first line of a run; pinned: a rebuild continuing the
@@ -56,10 +56,29 @@ void report(benchmark::State& state, const std::vector<Point2>& polyline) {
   state.counters["lanes_m"] = inlane::polyline_length(polyline);
 }
 
+// The builder's smoother run once more, with phase_one_builder.cpp's settings copied
+// (keep in step), for its iterations and the solver that gave the line (2: Ipopt).
+void report_solve(benchmark::State& state, const std::vector<Point2>& polyline,
+                  const std::optional<inlane::SmootherStartPose>& start) {
+  const inlane::sim::PhaseOneOptions options;
+  inlane::KnotSettings knots;
+  knots.spacing_m = options.knot_spacing_m;
+  knots.max_turn_per_knot_rad = options.knot_max_turn_rad;
+  knots.min_spacing_m = options.knot_min_spacing_m;
+  knots.round_coarse_arcs = true;
+  inlane::SmootherSettings settings;
+  settings.max_deviation_m = options.max_deviation_m;
+  settings.solver = inlane::SmootherSolver::Stagewise;
+  const inlane::SmoothResult result = inlane::smooth_guide_line(inlane::prepare_knots(polyline, knots), settings, start);
+  state.counters["iterations"] = result.iterations;
+  state.counters["stagewise"] = result.solver == inlane::SolverKind::Stagewise ? 1.0 : 2.0;
+}
+
 void BM_OsmFree(benchmark::State& state) {
   const auto build = inlane::sim::phase_one_builder();
   for (auto _ : state) benchmark::DoNotOptimize(build(osm_lanes(), std::nullopt).length());
   report(state, osm_lanes());
+  report_solve(state, osm_lanes(), std::nullopt);
 }
 
 void BM_OsmPinned(benchmark::State& state) {
@@ -67,6 +86,7 @@ void BM_OsmPinned(benchmark::State& state) {
   const Rebuild rebuild = rebuild_from(build(osm_lanes(), std::nullopt), osm_lanes(), 100.0);
   for (auto _ : state) benchmark::DoNotOptimize(build(rebuild.polyline, rebuild.start).length());
   report(state, rebuild.polyline);
+  report_solve(state, rebuild.polyline, rebuild.start);
 }
 
 // The first Ipopt run alone, with no CPU-time limit, so that valgrind's slowdown does
@@ -89,8 +109,31 @@ void BM_OsmIpopt(benchmark::State& state) {
   state.counters["knots"] = static_cast<double>(knots.size());
 }
 
+// The same knots with the banded interior point alone (stagewise_solver.hpp, as
+// SmootherSettings::default_stagewise() runs it), no Ipopt behind it.
+void BM_OsmStagewise(benchmark::State& state) {
+  inlane::KnotSettings knot_settings;
+  knot_settings.spacing_m = inlane::sim::PhaseOneOptions{}.knot_spacing_m;
+  const std::vector<Point2> knots = inlane::prepare_knots(osm_lanes(), knot_settings);
+  inlane::SmootherSettings settings;
+  settings.solver = inlane::SmootherSolver::Stagewise;
+  settings.fallback_to_slsqp = false;
+  settings.ipopt_retry.reset();
+  inlane::SmoothResult result;
+  for (auto _ : state) {
+    result = inlane::smooth_guide_line(knots, settings);
+    if (!result.ok() || result.solver != inlane::SolverKind::Stagewise)
+      state.SkipWithError(("stagewise: " + result.attempts.front().status).c_str());
+  }
+  state.counters["iterations"] = result.iterations;
+  state.counters["knots"] = static_cast<double>(knots.size());
+  state.counters["max_dev_m"] = result.max_deviation_m;
+  state.counters["max_violation"] = result.max_violation;
+}
+
 BENCHMARK(BM_OsmFree)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OsmPinned)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OsmIpopt)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OsmStagewise)->Unit(benchmark::kMillisecond);
 
 }  // namespace

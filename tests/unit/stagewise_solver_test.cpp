@@ -1,0 +1,239 @@
+// The stagewise interior-point solver against Ipopt on the same SpeedProblem: random
+// Phase II problems (tests/support/random_speed_problems.hpp), the banded LDL^T alone,
+// and solvers running in parallel threads. tools: tests/bench/stagewise_compare_bench.cpp
+// runs the same comparison on 10 000 problems.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <new>
+#include <cstdlib>
+#include <random>
+#include <thread>
+
+#include "planner/solvers/stagewise/banded_ldlt.hpp"
+#include "planner/speed/speed_stagewise.hpp"
+#include "tests/support/random_speed_problems.hpp"
+#include "tests/support/solver_comparison.hpp"
+
+// Counts heap allocations (this test binary only), to show that an iteration makes none.
+// GCC takes the replaced operators' malloc/free for a mismatch at inlined call sites.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+static std::atomic<long> g_allocations{0};
+void* operator new(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace inlane {
+namespace {
+
+using test_problems::compare_solvers;
+using test_problems::random_case;
+
+// Banded LDL^T on a random quasi-definite band matrix: solve and inertia.
+TEST(BandedLdlt, SolvesQuasiDefiniteBandAndCountsNegativePivots) {
+  const int n = 40, b = 3;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  BandedLdlt K(n, b);
+  int negative_expected = 0;
+  for (int i = 0; i < n; ++i) {
+    const bool dual = i % 4 == 3;  // every fourth unknown a multiplier: -(1 + |u|) on the diagonal
+    negative_expected += dual;
+    K.add(i, i, dual ? -(1.0 + std::abs(u(rng))) : 4.0 + u(rng));
+    for (int j = std::max(0, i - b); j < i; ++j)
+      if (!(dual && j % 4 == 3)) K.add(i, j, u(rng));
+  }
+  const Inertia in = K.factor();
+  EXPECT_EQ(in.negative, negative_expected);
+  EXPECT_EQ(in.zero, 0);
+  std::vector<double> x(n), rhs(n), back(n);
+  for (double& v : x) v = u(rng);
+  K.multiply(x.data(), rhs.data());
+  back = rhs;
+  K.solve(back.data());
+  for (int i = 0; i < n; ++i) EXPECT_NEAR(back[i], x[i], 1e-10) << i;
+}
+
+TEST(StagewiseSolver, BandFollowsTheStagesOfSpeedProblems) {
+  for (std::uint64_t seed : {3u, 34u}) {  // a hard and a softened problem
+    const auto c = random_case(seed);
+    const SpeedProblem problem(c.definition);
+    const StagewiseSolver solver(problem, speed_variable_stages(problem));
+    std::printf("[ report ] %s: KKT size %d, half-bandwidth %d\n", c.describe.c_str(), solver.ordering().size,
+                solver.ordering().half_bandwidth);
+    EXPECT_LE(solver.ordering().half_bandwidth, c.definition.soft ? 24 : 12) << c.describe;
+    EXPECT_EQ(solver.ordering().size, problem.num_variables() + problem.num_constraints()) << c.describe;
+  }
+}
+
+// A few hundred seeded problems. Both converged: the same objective within 1e-6
+// relative, except where the two found different local optima (the centripetal rows
+// are nonconvex): those are counted and must stay rare; constraint violation <= 1e-6
+// whenever the stagewise solver reports success; same active centripetal rows.
+// Softened problems (infeasible starts) are counted apart: there the solver is weaker
+// (see the report in the test output), and the planner has Ipopt behind it.
+struct Tally {
+  int compared = 0, matched = 0, failed = 0;
+};
+
+TEST(StagewiseSolver, MatchesIpoptOnRandomProblems) {
+  Tally hard, soft;
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+    const auto c = random_case(seed);
+    const SpeedProblem problem(c.definition);
+    const auto r = compare_solvers(problem);
+    if (r.stagewise.success) {
+      EXPECT_LE(r.stagewise.max_violation, 1e-6) << c.describe;
+    }
+    if (!r.ipopt.success) continue;
+    Tally& t = c.definition.soft ? soft : hard;
+    ++t.compared;
+    if (!r.stagewise.success) {
+      ++t.failed;
+      std::printf("stagewise failed: %s: %s after %d iterations (ipopt %s)\n", c.describe.c_str(),
+                  r.stagewise.status.c_str(), r.stagewise.iterations, r.ipopt.status.c_str());
+      continue;
+    }
+    if (r.objective_rel <= 1e-6) {
+      ++t.matched;
+      EXPECT_EQ(r.centripetal_mismatches, 0) << c.describe;
+    } else {
+      std::printf("different optimum: %s: ipopt f %.10g stagewise f %.10g\n", c.describe.c_str(), r.ipopt.objective,
+                  r.stagewise.objective);
+    }
+  }
+  std::printf("[ report ] hard: %d compared, %d matched, %d failed; soft: %d compared, %d matched, %d failed\n",
+              hard.compared, hard.matched, hard.failed, soft.compared, soft.matched, soft.failed);
+  EXPECT_GE(hard.compared + soft.compared, 180);
+  EXPECT_GE(hard.matched, hard.compared * 98 / 100);
+  EXPECT_EQ(hard.failed, 0);
+  EXPECT_GE(soft.matched, soft.compared * 45 / 100);  // see the report line: the weak spot
+}
+
+// Regression cases from the random runs (seed, grid points). Where the stagewise solver
+// fails, Ipopt's answer is checked: feasible, and no worse than a feasible point the
+// stagewise solver stopped at. Where both converge to different objectives (another
+// local optimum: the centripetal rows are nonconvex), both are feasible and close.
+struct RegressionCase {
+  std::uint64_t seed;
+  int points;
+};
+constexpr double kIpoptViolation = 1e-5;
+// Softened (200-case run), then the hard ones of the 10 000-case run
+// (stagewise_compare_bench: every hard failure and every differing objective).
+constexpr RegressionCase kStagewiseFailed[] = {
+    {17, 81},   {26, 81},   {27, 81},   {35, 81},   {38, 81},   {39, 81},   {42, 81},   {50, 81},
+    {61, 81},   {82, 81},   {85, 81},   {93, 81},   {1230, 41}, {1384, 81}, {3150, 41}, {3748, 81},
+    {5111, 81}, {5520, 41}, {5738, 81}, {7322, 81}};
+constexpr RegressionCase kOtherOptimum[] = {{18, 81},   {51, 81},   {71, 81},   {72, 81},   {79, 81},   {87, 81},
+                                            {100, 81},  {1678, 81}, {2720, 81}, {2866, 81}, {4693, 81}, {7228, 81},
+                                            {7304, 81}, {7537, 81}, {8108, 81}};
+
+TEST(StagewiseSolver, RegressionCasesIpoptsAnswerChecked) {
+  for (const RegressionCase& rc : kStagewiseFailed) {
+    const auto c = random_case(rc.seed, rc.points);
+    const SpeedProblem problem(c.definition);
+    const auto r = compare_solvers(problem);
+    ASSERT_TRUE(r.ipopt.success) << c.describe;
+    // Ipopt relaxes every bound by bound_relax_factor 1e-8 times max(1, |bound|): s
+    // bounds near 100 m allow it 1.1e-6 (seed 93), the stop-line row v^2 + 2 b s <= 2 b
+    // s_stop (bound ~530) 5.3e-6, which also makes its objective slightly lower there.
+    EXPECT_LE(r.ipopt.max_violation, kIpoptViolation) << c.describe;
+    if (r.stagewise.max_violation <= 1e-6) {
+      EXPECT_LE(r.ipopt.objective, r.stagewise.objective + 1e-6 * std::abs(r.stagewise.objective)) << c.describe;
+    }
+    if (r.stagewise.success) {  // fixed: then it must agree
+      EXPECT_LE(r.objective_rel, 1e-6) << c.describe;
+    }
+  }
+  for (const RegressionCase& rc : kOtherOptimum) {
+    const auto c = random_case(rc.seed, rc.points);
+    const SpeedProblem problem(c.definition);
+    const auto r = compare_solvers(problem);
+    ASSERT_TRUE(r.ipopt.success) << c.describe;
+    EXPECT_LE(r.ipopt.max_violation, kIpoptViolation) << c.describe;  // see above
+    if (!r.stagewise.success) continue;
+    EXPECT_LE(r.stagewise.max_violation, 1e-6) << c.describe;
+    EXPECT_LE(r.objective_rel, 2e-2) << c.describe;  // seed 7228: 1.1e-2, the stagewise optimum lower
+    std::printf("[ report ] %s: ipopt f %.9g, stagewise f %.9g\n", c.describe.c_str(), r.ipopt.objective,
+                r.stagewise.objective);
+  }
+}
+
+// A solve allocates its result only: the count does not grow with the iterations.
+TEST(StagewiseSolver, IterationsAllocateNothing) {
+  for (std::uint64_t seed : {3u, 34u}) {  // hard and softened
+    const auto c = random_case(seed);
+    const SpeedProblem problem(c.definition);
+    StagewiseSettings few, many;
+    few.max_iterations = 2;
+    many.max_iterations = 12;
+    StagewiseSolver solver_few(problem, speed_variable_stages(problem), few);
+    StagewiseSolver solver_many(problem, speed_variable_stages(problem), many);
+    const long before_few = g_allocations.load();
+    const SolveResult r_few = solver_few.solve();
+    const long allocations_few = g_allocations.load() - before_few;
+    const long before_many = g_allocations.load();
+    const SolveResult r_many = solver_many.solve();
+    const long allocations_many = g_allocations.load() - before_many;
+    ASSERT_GT(r_many.iterations, r_few.iterations + 5) << c.describe;
+    EXPECT_EQ(allocations_few, allocations_many) << c.describe;
+    // The result's vectors and status, max_violation's scratch: a few dozen, per solve.
+    EXPECT_LE(allocations_many, 64) << c.describe;
+  }
+}
+
+// Different problems in parallel threads give bitwise the same answers as one by one.
+TEST(StagewiseSolver, ThreadsGiveBitwiseTheSerialResults) {
+  constexpr int kProblems = 8;
+  std::vector<test_problems::RandomCase> cases;
+  std::vector<std::unique_ptr<SpeedProblem>> problems, parallel_problems;
+  for (int k = 0; k < kProblems; ++k) {
+    cases.push_back(random_case(100 + k));
+    problems.push_back(std::make_unique<SpeedProblem>(cases.back().definition));
+    parallel_problems.push_back(std::make_unique<SpeedProblem>(cases.back().definition));
+  }
+  StagewiseSettings settings;
+  std::vector<SolveResult> serial(kProblems), parallel(kProblems);
+  for (int k = 0; k < kProblems; ++k) serial[k] = solve_stagewise(*problems[k], settings);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&, t] {
+      for (int k = t; k < kProblems; k += 4) parallel[k] = solve_stagewise(*parallel_problems[k], settings);
+    });
+  for (auto& th : threads) th.join();
+  for (int k = 0; k < kProblems; ++k) {
+    EXPECT_EQ(serial[k].iterations, parallel[k].iterations) << k;
+    EXPECT_EQ(serial[k].status, parallel[k].status) << k;
+    EXPECT_TRUE(serial[k].x == parallel[k].x) << k;  // bitwise
+    EXPECT_TRUE(serial[k].lambda == parallel[k].lambda) << k;
+  }
+}
+
+}  // namespace
+}  // namespace inlane
+
+// Not a check: STAGEWISE_TRACE_SEED=k prints the iterations on random case k.
+TEST(StagewiseSolver, TraceOnRequest) {
+  const char* seed = std::getenv("STAGEWISE_TRACE_SEED");
+  if (!seed) GTEST_SKIP() << "set STAGEWISE_TRACE_SEED";
+  const auto c = inlane::test_problems::random_case(std::stoull(seed));
+  const inlane::SpeedProblem problem(c.definition);
+  auto settings = inlane::test_problems::tight_stagewise(problem.definition().soft);
+  settings.on_iteration = [](const inlane::StagewiseIteration& it) {
+    std::printf("%3d mu %.1e err %.2e alpha %.2e/%.2e dw %.1e nu %.1e f %.10g theta %.2e\n", it.iteration, it.mu,
+                it.error, it.alpha, it.alpha_max, it.delta_w, it.nu, it.objective, it.infeasibility);
+  };
+  const auto r = inlane::solve_stagewise(problem, settings);
+  std::printf("%s: %s after %d iterations, f %.10g\n", c.describe.c_str(), r.status.c_str(), r.iterations, r.objective);
+  if (std::getenv("STAGEWISE_TRACE_IPOPT")) {  // Ipopt's own iteration output, for comparison
+    auto ipopt = inlane::test_problems::reference_ipopt();
+    ipopt.print_level = 5;
+    inlane::solve_ipopt(problem, ipopt);
+  }
+}
