@@ -5,7 +5,8 @@
 // p99 <= 25 ms per step. The line: Phase I over 1 km of lanes of SUMO's OSM town (as
 // phase_one_bench); the ego drives its own plan along it. Traffic moves with the ego:
 // a queue ahead in its lane, a lane beside it each way, oncoming traffic and vehicles
-// crossing it. Counters step_ms_p50/p99 (graph + Phase II, wall clock), the same in
+// crossing it. Phase II by Ipopt (the default) and by the stagewise solver
+// (`--solver stagewise`) side by side. Counters step_ms_p50/p99 (graph + Phase II, wall clock), the same in
 // this thread's CPU time (step_cpu_ms_*), graph_ms_p99.
 //   planning_step_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
@@ -107,6 +108,7 @@ void BM_PlanningStep(benchmark::State& state) {
   SpeedPlannerSettings settings;
   settings.ac_margin_mps2 = controller.ac_margin_mps2;
   settings.replan_budget_iterations = controller.replan_budget_iterations;
+  settings.use_stagewise = state.range(1) == 1;  // `--solver stagewise`: Ipopt behind it
   SpeedPlanner planner(line, settings, {{0.0, line.length(), 13.89}});
   PathTimeOptions pt = controller.path_time;
   pt.ego_max_speed_mps = controller.limits.v_max_mps;
@@ -161,6 +163,11 @@ void BM_PlanningStep(benchmark::State& state) {
   state.counters["step_cpu_ms_p99"] = percentile(step_cpu_ms, 0.99);
   state.counters["vehicles"] = static_cast<double>(cars.size());
 }
-BENCHMARK(BM_PlanningStep)->Arg(100)->Arg(200)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+// Args: vehicles, solver (0 Ipopt, the default rung; 1 the stagewise interior point).
+BENCHMARK(BM_PlanningStep)
+    ->ArgsProduct({{100, 200}, {0, 1}})
+    ->ArgNames({"vehicles", "stagewise"})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
 
 }  // namespace
