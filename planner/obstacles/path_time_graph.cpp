@@ -18,8 +18,9 @@ struct BlockedExtra {
   double buffer_m = 0.0;
   double cos_relative_heading = 1.0;
   bool lower_applies = false;  // a PassAhead decision bounds s from below here
-  // Its near end is behind the ego's front now: no plan stays behind it (the ego cannot
-  // drive backwards), so it gives no upper bound and says nothing about yielding.
+  // Wholly behind the ego's front now: no plan stays behind it (the ego cannot drive
+  // backwards), so it gives no upper bound and says nothing about yielding. (One that
+  // reaches past the front still does: a car merging in beside the ego clears ahead.)
   bool behind_front = false;
 };
 
@@ -94,6 +95,7 @@ const char* to_string(DecisionReason reason) {
     case DecisionReason::Contradictory: return "contradictory";
     case DecisionReason::HasRightOfWay: return "has_right_of_way";
     case DecisionReason::GivesWay: return "gives_way";
+    case DecisionReason::OverEgo: return "over_ego";
   }
   return "unknown";
 }
@@ -227,7 +229,7 @@ PathTimeGraph build_path_time_graph(const LineProjector& projector, const EgoGeo
       const double v_along = snapshot->vx * foot.centre.cos_theta + snapshot->vy * foot.centre.sin_theta;
       graph.blocked.push_back({static_cast<int>(j), i, grid.time(i), interval->s_lo, interval->s_hi});
       extra.push_back({options.standstill_buffer_m + options.time_gap_s * std::max(0.0, v_along),
-                       foot.cos_relative_heading, false, interval->s_lo < ego_s_front0});
+                       foot.cos_relative_heading, false, interval->s_hi <= ego_s_front0});
       if (record.first_blocked_index < 0) record.first_blocked_index = i;
       record.last_blocked_index = i;
     }
@@ -335,9 +337,20 @@ PathTimeGraph build_path_time_graph(const LineProjector& projector, const EgoGeo
     const bool gives_way = right_of_way == RightOfWay::Ego &&
                            (blocked[r.begin].time_index > 0 || predictions[j].waits_at_link) &&
                            is_crossing(extra[r.begin].cos_relative_heading);
+    // Its footprint will cross the ego's body as it is now: no stop avoids it, only
+    // clearing it does. (A car the ego merely cannot stop for in time is another case:
+    // CannotStopBehind / Unavoidable below, where braking lowers the impact speed.)
+    bool over_ego = false;
+    for (std::size_t b = r.begin; b < r.end && !over_ego; ++b)
+      over_ego = is_crossing(extra[b].cos_relative_heading) && blocked[b].s_lo < ego_s_front0 &&
+                 blocked[b].s_hi > ego_s_front0 - ego_length;
     if (gives_way) {
       record.decision = ObstacleDecision::Ignore;
       record.reason = DecisionReason::GivesWay;
+    } else if (over_ego) {
+      record.decision = ObstacleDecision::PassAhead;
+      record.reason = DecisionReason::OverEgo;
+      record.must_clear = true;
     } else if (right_of_way == RightOfWay::Obstacle && waits_at_line(hard_stop)) {
       record.decision = ObstacleDecision::Yield;
       record.reason = DecisionReason::HasRightOfWay;
@@ -378,7 +391,7 @@ PathTimeGraph build_path_time_graph(const LineProjector& projector, const EgoGeo
     bool flipped = false;
     for (std::size_t j = 0; j < m; ++j) {
       ObstacleDecisionRecord& record = graph.decisions[j];
-      if (record.decision != ObstacleDecision::PassAhead) continue;
+      if (record.decision != ObstacleDecision::PassAhead || record.must_clear) continue;
       for (std::size_t b = ranges[j].begin; b < ranges[j].end; ++b) {
         if (extra[b].lower_applies && blocked[b].s_hi + extra[b].buffer_m + ego_length > graph.s_max[blocked[b].time_index]) {
           record.decision = ObstacleDecision::Yield;
@@ -395,8 +408,9 @@ PathTimeGraph build_path_time_graph(const LineProjector& projector, const EgoGeo
     if (graph.decisions[j].decision != ObstacleDecision::PassAhead) continue;
     for (std::size_t b = ranges[j].begin; b < ranges[j].end; ++b) {
       if (!extra[b].lower_applies) continue;
-      const double bound = blocked[b].s_hi + extra[b].buffer_m + ego_length;
       const int i = blocked[b].time_index;
+      // A must-clear bound gives way to upper bounds (s_min <= s_max always).
+      const double bound = std::min(blocked[b].s_hi + extra[b].buffer_m + ego_length, graph.s_max[i]);
       if (bound > graph.s_min[i]) {
         graph.s_min[i] = bound;
         graph.s_min_obstacle[i] = static_cast<int>(j);

@@ -75,6 +75,9 @@ enum class DecisionReason {
   HasRightOfWay,     // crossing with the right of way over the ego, which can stop behind
                      // it at full braking
   GivesWay,          // crossing, but it gives way to the ego (RightOfWay::Ego)
+  OverEgo,           // crossing where the ego already is (its footprint will cover the
+                     // ego's body as it stands now): standing is a collision, only
+                     // clearing it helps (PassAhead, must_clear)
 };
 const char* to_string(DecisionReason reason);
 
@@ -97,6 +100,9 @@ struct ObstacleDecisionRecord {
   // every later blocked time bound s. Later than first_blocked_index when the vehicle was
   // first in the corridor behind the ego and came back ahead of it (an overtaker).
   int decision_index = -1;
+  // PassAhead that the closed loop must keep even where it drops pass-ahead lower bounds
+  // (OverEgo); never turned into Yield by a contradiction (s_min is capped instead).
+  bool must_clear = false;
 };
 
 struct PathTimeGraph {
@@ -136,10 +142,16 @@ std::string validate_input(const EgoGeometry& ego, double ego_s_front0, double e
 //   ignored unless it is already in the corridor at the first grid time (and not
 //   waits_at_link). A footprint interval outside [block_from_s, block_to_s] never blocks.
 // The ego cannot drive backwards (every plan's front stays at or beyond ego_s_front0):
-// a footprint whose near end s_lo is behind the ego's front gives no upper bound and is
-// left out of the can-stop-behind tests (a bound below the ego's own position only makes
-// it stand, which helps against nothing behind or beside it), and an obstacle never
-// ahead of the ego's front within the horizon is Ignore, BehindEgo.
+// a footprint wholly behind the ego's front (s_hi <= ego_s_front0) gives no upper bound
+// and is left out of the can-stop-behind tests (a bound below the ego's own position
+// only makes it stand, which helps against nothing behind it or at its side), and an
+// obstacle never reaching past the ego's front within the horizon is Ignore, BehindEgo.
+// A footprint that reaches past the front still bounds s, below the front if the buffer
+// says so: standing lets a car merging in beside the ego clear ahead. A crossing car
+// (not giving way) whose footprint will cover the ego's body as it is now (s_lo <
+// ego_s_front0 < s_hi + ego length) is PassAhead, OverEgo, must_clear: the ego is
+// already in its path (Braunschweig: stopped inside a junction by an unavoidable yield,
+// it was hit by the crossing car with priority).
 // Upper bounds (Follow, Yield): s <= s_lo - buffer at every other blocked time. Lower bounds
 // (PassAhead): s >= s_hi + buffer + ego length while the obstacle crosses (and at its
 // first blocked time); once it runs along the lane behind the ego it is the follower's

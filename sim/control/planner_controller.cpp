@@ -250,7 +250,12 @@ ControlOutput PlannerController::control(const ControlInput& input) {
   // behind it; in SUMO that vehicle yields (right of way, its own car following), and a
   // lower bound that a later obstacle's upper bound contradicts forces a least-violation
   // plan that accelerates into the conflict. Off unless asked for.
-  if (!options_.respect_pass_ahead) in.s_min.assign(in.s_min.size(), -kNlpInfinity);
+  // Kept where the ego must clear a crossing car that would otherwise drive through it
+  // (the ego entered its path: PathTimeGraph OverEgo).
+  if (!options_.respect_pass_ahead)
+    for (size_t i = 0; i < in.s_min.size(); ++i)
+      if (graph.s_min_obstacle[i] < 0 || !graph.decisions[graph.s_min_obstacle[i]].must_clear)
+        in.s_min[i] = -kNlpInfinity;
 
   if (stop_s) {
     for (auto& s_max : in.s_max) s_max = std::min(s_max, std::max(*stop_s, in.start.s));

@@ -491,6 +491,43 @@ TEST(PathTimeGraph, AConflictUnderTheEgosBodyGivesNoBoundBehindItsFront) {
   for (int i = 0; i < kPoints; ++i) EXPECT_TRUE(free_above(g.s_max[i])) << i;
 }
 
+TEST(PathTimeGraph, ACarMergingInBesideTheEgosFrontStillHoldsIt) {
+  // Its footprint reaches past the ego's front (rear 2 m behind it, front 3 m ahead),
+  // half in the corridor, pulling ahead at 3 m/s: the ego waits for it to clear (the
+  // first version of the rule above dropped this bound too: 11 collisions in Braunschweig).
+  const GuideLine line = straight_line(200.0);
+  const double s0 = 60.0;
+  auto merging = along_line(line, "merging", [&](double t) { return s0 + 0.5 + 3.0 * t; },
+                            [](double t) { return constant(1.5, t); });
+  const PathTimeGraph g = build_path_time_graph(line, {}, s0, 0.0, {merging}, grid81());
+  expect_consistent(g);
+  EXPECT_NE(g.decisions[0].decision, ObstacleDecision::Ignore);
+  EXPECT_LT(g.s_max[0], s0);
+  EXPECT_NEAR(g.s_max[0], s0 - 2.0 - kBuffer, 0.05);
+}
+
+TEST(PathTimeGraph, ACrossingCarThatWillDriveThroughTheEgoMustBeCleared) {
+  // The ego stands with its front in the middle of a crossing lane (s in [59.1, 60.9]),
+  // a car with the right of way comes along it: a yield would keep the ego where the car
+  // will be (Braunschweig: an unavoidable yield stopped the ego in a junction and the
+  // crossing car hit it, 11 collision steps). It must clear, and the bound says so.
+  const GuideLine line = straight_line(200.0);
+  PredictedVehicle car = crossing_car("priority", 2.0, 5.0);
+  car.right_of_way = RightOfWay::Obstacle;
+  const PathTimeGraph g = build_path_time_graph(line, {}, 60.0, 0.0, {car}, grid81());
+  expect_consistent(g);
+  EXPECT_EQ(g.decisions[0].decision, ObstacleDecision::PassAhead);
+  EXPECT_EQ(g.decisions[0].reason, DecisionReason::OverEgo);
+  EXPECT_TRUE(g.decisions[0].must_clear);
+  const int k = g.decisions[0].first_blocked_index;
+  EXPECT_NEAR(g.s_min[k], 60.9 + kBuffer + kEgoLength, 0.05);
+  for (int i = 0; i < kPoints; ++i) EXPECT_TRUE(free_above(g.s_max[i])) << i;
+  // 20 m before it at 10 m/s the ego can still stop: it yields, as before.
+  const PathTimeGraph before = build_path_time_graph(line, {}, 40.0, 10.0, {car}, grid81());
+  EXPECT_EQ(before.decisions[0].decision, ObstacleDecision::Yield);
+  EXPECT_FALSE(before.decisions[0].must_clear);
+}
+
 TEST(PathTimeGraph, ACarJustAheadOfTheEgoStillHoldsItWithinTheBuffer) {
   // The rule above is about the ego's own position: a car whose near end is ahead of the
   // ego's front bounds it even where the buffer puts the bound behind that front.
@@ -661,7 +698,7 @@ TEST(PathTimeGraph, RandomTrafficKeepsEveryBoundConsistentWithItsDecisions) {
       // Every upper-bounding obstacle is respected with at least the standstill buffer
       // where it is ahead of the ego's front (the ego cannot get behind one that is not).
       if ((d == ObstacleDecision::Follow || d == ObstacleDecision::Yield) &&
-          b.time_index >= g.decisions[b.obstacle].decision_index && b.s_lo >= s0) {
+          b.time_index >= g.decisions[b.obstacle].decision_index && b.s_hi > s0) {
         EXPECT_LE(g.s_max[b.time_index], b.s_lo - options.standstill_buffer_m + 1e-9);
       }
     }
@@ -675,7 +712,7 @@ TEST(PathTimeGraph, RandomTrafficKeepsEveryBoundConsistentWithItsDecisions) {
       }
     }
     for (const BlockedRegion& b : g.blocked)  // no upper bound from behind the ego's front
-      EXPECT_FALSE(g.s_max_obstacle[b.time_index] == b.obstacle && b.s_lo < s0)
+      EXPECT_FALSE(g.s_max_obstacle[b.time_index] == b.obstacle && b.s_hi <= s0)
           << "vehicle " << b.obstacle << " at " << b.time_index;
     for (int i = 0; i < kPoints; ++i) {
       if (g.s_min_obstacle[i] >= 0) {
@@ -726,6 +763,7 @@ TEST(PathTimeGraph, DecisionNamesAreStable) {
   EXPECT_STREQ(to_string(DecisionReason::Contradictory), "contradictory");
   EXPECT_STREQ(to_string(DecisionReason::HasRightOfWay), "has_right_of_way");
   EXPECT_STREQ(to_string(DecisionReason::GivesWay), "gives_way");
+  EXPECT_STREQ(to_string(DecisionReason::OverEgo), "over_ego");
 }
 
 }  // namespace
