@@ -409,8 +409,12 @@ PathTimeGraph build_path_time_graph(const LineProjector& projector, const EgoGeo
     for (std::size_t b = ranges[j].begin; b < ranges[j].end; ++b) {
       if (!extra[b].lower_applies) continue;
       const int i = blocked[b].time_index;
-      // A must-clear bound gives way to upper bounds (s_min <= s_max always).
-      const double bound = std::min(blocked[b].s_hi + extra[b].buffer_m + ego_length, graph.s_max[i]);
+      // A must-clear bound asks only that the ego be out of the way (its rear past the
+      // footprint): with the buffer too it was often out of reach at junction speeds. It
+      // gives way to upper bounds (s_min <= s_max always).
+      const bool must_clear = graph.decisions[j].must_clear;
+      const double clearance = must_clear ? 0.0 : extra[b].buffer_m;
+      const double bound = std::min(blocked[b].s_hi + clearance + ego_length, graph.s_max[i]);
       if (bound > graph.s_min[i]) {
         graph.s_min[i] = bound;
         graph.s_min_obstacle[i] = static_cast<int>(j);

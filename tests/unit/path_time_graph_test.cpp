@@ -520,7 +520,7 @@ TEST(PathTimeGraph, ACrossingCarThatWillDriveThroughTheEgoMustBeCleared) {
   EXPECT_EQ(g.decisions[0].reason, DecisionReason::OverEgo);
   EXPECT_TRUE(g.decisions[0].must_clear);
   const int k = g.decisions[0].first_blocked_index;
-  EXPECT_NEAR(g.s_min[k], 60.9 + kBuffer + kEgoLength, 0.05);
+  EXPECT_NEAR(g.s_min[k], 60.9 + kEgoLength, 0.05);  // out of its way, no buffer
   for (int i = 0; i < kPoints; ++i) EXPECT_TRUE(free_above(g.s_max[i])) << i;
   // 20 m before it at 10 m/s the ego can still stop: it yields, as before.
   const PathTimeGraph before = build_path_time_graph(line, {}, 40.0, 10.0, {car}, grid81());
