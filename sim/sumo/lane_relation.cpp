@@ -35,9 +35,19 @@ EgoPathLanes make_ego_path_lanes(const std::vector<std::string>& lane_ids, const
   return ego;
 }
 
-void place_ego(EgoPathLanes& ego, const std::string& lane_id, double lane_pos_m, double length_m) {
+void place_ego(EgoPathLanes& ego, const std::string& lane_id, double lane_pos_m, double length_m,
+               const LaneLookup& lanes) {
   const auto it = ego.index_of_lane.find(lane_id);
   ego.ego_index = it != ego.index_of_lane.end() ? it->second : -1;
+  ego.ego_beside = false;
+  if (ego.ego_index < 0 && !lane_id.empty()) {
+    const std::string& edge = lanes(lane_id).edge_id;
+    for (size_t i = 0; i < ego.lane_ids.size() && ego.ego_index < 0; ++i)
+      if (lanes(ego.lane_ids[i]).edge_id == edge) {
+        ego.ego_index = static_cast<int>(i);
+        ego.ego_beside = true;
+      }
+  }
   ego.ego_lane_pos_m = lane_pos_m;
   ego.ego_length_m = length_m;
 }
@@ -79,7 +89,10 @@ bool meets_behind(const EgoPathLanes& ego, const NeighbourLanes& n, const Relati
   const bool earlier = r.ego_lane_index < ego.ego_index;
   const bool same = r.ego_lane_index == ego.ego_index;
   switch (r.relation) {
-    case LaneRelation::Follow: return earlier || (same && n.lane_pos_m < ego.ego_lane_pos_m);
+    case LaneRelation::Follow: {
+      const double its_m = ego.ego_beside ? n.lane_pos_m - n.length_m : n.lane_pos_m;
+      return earlier || (same && its_m < ego.ego_lane_pos_m);
+    }
     case LaneRelation::CutIn:
       return earlier || (same && n.lane_pos_m < ego.ego_lane_pos_m - ego.ego_length_m);
     case LaneRelation::Merge: return earlier || same;  // it enters that lane at its start

@@ -47,12 +47,19 @@ struct EgoPathLanes {
   int ego_index = -1;
   double ego_lane_pos_m = 0.0;
   double ego_length_m = 0.0;
+  // The ego is on another lane of the edge of lane_ids[ego_index] (its guide line runs on
+  // the lane it is to change to): a car there whose rear is behind the ego's front is
+  // beside or behind it, a gap for SUMO's lane-change model, not a leader.
+  bool ego_beside = false;
   bool has(const std::string& lane_id) const { return index_of_lane.count(lane_id) > 0; }
 };
 // Throws std::out_of_range (from `lanes`) for an unknown lane.
 EgoPathLanes make_ego_path_lanes(const std::vector<std::string>& lane_ids, const LaneLookup& lanes);
-// Sets ego_index (the first occurrence of lane_id), ego_lane_pos_m and ego_length_m.
-void place_ego(EgoPathLanes& ego, const std::string& lane_id, double lane_pos_m, double length_m);
+// Sets ego_index (the first occurrence of lane_id; not on the path: the first path lane
+// of its edge, ego_beside), ego_lane_pos_m and ego_length_m. Throws std::out_of_range
+// (from `lanes`) for an unknown lane.
+void place_ego(EgoPathLanes& ego, const std::string& lane_id, double lane_pos_m, double length_m,
+               const LaneLookup& lanes);
 
 // What SUMO says about a neighbour's lanes.
 struct NeighbourLanes {
@@ -63,6 +70,7 @@ struct NeighbourLanes {
   // Lateral offset from its lane's centre, m, positive to the left (SUMO's sign).
   double lateral_offset_m = 0.0;
   double lane_pos_m = 0.0;  // its front's position on lane_id
+  double length_m = 5.0;
 };
 
 struct RelationResult {
@@ -84,7 +92,8 @@ constexpr double kCutInOffsetM = 0.5;
 // its own) -> CutIn; a later lane of its chain on the path -> Merge; one of its internal
 // lanes a foe of an ego internal lane -> Crossing; else None. Then, with the ego placed,
 // Follow, CutIn, Merge and Crossing become Behind when they meet the path behind the
-// ego: Follow on an earlier lane, or on the ego's lane with its front behind the ego's;
+// ego: Follow on an earlier lane, or on the ego's lane with its front behind the ego's
+// (the ego beside its path lane: with its rear behind the ego's front);
 // CutIn into an earlier lane, or into the ego's lane with its front behind the ego's
 // rear; Merge into a lane the ego is on or past; Crossing an ego lane the ego is past.
 RelationResult classify_neighbour(const EgoPathLanes& ego, const NeighbourLanes& neighbour,

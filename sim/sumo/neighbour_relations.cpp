@@ -24,7 +24,11 @@ NeighbourRelations NeighbourRelationAssessor::assess(const WorldSnapshot& world,
     ego_path_ = make_ego_path_lanes(guide.lanes().lane_ids(), lanes);
     have_path_ = true;
   }
-  place_ego(ego_path_, world.ego.lane_id, world.ego.lane_pos_m, world.ego.length_m);
+  try {
+    place_ego(ego_path_, world.ego.lane_id, world.ego.lane_pos_m, world.ego.length_m, lanes);
+  } catch (const std::exception&) {
+    ego_path_.ego_index = -1;  // a lane we cannot look up: nothing is Behind
+  }
   world_ego_lane_ = world.ego.lane_id;
   NeighbourRelations out;
   if (world.neighbours.empty()) return out;
@@ -51,7 +55,7 @@ NeighbourAssessment NeighbourRelationAssessor::assess_one(const NeighbourState& 
                                                           const std::optional<JunctionEntry>& ego_entry) const {
   NeighbourAssessment a;
   const double wanted = predicted_travel_m(n, options_.predictor) + n.length_m + 5.0;
-  NeighbourLanes facts{n.lane_id, {}, n.change_target_lane, n.lateral_offset_m, n.lane_pos_m};
+  NeighbourLanes facts{n.lane_id, {}, n.change_target_lane, n.lateral_offset_m, n.lane_pos_m, n.length_m};
   try {
     a.chain = chain_lanes(n.lane_id, n.continuation_lanes, lanes, n.route_edges_ahead, n.lane_pos_m + wanted);
     facts.chain = a.chain.lane_ids;

@@ -88,7 +88,7 @@ TEST_F(HandBuiltJunction, NoLaneOrAnUnknownLaneIsGeometryOnly) {
 // behind the ego on the lane before it projected ahead of the ego on a kinked guide line,
 // and each waited for the other for 250 s).
 TEST_F(HandBuiltJunction, WhatMeetsThePathBehindTheEgoIsBehind) {
-  place_ego(ego_, ":c_0_0", 3.0, 5.0);  // in the junction
+  place_ego(ego_, ":c_0_0", 3.0, 5.0, lookup());  // in the junction
   EXPECT_EQ(classify({"w_in_0", {"w_in_0", ":c_0_0"}, "", 0.0, 45.0}).relation, LaneRelation::Behind);
   EXPECT_EQ(classify({":c_0_0", {":c_0_0"}, "", 0.0, 1.0}).relation, LaneRelation::Behind);
   EXPECT_EQ(classify({":c_0_0", {":c_0_0"}, "", 0.0, 12.0}).relation, LaneRelation::Follow);
@@ -97,7 +97,7 @@ TEST_F(HandBuiltJunction, WhatMeetsThePathBehindTheEgoIsBehind) {
   EXPECT_EQ(classify({"s_in_0", {"s_in_0", ":c_1_0", "n_out_0"}, "", 0.0, 40.0}).relation, LaneRelation::Crossing);
   EXPECT_EQ(classify({"s_in_0", {"s_in_0", ":c_2_0", "e_out_0"}, "", 0.0, 40.0}).relation, LaneRelation::Merge);
 
-  place_ego(ego_, "e_out_0", 20.0, 5.0);  // past the junction
+  place_ego(ego_, "e_out_0", 20.0, 5.0, lookup());  // past the junction
   EXPECT_EQ(classify({"s_in_0", {"s_in_0", ":c_1_0", "n_out_0"}, "", 0.0, 40.0}).relation, LaneRelation::Behind);
   EXPECT_EQ(classify({"s_in_0", {"s_in_0", ":c_2_0", "e_out_0"}, "", 0.0, 40.0}).relation, LaneRelation::Behind);
   // Changing into the ego's lane: behind its rear, or alongside and ahead (a cut-in).
@@ -105,14 +105,23 @@ TEST_F(HandBuiltJunction, WhatMeetsThePathBehindTheEgoIsBehind) {
   EXPECT_EQ(classify({"e_out_1", {"e_out_1"}, "e_out_0", 0.0, 18.0}).relation, LaneRelation::CutIn);
   EXPECT_EQ(classify({"e_out_0", {"e_out_0"}, "", 0.0, 25.0}).relation, LaneRelation::Follow);
 
-  place_ego(ego_, "e_out_1", 20.0, 5.0);  // not on its path (changing lanes): no Behind
+  // Beside its path lane (its guide line runs on e_out_0, the lane it is to change to):
+  // a car there whose rear is behind the ego's front is beside or behind it (SUMO's
+  // lane-change model waits for the gap); one wholly ahead is its leader. (osm-town sport,
+  // study at c349dc9: 8.2 s stalled beside a car alongside in the lane to change to.)
+  place_ego(ego_, "e_out_1", 20.0, 5.0, lookup());
+  EXPECT_EQ(classify({"e_out_0", {"e_out_0"}, "", 0.0, 24.0, 5.0}).relation, LaneRelation::Behind);
+  EXPECT_EQ(classify({"e_out_0", {"e_out_0"}, "", 0.0, 27.0, 5.0}).relation, LaneRelation::Follow);
+  EXPECT_EQ(classify({"w_in_0", {"w_in_0", ":c_0_0"}, "", 0.0, 45.0}).relation, LaneRelation::Behind);
+  // On a road that is not on its path at all: nothing is Behind.
+  place_ego(ego_, "bridge_0", 20.0, 5.0, lookup());
   EXPECT_EQ(classify({"w_in_0", {"w_in_0", ":c_0_0"}, "", 0.0, 45.0}).relation, LaneRelation::Follow);
 }
 
 TEST_F(HandBuiltJunction, ALaneThePathPassesAgainAheadIsNotBehind) {
   // A loop: the path comes back to w_in_0 after e_out_0.
   ego_ = make_ego_path_lanes({"w_in_0", ":c_0_0", "e_out_0", "w_in_0"}, lookup());
-  place_ego(ego_, "e_out_0", 20.0, 5.0);
+  place_ego(ego_, "e_out_0", 20.0, 5.0, lookup());
   EXPECT_EQ(classify({"w_in_0", {"w_in_0"}, "", 0.0, 10.0}).relation, LaneRelation::Follow);
   EXPECT_EQ(classify({":c_0_0", {":c_0_0"}, "", 0.0, 10.0}).relation, LaneRelation::Behind);
 }
@@ -122,9 +131,9 @@ TEST_F(HandBuiltJunction, ACrossingOfTheLaneTheEgoIsOnIsNotBehindWhereItAlsoCros
   // the crossing lane: on the second, the ego is still in the conflict.
   add(":c_5_0", ":c_5", {":c_1_0"});
   ego_ = make_ego_path_lanes({"w_in_0", ":c_0_0", ":c_5_0", "e_out_0"}, lookup());
-  place_ego(ego_, ":c_5_0", 2.0, 5.0);
+  place_ego(ego_, ":c_5_0", 2.0, 5.0, lookup());
   EXPECT_EQ(classify({"s_in_0", {"s_in_0", ":c_1_0", "n_out_0"}, "", 0.0, 40.0}).relation, LaneRelation::Crossing);
-  place_ego(ego_, "e_out_0", 20.0, 5.0);
+  place_ego(ego_, "e_out_0", 20.0, 5.0, lookup());
   EXPECT_EQ(classify({"s_in_0", {"s_in_0", ":c_1_0", "n_out_0"}, "", 0.0, 40.0}).relation, LaneRelation::Behind);
 }
 
