@@ -14,6 +14,7 @@ const char* to_string(LaneRelation relation) {
     case LaneRelation::Crossing: return "crossing";
     case LaneRelation::CutIn: return "cut_in";
     case LaneRelation::Behind: return "behind";
+    case LaneRelation::Beside: return "beside";
     case LaneRelation::GeometryOnly: return "geometry_only";
   }
   return "unknown";
@@ -89,10 +90,7 @@ bool meets_behind(const EgoPathLanes& ego, const NeighbourLanes& n, const Relati
   const bool earlier = r.ego_lane_index < ego.ego_index;
   const bool same = r.ego_lane_index == ego.ego_index;
   switch (r.relation) {
-    case LaneRelation::Follow: {
-      const double its_m = ego.ego_beside ? n.lane_pos_m - n.length_m : n.lane_pos_m;
-      return earlier || (same && its_m < ego.ego_lane_pos_m);
-    }
+    case LaneRelation::Follow: return earlier || (same && n.lane_pos_m < ego.ego_lane_pos_m);
     case LaneRelation::CutIn:
       return earlier || (same && n.lane_pos_m < ego.ego_lane_pos_m - ego.ego_length_m);
     case LaneRelation::Merge: return earlier || same;  // it enters that lane at its start
@@ -138,7 +136,11 @@ RelationResult classify_neighbour(const EgoPathLanes& ego, const NeighbourLanes&
     return out;
   }
   RelationResult out = classify_by_topology(ego, n);
-  if (meets_behind(ego, n, out)) out.relation = LaneRelation::Behind;
+  const bool on_beside_lane = ego.ego_beside && out.relation == LaneRelation::Follow && out.ego_lane_index == ego.ego_index;
+  if (on_beside_lane)
+    out.relation = LaneRelation::Beside;
+  else if (meets_behind(ego, n, out))
+    out.relation = LaneRelation::Behind;
   return out;
 }
 

@@ -26,6 +26,12 @@ enum class LaneRelation {
   // the ego's plan, wherever its footprint projects (a guide line's kink can put a car
   // that waits behind the ego ahead of it on the line, and the two wait for each other).
   Behind,
+  // On the path lane of the ego's own edge while the ego drives another lane of that
+  // edge (its guide line runs on the lane it is to change to): ahead of the ego or not,
+  // SUMO's lane-change model finds the gap and SUMO's safe speed keeps the ego behind
+  // its own lane's leader; waiting for a car in the other lane stalled the ego where
+  // SUMO's driver drives on (osm-town comfort: 78 s to the end of the run).
+  Beside,
   // SUMO reports no lane for it (or one we cannot look up): geometry is the only evidence,
   // so its footprint is intersected with the guide line everywhere, as before topology.
   GeometryOnly,
@@ -48,8 +54,8 @@ struct EgoPathLanes {
   double ego_lane_pos_m = 0.0;
   double ego_length_m = 0.0;
   // The ego is on another lane of the edge of lane_ids[ego_index] (its guide line runs on
-  // the lane it is to change to): a car there whose rear is behind the ego's front is
-  // beside or behind it, a gap for SUMO's lane-change model, not a leader.
+  // the lane it is to change to): a car on that path lane is Beside, or Behind when on
+  // an earlier path lane.
   bool ego_beside = false;
   bool has(const std::string& lane_id) const { return index_of_lane.count(lane_id) > 0; }
 };
@@ -93,7 +99,7 @@ constexpr double kCutInOffsetM = 0.5;
 // lanes a foe of an ego internal lane -> Crossing; else None. Then, with the ego placed,
 // Follow, CutIn, Merge and Crossing become Behind when they meet the path behind the
 // ego: Follow on an earlier lane, or on the ego's lane with its front behind the ego's
-// (the ego beside its path lane: with its rear behind the ego's front);
+// (the ego beside its path lane: on that lane, Beside);
 // CutIn into an earlier lane, or into the ego's lane with its front behind the ego's
 // rear; Merge into a lane the ego is on or past; Crossing an ego lane the ego is past.
 RelationResult classify_neighbour(const EgoPathLanes& ego, const NeighbourLanes& neighbour,

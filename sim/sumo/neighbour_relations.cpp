@@ -68,6 +68,7 @@ NeighbourAssessment NeighbourRelationAssessor::assess_one(const NeighbourState& 
   switch (a.lanes.relation) {
     case LaneRelation::None:
     case LaneRelation::Behind:
+    case LaneRelation::Beside:
     case LaneRelation::GeometryOnly: return a;
     case LaneRelation::CutIn: {
       // Predicted along the lane it moves into, from the same lane position.

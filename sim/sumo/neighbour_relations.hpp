@@ -33,8 +33,11 @@ struct NeighbourAssessment {
   // zone of the foe internal lanes; a merging car from the junction on).
   double block_from_s = -std::numeric_limits<double>::infinity();
   double block_to_s = std::numeric_limits<double>::infinity();
-  // Predicted at all: None (another road) and Behind (never bounds the ego) are not.
-  bool relevant() const { return lanes.relation != LaneRelation::None && lanes.relation != LaneRelation::Behind; }
+  // Predicted at all: None (another road), Behind and Beside (never bound the ego) are not.
+  bool relevant() const {
+    return lanes.relation != LaneRelation::None && lanes.relation != LaneRelation::Behind &&
+           lanes.relation != LaneRelation::Beside;
+  }
 };
 
 struct NeighbourRelations {

@@ -106,12 +106,13 @@ TEST_F(HandBuiltJunction, WhatMeetsThePathBehindTheEgoIsBehind) {
   EXPECT_EQ(classify({"e_out_0", {"e_out_0"}, "", 0.0, 25.0}).relation, LaneRelation::Follow);
 
   // Beside its path lane (its guide line runs on e_out_0, the lane it is to change to):
-  // a car there whose rear is behind the ego's front is beside or behind it (SUMO's
-  // lane-change model waits for the gap); one wholly ahead is its leader. (osm-town sport,
-  // study at c349dc9: 8.2 s stalled beside a car alongside in the lane to change to.)
+  // a car on that lane, alongside or ahead, is Beside (SUMO's lane-change model finds the
+  // gap; osm-town sport, study at c349dc9: 8.2 s stalled beside a car alongside in the
+  // lane to change to; osm-town comfort 78 s behind one 4 m ahead in it); one on a later
+  // path lane is still followed, one on an earlier one is Behind.
   place_ego(ego_, "e_out_1", 20.0, 5.0, lookup());
-  EXPECT_EQ(classify({"e_out_0", {"e_out_0"}, "", 0.0, 24.0, 5.0}).relation, LaneRelation::Behind);
-  EXPECT_EQ(classify({"e_out_0", {"e_out_0"}, "", 0.0, 27.0, 5.0}).relation, LaneRelation::Follow);
+  EXPECT_EQ(classify({"e_out_0", {"e_out_0"}, "", 0.0, 24.0, 5.0}).relation, LaneRelation::Beside);
+  EXPECT_EQ(classify({"e_out_0", {"e_out_0"}, "", 0.0, 27.0, 5.0}).relation, LaneRelation::Beside);
   EXPECT_EQ(classify({"w_in_0", {"w_in_0", ":c_0_0"}, "", 0.0, 45.0}).relation, LaneRelation::Behind);
   // On a road that is not on its path at all: nothing is Behind.
   place_ego(ego_, "bridge_0", 20.0, 5.0, lookup());
