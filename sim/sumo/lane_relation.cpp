@@ -14,6 +14,7 @@ const char* to_string(LaneRelation relation) {
     case LaneRelation::Crossing: return "crossing";
     case LaneRelation::CutIn: return "cut_in";
     case LaneRelation::Behind: return "behind";
+    case LaneRelation::Beside: return "beside";
     case LaneRelation::GeometryOnly: return "geometry_only";
   }
   return "unknown";
@@ -35,9 +36,19 @@ EgoPathLanes make_ego_path_lanes(const std::vector<std::string>& lane_ids, const
   return ego;
 }
 
-void place_ego(EgoPathLanes& ego, const std::string& lane_id, double lane_pos_m, double length_m) {
+void place_ego(EgoPathLanes& ego, const std::string& lane_id, double lane_pos_m, double length_m,
+               const LaneLookup& lanes) {
   const auto it = ego.index_of_lane.find(lane_id);
   ego.ego_index = it != ego.index_of_lane.end() ? it->second : -1;
+  ego.ego_beside = false;
+  if (ego.ego_index < 0 && !lane_id.empty()) {
+    const std::string& edge = lanes(lane_id).edge_id;
+    for (size_t i = 0; i < ego.lane_ids.size() && ego.ego_index < 0; ++i)
+      if (lanes(ego.lane_ids[i]).edge_id == edge) {
+        ego.ego_index = static_cast<int>(i);
+        ego.ego_beside = true;
+      }
+  }
   ego.ego_lane_pos_m = lane_pos_m;
   ego.ego_length_m = length_m;
 }
@@ -125,7 +136,11 @@ RelationResult classify_neighbour(const EgoPathLanes& ego, const NeighbourLanes&
     return out;
   }
   RelationResult out = classify_by_topology(ego, n);
-  if (meets_behind(ego, n, out)) out.relation = LaneRelation::Behind;
+  const bool on_beside_lane = ego.ego_beside && out.relation == LaneRelation::Follow && out.ego_lane_index == ego.ego_index;
+  if (on_beside_lane)
+    out.relation = LaneRelation::Beside;
+  else if (meets_behind(ego, n, out))
+    out.relation = LaneRelation::Behind;
   return out;
 }
 

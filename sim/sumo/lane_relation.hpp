@@ -26,6 +26,12 @@ enum class LaneRelation {
   // the ego's plan, wherever its footprint projects (a guide line's kink can put a car
   // that waits behind the ego ahead of it on the line, and the two wait for each other).
   Behind,
+  // On the path lane of the ego's own edge while the ego drives another lane of that
+  // edge (its guide line runs on the lane it is to change to): ahead of the ego or not,
+  // SUMO's lane-change model finds the gap and SUMO's safe speed keeps the ego behind
+  // its own lane's leader; waiting for a car in the other lane stalled the ego where
+  // SUMO's driver drives on (osm-town comfort: 78 s to the end of the run).
+  Beside,
   // SUMO reports no lane for it (or one we cannot look up): geometry is the only evidence,
   // so its footprint is intersected with the guide line everywhere, as before topology.
   GeometryOnly,
@@ -47,12 +53,19 @@ struct EgoPathLanes {
   int ego_index = -1;
   double ego_lane_pos_m = 0.0;
   double ego_length_m = 0.0;
+  // The ego is on another lane of the edge of lane_ids[ego_index] (its guide line runs on
+  // the lane it is to change to): a car on that path lane is Beside, or Behind when on
+  // an earlier path lane.
+  bool ego_beside = false;
   bool has(const std::string& lane_id) const { return index_of_lane.count(lane_id) > 0; }
 };
 // Throws std::out_of_range (from `lanes`) for an unknown lane.
 EgoPathLanes make_ego_path_lanes(const std::vector<std::string>& lane_ids, const LaneLookup& lanes);
-// Sets ego_index (the first occurrence of lane_id), ego_lane_pos_m and ego_length_m.
-void place_ego(EgoPathLanes& ego, const std::string& lane_id, double lane_pos_m, double length_m);
+// Sets ego_index (the first occurrence of lane_id; not on the path: the first path lane
+// of its edge, ego_beside), ego_lane_pos_m and ego_length_m. Throws std::out_of_range
+// (from `lanes`) for an unknown lane.
+void place_ego(EgoPathLanes& ego, const std::string& lane_id, double lane_pos_m, double length_m,
+               const LaneLookup& lanes);
 
 // What SUMO says about a neighbour's lanes.
 struct NeighbourLanes {
@@ -63,6 +76,7 @@ struct NeighbourLanes {
   // Lateral offset from its lane's centre, m, positive to the left (SUMO's sign).
   double lateral_offset_m = 0.0;
   double lane_pos_m = 0.0;  // its front's position on lane_id
+  double length_m = 5.0;
 };
 
 struct RelationResult {
@@ -84,7 +98,8 @@ constexpr double kCutInOffsetM = 0.5;
 // its own) -> CutIn; a later lane of its chain on the path -> Merge; one of its internal
 // lanes a foe of an ego internal lane -> Crossing; else None. Then, with the ego placed,
 // Follow, CutIn, Merge and Crossing become Behind when they meet the path behind the
-// ego: Follow on an earlier lane, or on the ego's lane with its front behind the ego's;
+// ego: Follow on an earlier lane, or on the ego's lane with its front behind the ego's
+// (the ego beside its path lane: on that lane, Beside);
 // CutIn into an earlier lane, or into the ego's lane with its front behind the ego's
 // rear; Merge into a lane the ego is on or past; Crossing an ego lane the ego is past.
 RelationResult classify_neighbour(const EgoPathLanes& ego, const NeighbourLanes& neighbour,
