@@ -38,77 +38,49 @@ void report(benchmark::State& state, const PlanResult& r, Rung expected) {
   state.counters["total_ms"] = r.total_ms;
 }
 
-void BM_IpoptCold(benchmark::State& state) {
-  const auto in = paper_input(static_cast<int>(state.range(0)));
-  SpeedPlanner planner(fixtures::smoothed_uturn());
-  PlanResult r;
-  for (auto _ : state) {
-    r = planner.plan(in);
-    benchmark::DoNotOptimize(r.objective);
-  }
-  report(state, r, Rung::Ipopt);
-}
-BENCHMARK(BM_IpoptCold)->Arg(41)->Arg(81)->Arg(181)->Arg(361)->Unit(benchmark::kMillisecond);
-
-// The sport preset rides its acceleration and jerk bounds: more active constraints,
-// more interior-point iterations (the paper's sport run is 15 s: 151 points).
-void BM_IpoptColdSport(benchmark::State& state) {
-  auto in = paper_input(static_cast<int>(state.range(0)));
-  in.weights = preset_weights(SpeedPreset::Sport);
-  SpeedPlanner planner(fixtures::smoothed_uturn());
-  PlanResult r;
-  for (auto _ : state) {
-    r = planner.plan(in);
-    benchmark::DoNotOptimize(r.objective);
-  }
-  report(state, r, Rung::Ipopt);
-}
-BENCHMARK(BM_IpoptColdSport)->Arg(81)->Arg(151)->Unit(benchmark::kMillisecond);
-
 SpeedPlannerSettings stagewise_first() {
   SpeedPlannerSettings s;
   s.use_stagewise = true;
   return s;
 }
 
-void BM_StagewiseCold(benchmark::State& state) {
-  const auto in = paper_input(static_cast<int>(state.range(0)));
-  SpeedPlanner planner(fixtures::smoothed_uturn(), stagewise_first());
-  PlanResult r;
-  for (auto _ : state) {
-    r = planner.plan(in);
-    benchmark::DoNotOptimize(r.objective);
-  }
-  report(state, r, Rung::Stagewise);
-}
-BENCHMARK(BM_StagewiseCold)->Arg(41)->Arg(81)->Arg(181)->Arg(361)->Unit(benchmark::kMillisecond);
-
-void BM_StagewiseColdSport(benchmark::State& state) {
+// One cold plan of the paper's U-turn per iteration; the first rung must give it.
+void cold_plan(benchmark::State& state, SpeedPreset preset, const SpeedPlannerSettings& settings, Rung expected) {
   auto in = paper_input(static_cast<int>(state.range(0)));
-  in.weights = preset_weights(SpeedPreset::Sport);
-  SpeedPlanner planner(fixtures::smoothed_uturn(), stagewise_first());
-  PlanResult r;
-  for (auto _ : state) {
-    r = planner.plan(in);
-    benchmark::DoNotOptimize(r.objective);
-  }
-  report(state, r, Rung::Stagewise);
-}
-BENCHMARK(BM_StagewiseColdSport)->Arg(81)->Arg(151)->Unit(benchmark::kMillisecond);
-
-void BM_SlsqpCold(benchmark::State& state) {
-  const auto in = paper_input(static_cast<int>(state.range(0)));
-  SpeedPlannerSettings settings;
-  settings.use_ipopt = false;
-  settings.slsqp.max_time_s = 60.0;
-  settings.slsqp.max_evaluations = 2000;
+  in.weights = preset_weights(preset);
   SpeedPlanner planner(fixtures::smoothed_uturn(), settings);
   PlanResult r;
   for (auto _ : state) {
     r = planner.plan(in);
     benchmark::DoNotOptimize(r.objective);
   }
-  report(state, r, Rung::Slsqp);
+  report(state, r, expected);
+}
+
+void BM_IpoptCold(benchmark::State& state) { cold_plan(state, SpeedPreset::Comfort, {}, Rung::Ipopt); }
+BENCHMARK(BM_IpoptCold)->Arg(41)->Arg(81)->Arg(181)->Arg(361)->Unit(benchmark::kMillisecond);
+
+// The sport preset rides its acceleration and jerk bounds: more active constraints,
+// more interior-point iterations (the paper's sport run is 15 s: 151 points).
+void BM_IpoptColdSport(benchmark::State& state) { cold_plan(state, SpeedPreset::Sport, {}, Rung::Ipopt); }
+BENCHMARK(BM_IpoptColdSport)->Arg(81)->Arg(151)->Unit(benchmark::kMillisecond);
+
+void BM_StagewiseCold(benchmark::State& state) {
+  cold_plan(state, SpeedPreset::Comfort, stagewise_first(), Rung::Stagewise);
+}
+BENCHMARK(BM_StagewiseCold)->Arg(41)->Arg(81)->Arg(181)->Arg(361)->Unit(benchmark::kMillisecond);
+
+void BM_StagewiseColdSport(benchmark::State& state) {
+  cold_plan(state, SpeedPreset::Sport, stagewise_first(), Rung::Stagewise);
+}
+BENCHMARK(BM_StagewiseColdSport)->Arg(81)->Arg(151)->Unit(benchmark::kMillisecond);
+
+void BM_SlsqpCold(benchmark::State& state) {
+  SpeedPlannerSettings settings;
+  settings.use_ipopt = false;
+  settings.slsqp.max_time_s = 60.0;
+  settings.slsqp.max_evaluations = 2000;
+  cold_plan(state, SpeedPreset::Comfort, settings, Rung::Slsqp);
 }
 BENCHMARK(BM_SlsqpCold)->Arg(41)->Arg(81)->Arg(181)->Arg(361)->Unit(benchmark::kMillisecond);
 
