@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -83,5 +84,33 @@ void BM_StagewiseVsIpopt(benchmark::State& state) {
   state.counters["soft_compared"] = soft.compared;
 }
 BENCHMARK(BM_StagewiseVsIpopt)->Arg(200)->Arg(10000)->Iterations(1)->Unit(benchmark::kSecond);
+
+// Not a statistic: the iterations of one random case, for a failure the comparison listed:
+//   STAGEWISE_TRACE_SEED=k [STAGEWISE_TRACE_IPOPT=1] stagewise_compare_bench --benchmark_filter=Trace
+void BM_StagewiseTrace(benchmark::State& state) {
+  const char* seed = std::getenv("STAGEWISE_TRACE_SEED");
+  if (!seed) {
+    state.SkipWithError("set STAGEWISE_TRACE_SEED");
+    return;
+  }
+  const auto c = test_problems::random_case(std::stoull(seed));
+  const SpeedProblem problem(c.definition);
+  auto settings = test_problems::tight_stagewise(problem.definition().soft);
+  settings.on_iteration = [](const StagewiseIteration& it) {
+    std::printf("%3d mu %.1e err %.2e alpha %.2e/%.2e dw %.1e nu %.1e f %.10g theta %.2e\n", it.iteration, it.mu,
+                it.error, it.alpha, it.alpha_max, it.delta_w, it.nu, it.objective, it.infeasibility);
+  };
+  for (auto _ : state) {
+    const auto r = solve_stagewise(problem, settings);
+    std::printf("%s: %s after %d iterations, f %.10g\n", c.describe.c_str(), r.status.c_str(), r.iterations,
+                r.objective);
+    if (std::getenv("STAGEWISE_TRACE_IPOPT")) {  // Ipopt's own iteration output, for comparison
+      auto ipopt = test_problems::reference_ipopt();
+      ipopt.print_level = 5;
+      solve_ipopt(problem, ipopt);
+    }
+  }
+}
+BENCHMARK(BM_StagewiseTrace)->Iterations(1);
 
 }  // namespace

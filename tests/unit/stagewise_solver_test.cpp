@@ -7,7 +7,6 @@
 #include <atomic>
 #include <cmath>
 #include <new>
-#include <cstdlib>
 #include <random>
 #include <thread>
 
@@ -217,23 +216,3 @@ TEST(StagewiseSolver, ThreadsGiveBitwiseTheSerialResults) {
 
 }  // namespace
 }  // namespace inlane
-
-// Not a check: STAGEWISE_TRACE_SEED=k prints the iterations on random case k.
-TEST(StagewiseSolver, TraceOnRequest) {
-  const char* seed = std::getenv("STAGEWISE_TRACE_SEED");
-  if (!seed) GTEST_SKIP() << "set STAGEWISE_TRACE_SEED";
-  const auto c = inlane::test_problems::random_case(std::stoull(seed));
-  const inlane::SpeedProblem problem(c.definition);
-  auto settings = inlane::test_problems::tight_stagewise(problem.definition().soft);
-  settings.on_iteration = [](const inlane::StagewiseIteration& it) {
-    std::printf("%3d mu %.1e err %.2e alpha %.2e/%.2e dw %.1e nu %.1e f %.10g theta %.2e\n", it.iteration, it.mu,
-                it.error, it.alpha, it.alpha_max, it.delta_w, it.nu, it.objective, it.infeasibility);
-  };
-  const auto r = inlane::solve_stagewise(problem, settings);
-  std::printf("%s: %s after %d iterations, f %.10g\n", c.describe.c_str(), r.status.c_str(), r.iterations, r.objective);
-  if (std::getenv("STAGEWISE_TRACE_IPOPT")) {  // Ipopt's own iteration output, for comparison
-    auto ipopt = inlane::test_problems::reference_ipopt();
-    ipopt.print_level = 5;
-    inlane::solve_ipopt(problem, ipopt);
-  }
-}
