@@ -5,6 +5,8 @@
 #include <memory>
 #include <string>
 
+#include "planner/geometry/knots.hpp"
+#include "planner/smoothing/guide_line_smoother.hpp"
 #include "planner/speed/speed_limits.hpp"
 #include "sim/control/controller.hpp"
 #include "sim/control/guide_line_tracker.hpp"
@@ -47,8 +49,11 @@ struct ClosedLoopOptions {
   const volatile std::sig_atomic_t* stop_requested = nullptr;
 };
 
-// The guide-line builder both controllers share (Phase I on the lanes ahead).
+// The guide-line builder both controllers share (Phase I on the lanes ahead), and the
+// knot and smoother settings it runs with (phase_one_bench reports on the same).
 GuideLineBuilder phase_one_builder(const PhaseOneOptions& options = {});
+KnotSettings phase_one_knot_settings(const PhaseOneOptions& options = {});
+SmootherSettings phase_one_smoother_settings(const PhaseOneOptions& options = {});
 
 // Runs to the end and writes DIR/steps.csv (as it goes), DIR/summary.json and the
 // report files (run_artifacts.hpp). summary.json is first written as complete=false

@@ -7,20 +7,28 @@
 
 namespace inlane::sim {
 
+KnotSettings phase_one_knot_settings(const PhaseOneOptions& options) {
+  KnotSettings knots;
+  knots.spacing_m = options.knot_spacing_m;
+  knots.max_turn_per_knot_rad = options.knot_max_turn_rad;
+  knots.min_spacing_m = options.knot_min_spacing_m;
+  knots.round_coarse_arcs = true;
+  return knots;
+}
+
+SmootherSettings phase_one_smoother_settings(const PhaseOneOptions& options) {
+  SmootherSettings settings;
+  settings.max_deviation_m = options.max_deviation_m;
+  // The banded interior point first (Ipopt's algorithm, a banded factorisation instead of
+  // MUMPS: phase_one_bench), Ipopt behind it when it fails.
+  settings.solver = SmootherSolver::Stagewise;
+  return settings;
+}
+
 GuideLineBuilder phase_one_builder(const PhaseOneOptions& options) {
-  return [options](const std::vector<Point2>& polyline, const std::optional<SmootherStartPose>& start) {
-    KnotSettings knot_settings;
-    knot_settings.spacing_m = options.knot_spacing_m;
-    knot_settings.max_turn_per_knot_rad = options.knot_max_turn_rad;
-    knot_settings.min_spacing_m = options.knot_min_spacing_m;
-    knot_settings.round_coarse_arcs = true;
-    const std::vector<Point2> knots = prepare_knots(polyline, knot_settings);
-    SmootherSettings settings;
-    settings.max_deviation_m = options.max_deviation_m;
-    // The banded interior point first (Ipopt's algorithm, a banded factorisation instead of
-    // MUMPS: phase_one_bench), Ipopt behind it when it fails.
-    settings.solver = SmootherSolver::Stagewise;
-    const SmoothResult result = smooth_guide_line(knots, settings, start);
+  return [knot_settings = phase_one_knot_settings(options), settings = phase_one_smoother_settings(options)](
+             const std::vector<Point2>& polyline, const std::optional<SmootherStartPose>& start) {
+    const SmoothResult result = smooth_guide_line(prepare_knots(polyline, knot_settings), settings, start);
     // NotConverged still gives the least-violating line (flagged by the smoother); only
     // an input the smoother refuses leaves us without a line.
     if (result.status == SmoothStatus::ErrorInvalidInput || result.line.empty())

@@ -50,25 +50,17 @@ Rebuild rebuild_from(const inlane::GuideLine& line, const std::vector<Point2>& l
 }
 
 void report(benchmark::State& state, const std::vector<Point2>& polyline) {
-  inlane::KnotSettings knots;
-  knots.spacing_m = inlane::sim::PhaseOneOptions{}.knot_spacing_m;
-  state.counters["knots"] = static_cast<double>(inlane::prepare_knots(polyline, knots).size());
+  const auto knots = inlane::prepare_knots(polyline, inlane::sim::phase_one_knot_settings());
+  state.counters["knots"] = static_cast<double>(knots.size());
   state.counters["lanes_m"] = inlane::polyline_length(polyline);
 }
 
-// The builder's smoother run once more, with phase_one_builder.cpp's settings copied
-// (keep in step), for its iterations and the solver that gave the line (2: Ipopt).
+// The builder's smoother run once more with its own settings, for its iterations and
+// the solver that gave the line (2: Ipopt).
 void report_solve(benchmark::State& state, const std::vector<Point2>& polyline,
                   const std::optional<inlane::SmootherStartPose>& start) {
-  const inlane::sim::PhaseOneOptions options;
-  inlane::KnotSettings knots;
-  knots.spacing_m = options.knot_spacing_m;
-  knots.max_turn_per_knot_rad = options.knot_max_turn_rad;
-  knots.min_spacing_m = options.knot_min_spacing_m;
-  knots.round_coarse_arcs = true;
-  inlane::SmootherSettings settings;
-  settings.max_deviation_m = options.max_deviation_m;
-  settings.solver = inlane::SmootherSolver::Stagewise;
+  const auto knots = inlane::sim::phase_one_knot_settings();
+  const auto settings = inlane::sim::phase_one_smoother_settings();
   const inlane::SmoothResult result = inlane::smooth_guide_line(inlane::prepare_knots(polyline, knots), settings, start);
   state.counters["iterations"] = result.iterations;
   state.counters["stagewise"] = result.solver == inlane::SolverKind::Stagewise ? 1.0 : 2.0;
