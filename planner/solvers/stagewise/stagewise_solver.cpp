@@ -159,12 +159,52 @@ bool finite_point(const std::vector<double>& v) {
 
 }  // namespace
 
+namespace {
+
+// Why the iteration ends at this point, or nullptr to go on (Ipopt's tests and names);
+// success tells whether the point counts as a solution.
+const char* stop_reason(const StagewiseWork& w, double error, bool feasible, int iter, int& acceptable,
+                        std::chrono::steady_clock::time_point t0, bool& success) {
+  success = false;
+  if (error <= w.set.tolerance && feasible) {
+    success = true;
+    return "Solve_Succeeded";
+  }
+  acceptable = error <= w.set.acceptable_tolerance && feasible ? acceptable + 1 : 0;
+  if (w.set.acceptable_iterations > 0 && acceptable >= w.set.acceptable_iterations) {
+    success = true;
+    return "Solved_To_Acceptable_Level";
+  }
+  if (iter >= w.set.max_iterations) return "Maximum_Iterations_Exceeded";
+  if (w.set.max_wall_ms > 0.0 && elapsed_ms(t0) > w.set.max_wall_ms) return "Maximum_WallTime_Exceeded";
+  return nullptr;
+}
+
+void report_iteration(StagewiseWork& w, int iter, double error, double alpha, double tau) {
+  StagewiseIteration log{iter, w.mu, error, alpha, w.max_step_primal(tau), w.delta_w_last, w.nu, w.f, 0.0};
+  log.infeasibility = w.infeasibility(w.g.data(), w.it.s.data());
+  w.set.on_iteration(log);
+}
+
+// The iterate in the caller's units (multipliers of the unscaled objective).
+void fill_result(const StagewiseWork& w, SolveResult& result) {
+  result.x = w.it.x;
+  result.lambda = w.it.y;
+  result.z_lower = w.it.zl;
+  result.z_upper = w.it.zu;
+  for (auto* v : {&result.lambda, &result.z_lower, &result.z_upper})
+    for (double& value : *v) value /= w.obj_scale;
+  result.objective = w.nlp.objective(w.it.x.data());
+  result.max_violation = max_violation(w.nlp, result.x);
+}
+
+}  // namespace
+
 SolveResult StagewiseSolver::solve(const SolveResult* warm_start) {
   StagewiseWork& w = *w_;
   const auto t0 = std::chrono::steady_clock::now();
   SolveResult result;
   result.solver = SolverKind::Stagewise;
-  result.status = "Maximum_Iterations_Exceeded";
   w.initialise(warm_start);
   w.factorizations = 0;
   int iter = 0, acceptable = 0;
@@ -176,20 +216,8 @@ SolveResult StagewiseSolver::solve(const SolveResult* warm_start) {
     }
     const double error = w.kkt_error(0.0);
     const bool feasible = max_residual(w) <= w.set.constraint_violation_tolerance;
-    if (error <= w.set.tolerance && feasible) {
-      result.success = true;
-      result.status = "Solve_Succeeded";
-      break;
-    }
-    acceptable = error <= w.set.acceptable_tolerance && feasible ? acceptable + 1 : 0;
-    if (w.set.acceptable_iterations > 0 && acceptable >= w.set.acceptable_iterations) {
-      result.success = true;
-      result.status = "Solved_To_Acceptable_Level";
-      break;
-    }
-    if (iter >= w.set.max_iterations) break;
-    if (w.set.max_wall_ms > 0.0 && elapsed_ms(t0) > w.set.max_wall_ms) {
-      result.status = "Maximum_WallTime_Exceeded";
+    if (const char* reason = stop_reason(w, error, feasible, iter, acceptable, t0, result.success)) {
+      result.status = reason;
       break;
     }
     w.update_mu();
@@ -200,8 +228,8 @@ SolveResult StagewiseSolver::solve(const SolveResult* warm_start) {
     w.constraint_residuals();
     w.direction();
     const double tau = std::max(0.99, 1.0 - w.mu);
-    double alpha = w.set.filter ? w.filter_line_search(w.max_step_primal(tau), tau)
-                                : line_search(w, w.max_step_primal(tau), tau);
+    const double alpha = w.set.filter ? w.filter_line_search(w.max_step_primal(tau), tau)
+                                      : line_search(w, w.max_step_primal(tau), tau);
     if (alpha == 0.0 && !w.monotone) {  // adaptive barrier lost: go on monotone from here
       w.monotone = true;
       continue;
@@ -210,22 +238,11 @@ SolveResult StagewiseSolver::solve(const SolveResult* warm_start) {
       result.status = "Line_Search_Failed";
       break;
     }
-    if (w.set.on_iteration) {
-      StagewiseIteration log{iter, w.mu, error, alpha, w.max_step_primal(tau), w.delta_w_last, w.nu, w.f, 0.0};
-      log.infeasibility = w.infeasibility(w.g.data(), w.it.s.data());
-      w.set.on_iteration(log);
-    }
+    if (w.set.on_iteration) report_iteration(w, iter, error, alpha, tau);
     w.take_step(alpha, w.max_step_dual(tau));
   }
   result.iterations = iter;
-  result.x = w.it.x;
-  result.lambda = w.it.y;
-  result.z_lower = w.it.zl;
-  result.z_upper = w.it.zu;
-  for (auto* v : {&result.lambda, &result.z_lower, &result.z_upper})
-    for (double& value : *v) value /= w.obj_scale;
-  result.objective = w.nlp.objective(w.it.x.data());
-  result.max_violation = max_violation(w.nlp, result.x);
+  fill_result(w, result);
   result.solve_ms = elapsed_ms(t0);
   return result;
 }
