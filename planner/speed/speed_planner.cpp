@@ -317,4 +317,19 @@ void SpeedPlanner::remember_ipopt(const SpeedProblem& problem, const SolveResult
   last_soft_ = problem.definition().soft;
 }
 
+SpeedPlanner::WarmMemory SpeedPlanner::warm_memory() const {
+  return {last_trajectory_,        last_ipopt_, last_ipopt_n_, last_ipopt_block_begin_,
+          last_ipopt_block_rows_, last_soft_,   last_definition_};
+}
+
+void SpeedPlanner::restore_warm_memory(WarmMemory memory) {
+  last_trajectory_ = std::move(memory.trajectory);
+  last_ipopt_ = std::move(memory.multipliers);
+  last_ipopt_n_ = memory.multipliers_n;
+  last_ipopt_block_begin_ = std::move(memory.block_begin);
+  last_ipopt_block_rows_ = std::move(memory.block_rows);
+  last_soft_ = memory.soft;
+  last_definition_ = std::move(memory.definition);
+}
+
 }  // namespace inlane

@@ -120,6 +120,20 @@ class SpeedPlanner {
   // Online: warm start from the previous plan shifted by elapsed_s (cold when none).
   PlanResult replan(const SpeedPlannerInput& input, double elapsed_s);
 
+  // What a replan warm-starts from (the previous plan and its solver's multipliers).
+  // A caller that tries a plan and may discard it saves this before and restores it
+  // after, so that the next replan starts from the plan it kept.
+  struct WarmMemory {
+    std::vector<TrajectoryPoint> trajectory;
+    std::optional<SolveResult> multipliers;
+    int multipliers_n = 0;
+    std::vector<int> block_begin, block_rows;
+    bool soft = false;
+    std::optional<SpeedProblemDefinition> definition;
+  };
+  WarmMemory warm_memory() const;
+  void restore_warm_memory(WarmMemory memory);
+
   // The envelope these limits give (built on first use, kept while they stay).
   const SpeedEnvelope& envelope(const SpeedLimits& limits, double dt_s = 0.1);
   SpeedPlannerSettings& settings() { return settings_; }

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "sim/control/keep_clear.hpp"
 #include "sim/sumo/neighbour_relations.hpp"
 #include "sim/sumo/right_of_way.hpp"
 #include "sim/io/run_artifacts.hpp"
@@ -133,6 +134,20 @@ void PlannerController::apply_start_weights(double speed_mps, double bound_ahead
   if (starting_) weights.ref_speed = std::max(weights.ref_speed, options_.start_ref_speed_weight);
 }
 
+void PlannerController::apply_junction_weights(const ControlInput& input, SpeedPlannerInput& in) const {
+  if (options_.keep_clear.junction_ref_speed_weight <= 0.0) return;
+  const std::optional<JunctionSpan> span = input.relations ? input.relations->ego_junction : std::nullopt;
+  const LaneInfo* ego_lane = nullptr;
+  try {
+    if (input.lanes) ego_lane = &input.lanes(input.world.ego.lane_id);
+  } catch (const std::exception&) {
+    ego_lane = nullptr;  // a lane we cannot look up: judged by the span alone
+  }
+  const double reach = std::max(in.start.v, 5.0) * in.horizon_s;
+  if (near_intersection(span, ego_lane, in.start.s, reach))
+    in.weights.ref_speed = std::max(in.weights.ref_speed, options_.keep_clear.junction_ref_speed_weight);
+}
+
 std::optional<double> PlannerController::stop_target(const ControlInput& input) {
   const auto& ego = input.world.ego;
   const double s0 = input.guide.ego_s();
@@ -188,6 +203,33 @@ void PlannerController::ensure_planner(const ControlInput& input, const std::opt
   planner_stop_s_ = stop_s;
   // A new planner has no plan to warm-start from; s is the same only on the same line.
   if (input.line_rebuilt) have_plan_ = false;
+}
+
+PlanResult PlannerController::plan_keeping_clear(const SpeedPlannerInput& in, double elapsed_s,
+                                                 const ControlInput& input, ControlOutput& out) {
+  const auto solve = [&](const SpeedPlannerInput& problem) {
+    return have_plan_ ? planner_->replan(problem, elapsed_s) : planner_->plan(problem);
+  };
+  const std::optional<JunctionSpan> span = input.relations ? input.relations->ego_junction : std::nullopt;
+  const KeepClearOptions& keep = options_.keep_clear;
+  if (!keep.enabled || !span || !can_wait_before(*span, in.start.s, in.start.v, keep)) return solve(in);
+  SpeedPlanner::WarmMemory before = planner_->warm_memory();
+  PlanResult plan = solve(in);
+  if (!stands_inside(plan.trajectory, *span, input.world.ego.length_m, keep.standing_speed_mps)) return plan;
+  SpeedPlanner::WarmMemory tried = planner_->warm_memory();
+  planner_->restore_warm_memory(std::move(before));
+  SpeedPlannerInput held = in;
+  hold_before_junction(held, *span, keep);
+  PlanResult waiting = solve(held);
+  waiting.solve_ms += plan.solve_ms;
+  if (waiting.status != PlanStatus::Optimal && waiting.status != PlanStatus::Feasible) {
+    planner_->restore_warm_memory(std::move(tried));  // cannot wait within the limits: go on
+    plan.solve_ms = waiting.solve_ms;
+    return plan;
+  }
+  out.held_by = "keep_clear " + span->junction_id;
+  out.bound_ahead_m = span->entry_s - keep.stop_margin_m - in.start.s;
+  return waiting;
 }
 
 ControlOutput PlannerController::control(const ControlInput& input) {
@@ -266,6 +308,7 @@ ControlOutput PlannerController::control(const ControlInput& input) {
   ControlOutput out;
   describe_holder(graph, stop_s, in.start.s, input, out);
   apply_start_weights(ego.speed_mps, out.bound_ahead_m, in.weights);
+  apply_junction_weights(input, in);
 
   const std::string invalid = planner_->validate_input(in);
   PlanResult plan;
@@ -279,7 +322,7 @@ ControlOutput PlannerController::control(const ControlInput& input) {
     const double used_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     planner_->settings().replan_budget_ms = std::max(options_.replan_budget_ms - used_ms, 1.0);
   }
-  plan = have_plan_ ? planner_->replan(in, elapsed) : planner_->plan(in);
+  plan = plan_keeping_clear(in, elapsed, input, out);
   have_plan_ = !plan.trajectory.empty();
   last_plan_time_s_ = input.world.time_s;
 

@@ -11,6 +11,7 @@
 #include "planner/speed/speed_planner.hpp"
 #include "planner/speed/speed_presets.hpp"
 #include "sim/control/controller.hpp"
+#include "sim/control/keep_clear.hpp"
 #include "sim/control/predictor.hpp"
 
 namespace inlane::sim {
@@ -75,6 +76,9 @@ struct PlannerControllerOptions {
   double start_free_road_m = 1.0;
   double start_ref_speed_weight = 1.0;
   double start_release_mps = 2.0;
+  // Never stand inside the next junction while the ego can still wait before it
+  // (sim/control/keep_clear.hpp).
+  KeepClearOptions keep_clear;
   double snapshot_period_s = 1.0;      // plans.csv / path_time.csv every this many seconds
   int speed_mode = kPlannerSpeedMode;
 };
@@ -94,8 +98,14 @@ class PlannerController final : public Controller {
   PredictedVehicle predict_by_geometry(const NeighbourState& n, const ControlInput& input) const;
   // Stop task from signals and <stop>s: the guide-line s where the front must rest.
   std::optional<double> stop_target(const ControlInput& input);
+  // Phase II for `in`; again with the stop line as a bound when that plan would stand
+  // inside the next junction (keep_clear.hpp); names the junction in out.held_by then.
+  PlanResult plan_keeping_clear(const SpeedPlannerInput& in, double elapsed_s, const ControlInput& input,
+                                ControlOutput& out);
   void ensure_planner(const ControlInput& input, const std::optional<double>& stop_s);
   void apply_start_weights(double speed_mps, double bound_ahead_m, SpeedWeights& weights);
+  // At least keep_clear.junction_ref_speed_weight near an intersection (keep_clear.hpp).
+  void apply_junction_weights(const ControlInput& input, SpeedPlannerInput& in) const;
 
   PlannerControllerOptions options_;
   SpeedLimits limits_;  // options_.limits with v_max capped by the vType's maxSpeed

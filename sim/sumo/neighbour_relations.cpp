@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <exception>
+#include <iterator>
 
 namespace inlane::sim {
 namespace {
@@ -41,6 +42,7 @@ NeighbourRelations NeighbourRelationAssessor::assess(const WorldSnapshot& world,
   if (out.ego_entry) {
     const auto end = guide.s_of(out.ego_entry->from_lane, lanes(out.ego_entry->from_lane).length_m);
     if (end) out.yield_line_s = *end - options_.stop_margin_m;
+    out.ego_junction = junction_span(*out.ego_entry, ego_chain.lane_ids, guide, lanes);
   }
   out.neighbours.reserve(world.neighbours.size());
   for (const auto& n : world.neighbours) {
@@ -92,6 +94,21 @@ NeighbourAssessment NeighbourRelationAssessor::assess_one(const NeighbourState& 
   }
   set_window(a, guide, lanes);
   return a;
+}
+
+std::optional<JunctionSpan> junction_span(const JunctionEntry& entry, const std::vector<std::string>& lane_ids,
+                                          const GuideLineTracker& guide, const LaneLookup& lanes) {
+  if (is_internal(entry.from_lane)) return std::nullopt;
+  const auto via = std::find(lane_ids.begin(), lane_ids.end(), entry.via_lane);
+  if (via == lane_ids.end()) return std::nullopt;
+  auto last = via;
+  while (std::next(last) != lane_ids.end() && junction_of_lane(*std::next(last)) == entry.junction_id) ++last;
+  bool has_foes = false;
+  for (auto it = via; it != std::next(last); ++it) has_foes = has_foes || !lanes(*it).internal_foes.empty();
+  const auto entry_s = guide.s_of(entry.from_lane, lanes(entry.from_lane).length_m);
+  const auto exit_s = guide.s_of(*last, lanes(*last).length_m);
+  if (!entry_s || !exit_s || *exit_s < *entry_s) return std::nullopt;
+  return JunctionSpan{entry.junction_id, *entry_s, *exit_s, has_foes};
 }
 
 bool merges_behind(const NeighbourAssessment& a, bool neighbour_inside, bool ego_inside, double margin_m) {

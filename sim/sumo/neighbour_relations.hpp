@@ -40,9 +40,20 @@ struct NeighbourAssessment {
   }
 };
 
+// The ego's next junction on the guide line while the ego is still before it: its stop
+// line (the end of the lane before the link) and where the ego's lanes leave it (the end
+// of the last internal lane of that junction on the path).
+struct JunctionSpan {
+  std::string junction_id;
+  double entry_s = 0.0;
+  double exit_s = 0.0;
+  bool has_foes = false;  // an internal lane of it on the path has foes (an intersection, not a bend's joint)
+};
+
 struct NeighbourRelations {
   std::vector<NeighbourAssessment> neighbours;  // one per world.neighbours, same order
   std::optional<JunctionEntry> ego_entry;       // the ego's next junction link
+  std::optional<JunctionSpan> ego_junction;     // nullopt once the ego is inside it
   std::optional<double> yield_line_s;           // where the ego waits when it gives way there
   int dropped = 0;                              // neighbours with relation None (Behind: not counted)
 };
@@ -58,6 +69,11 @@ struct NeighbourRelationOptions {
   // a merging car farther from it than the ego's front by more than this merges behind.
   double merge_order_margin_m = 1.0;
 };
+
+// The span of the junction that `entry` leads into along lane_ids (the ego's chain), or
+// nullopt when `entry` starts inside it or a lane is not on the guide line.
+std::optional<JunctionSpan> junction_span(const JunctionEntry& entry, const std::vector<std::string>& lane_ids,
+                                          const GuideLineTracker& guide, const LaneLookup& lanes);
 
 // A Merge that SUMO's drivers settle with the ego ahead: inside the junction (the
 // neighbour or the ego on an internal lane), unless the neighbour has the right of way,

@@ -1,0 +1,36 @@
+#include "sim/control/keep_clear.hpp"
+
+#include <algorithm>
+
+namespace inlane::sim {
+
+bool near_intersection(const std::optional<JunctionSpan>& span, const LaneInfo* ego_lane, double s0_m,
+                       double reach_m) {
+  if (ego_lane != nullptr && ego_lane->internal() && !ego_lane->internal_foes.empty()) return true;
+  return span && span->has_foes && span->entry_s - s0_m <= reach_m;
+}
+
+bool stands_inside(const std::vector<TrajectoryPoint>& plan, const JunctionSpan& span, double ego_length_m,
+                   double standing_speed_mps) {
+  return std::any_of(plan.begin(), plan.end(), [&](const TrajectoryPoint& p) {
+    return p.v < standing_speed_mps && p.s > span.entry_s && p.s - ego_length_m < span.exit_s;
+  });
+}
+
+bool can_wait_before(const JunctionSpan& span, double s0_m, double v0_mps, const KeepClearOptions& options) {
+  const double room = span.entry_s - options.stop_margin_m - s0_m;
+  return room >= 0.0 && v0_mps * v0_mps <= 2.0 * options.wait_decel_mps2 * room;
+}
+
+void hold_before_junction(SpeedPlannerInput& input, const JunctionSpan& span, const KeepClearOptions& options) {
+  const double line = std::max(span.entry_s - options.stop_margin_m, input.start.s);
+  const int n = input.num_points();
+  if (input.s_max.empty()) input.s_max.assign(n, kNlpInfinity);
+  if (input.s_min.empty()) input.s_min.assign(n, -kNlpInfinity);
+  for (int i = 0; i < n; ++i) {
+    input.s_max[i] = std::min(input.s_max[i], line);
+    input.s_min[i] = std::min(input.s_min[i], input.s_max[i]);
+  }
+}
+
+}  // namespace inlane::sim

@@ -1,0 +1,47 @@
+#pragma once
+// Keep the junction clear: SUMO's drivers do not drive into a junction they would have
+// to stand in (its junction model holds a car before the link unless the lanes behind
+// the junction have room for it, and a left turner that finds no gap waits at the
+// stop line rather than inside). A car standing inside is driven into by foes whose
+// links open after the ego's closed (town, seed 42: the ego waited 15 s at a left-turn
+// wait point through the crossing street's green; 35 collision steps). The planner
+// therefore tries each plan; when it would stand inside the next junction and the ego
+// can still wait before it, it plans again with the stop line as a bound.
+#include <optional>
+#include <vector>
+
+#include "planner/speed/plan_result.hpp"
+#include "planner/speed/speed_planner.hpp"
+#include "sim/sumo/lane_info.hpp"
+#include "sim/sumo/neighbour_relations.hpp"
+
+namespace inlane::sim {
+
+struct KeepClearOptions {
+  bool enabled = true;
+  double standing_speed_mps = 0.5;  // slower than this inside the junction counts as standing in it
+  double wait_decel_mps2 = 2.0;     // the ego waits only if this braking stops it before the line
+  double stop_margin_m = 0.2;       // it waits this far before the stop line
+  double junction_ref_speed_weight = 1.0;  // near_intersection: sport's weight on lost speed
+};
+
+// Whether the ego is inside an intersection (an internal lane with foes) or the next one
+// begins within reach_m: Phase II then plans with at least junction_ref_speed_weight on
+// lost speed. The comfort preset's weights (the paper's) trade 1 m/s² of lateral
+// acceleration against much lost speed, so that it took town's left turns (kappa 0.2)
+// at 1.2 m/s and needed 15 s to clear one, through the end of its green.
+bool near_intersection(const std::optional<JunctionSpan>& span, const LaneInfo* ego_lane, double s0_m,
+                       double reach_m);
+
+// Whether the plan stands inside `span`: a grid point slower than the standing speed with
+// the front past the stop line and the rear not yet out of the junction.
+bool stands_inside(const std::vector<TrajectoryPoint>& plan, const JunctionSpan& span, double ego_length_m,
+                   double standing_speed_mps);
+
+// Whether braking at wait_decel stops the front before the waiting line.
+bool can_wait_before(const JunctionSpan& span, double s0_m, double v0_mps, const KeepClearOptions& options);
+
+// The plan's bounds with the front held at the waiting line before the junction.
+void hold_before_junction(SpeedPlannerInput& input, const JunctionSpan& span, const KeepClearOptions& options);
+
+}  // namespace inlane::sim

@@ -1,0 +1,82 @@
+// Keeping the junction clear (sim/control/keep_clear.hpp): which plans stand inside the
+// next junction, when the ego can still wait before it, the bound that makes it wait, and
+// when Phase II plans with more weight on lost speed.
+#include <gtest/gtest.h>
+
+#include "sim/control/keep_clear.hpp"
+
+namespace inlane::sim {
+namespace {
+
+// A junction from s = 100 (stop line) to s = 120 (where the ego's lanes leave it).
+const JunctionSpan kSpan{"J", 100.0, 120.0, true};
+constexpr double kLength = 5.0;
+
+std::vector<TrajectoryPoint> resting_at(double s) {
+  return {{0.0, s - 4.0, 2.0, -0.5, 0.0}, {1.0, s - 1.0, 1.0, -0.5, 0.0}, {2.0, s, 0.0, 0.0, 0.0}};
+}
+
+TEST(KeepClear, APlanStandsInsideWhenItRestsWithItsRearInTheJunction) {
+  EXPECT_TRUE(stands_inside(resting_at(110.0), kSpan, kLength, 0.5));  // in the middle (a left-turn wait point)
+  EXPECT_TRUE(stands_inside(resting_at(124.0), kSpan, kLength, 0.5));  // front out, rear 1 m inside (a queue)
+  EXPECT_FALSE(stands_inside(resting_at(99.8), kSpan, kLength, 0.5));  // at the stop line
+  EXPECT_FALSE(stands_inside(resting_at(125.5), kSpan, kLength, 0.5)); // rear out of the junction
+}
+
+TEST(KeepClear, DrivingThroughSlowlyIsNotStanding) {
+  const std::vector<TrajectoryPoint> through = {{0.0, 98.0, 1.2, 0.0, 0.0}, {5.0, 104.0, 1.2, 0.0, 0.0},
+                                                {10.0, 110.0, 1.2, 0.0, 0.0}};
+  EXPECT_FALSE(stands_inside(through, kSpan, kLength, 0.5));
+  EXPECT_TRUE(stands_inside(through, kSpan, kLength, 1.5));
+}
+
+TEST(KeepClear, TheEgoWaitsOnlyWhereItCanStopGentlyBeforeTheLine) {
+  const KeepClearOptions options;  // 2 m/s², 0.2 m before the line
+  EXPECT_TRUE(can_wait_before(kSpan, 90.0, 6.0, options));     // 9 m needed, 9.8 m left
+  EXPECT_FALSE(can_wait_before(kSpan, 92.0, 6.0, options));    // 9 m needed, 7.8 m left: commit
+  EXPECT_TRUE(can_wait_before(kSpan, 99.8, 0.0, options));     // at rest at the line
+  EXPECT_FALSE(can_wait_before(kSpan, 100.5, 0.0, options));   // already past it
+}
+
+TEST(KeepClear, HoldingCapsTheUpperBoundAtTheLineAndKeepsTheBoundsOrdered) {
+  SpeedPlannerInput in;
+  in.horizon_s = 1.0;
+  in.dt_s = 0.1;
+  in.start.s = 95.0;
+  const int n = in.num_points();
+  in.s_min.assign(n, -kNlpInfinity);
+  in.s_max.assign(n, kNlpInfinity);
+  in.s_min[n - 1] = 105.0;  // a lower bound beyond the line (pass ahead of someone)
+  in.s_max[2] = 97.0;       // a nearer upper bound stays
+  hold_before_junction(in, kSpan, KeepClearOptions{});
+  EXPECT_DOUBLE_EQ(in.s_max[0], 99.8);
+  EXPECT_DOUBLE_EQ(in.s_max[2], 97.0);
+  EXPECT_DOUBLE_EQ(in.s_max[n - 1], 99.8);
+  EXPECT_LE(in.s_min[n - 1], in.s_max[n - 1]);
+
+  SpeedPlannerInput empty_bounds;
+  empty_bounds.start.s = 95.0;
+  hold_before_junction(empty_bounds, kSpan, KeepClearOptions{});
+  ASSERT_EQ(static_cast<int>(empty_bounds.s_max.size()), empty_bounds.num_points());
+  EXPECT_DOUBLE_EQ(empty_bounds.s_max.back(), 99.8);
+}
+
+TEST(KeepClear, NearAnIntersectionMeansInsideOneOrOneWithinReach) {
+  LaneInfo crossing_lane;
+  crossing_lane.id = ":J_0_0";
+  crossing_lane.internal_foes = {":J_3_0"};
+  LaneInfo bend_joint = crossing_lane;
+  bend_joint.internal_foes.clear();
+  LaneInfo road;
+  road.id = "e_0";
+  EXPECT_TRUE(near_intersection(std::nullopt, &crossing_lane, 0.0, 10.0));
+  EXPECT_FALSE(near_intersection(std::nullopt, &bend_joint, 0.0, 10.0));
+  EXPECT_TRUE(near_intersection(kSpan, &road, 60.0, 40.0));
+  EXPECT_FALSE(near_intersection(kSpan, &road, 50.0, 40.0));
+  JunctionSpan joint = kSpan;
+  joint.has_foes = false;  // a junction that only joins two edges of one road
+  EXPECT_FALSE(near_intersection(joint, &road, 90.0, 40.0));
+}
+
+}  // namespace
+}  // namespace inlane::sim
