@@ -42,6 +42,17 @@ bool merging_leader(const NeighbourRelations& relations, const WorldSnapshot& wo
   return false;
 }
 
+// Waiting before an intersection whose far side has no room: a leader beyond it (or in
+// it) nearer than the junction's length plus the ego's length and min gap (SUMO's
+// drivers do not enter then either; sim/control/keep_clear.hpp).
+bool exit_blocked(const NeighbourRelations& relations, const WorldSnapshot& world, double ego_s) {
+  if (!relations.ego_junction || !relations.ego_junction->has_foes || world.leader_gap_m < 0.0) return false;
+  const JunctionSpan& span = *relations.ego_junction;
+  if (span.entry_s - ego_s > kStallExcuseRangeM) return false;
+  const double room_needed = span.exit_s - ego_s + world.ego.length_m + world.ego.min_gap_m;
+  return world.leader_gap_m <= room_needed + kStallExcuseRangeM;
+}
+
 }  // namespace
 
 std::string stand_reason(const WorldSnapshot& world, const NeighbourRelations& relations, double ego_s,
@@ -55,6 +66,7 @@ std::string stand_reason(const WorldSnapshot& world, const NeighbourRelations& r
     if (stop.lane_id == world.ego.lane_id && stop.end_pos_m - world.ego.lane_pos_m <= kStallExcuseRangeM)
       return "stop";
   if (foe_holds_at_junction(relations, world, ego_s)) return "junction_foe";
+  if (exit_blocked(relations, world, ego_s)) return "junction_exit";
   return {};
 }
 

@@ -134,3 +134,34 @@ TEST(StallLog, StallsOfASecondOrMoreAddUpAndEachIsListed) {
 
 }  // namespace
 }  // namespace inlane::sim
+
+namespace inlane::sim {
+namespace {
+
+// Before an intersection from s = 102 to 122 whose far side is full: the leader 30 m
+// ahead stands 3 m beyond the exit, where the ego (5 m, min gap 2.5) has no room.
+TEST(StandReason, WaitingForRoomBeyondAnIntersectionIsExcused) {
+  WorldSnapshot world;
+  world.ego.lane_id = "in_0";
+  world.ego.speed_mps = 0.0;
+  world.ego.length_m = 5.0;
+  world.ego.min_gap_m = 2.5;
+  NeighbourRelations relations;
+  relations.ego_junction = JunctionSpan{"J", 102.0, 122.0, true};
+  world.leader_gap_m = 25.0;
+  EXPECT_EQ(stand_reason(world, relations, 100.0, false), "junction_exit");
+  // Room enough beyond it (the leader 60 m ahead): nothing holds the ego.
+  world.leader_gap_m = 60.0;
+  EXPECT_EQ(stand_reason(world, relations, 100.0, false), "");
+  // Far before the junction, or a joint without foes, or no leader: not this reason.
+  world.leader_gap_m = 25.0;
+  EXPECT_EQ(stand_reason(world, relations, 80.0, false), "");
+  relations.ego_junction->has_foes = false;
+  EXPECT_EQ(stand_reason(world, relations, 100.0, false), "");
+  relations.ego_junction->has_foes = true;
+  world.leader_gap_m = -1.0;
+  EXPECT_EQ(stand_reason(world, relations, 100.0, false), "");
+}
+
+}  // namespace
+}  // namespace inlane::sim
