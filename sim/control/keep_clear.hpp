@@ -22,7 +22,11 @@ struct KeepClearOptions {
   double standing_speed_mps = 0.5;  // slower than this inside the junction counts as standing in it
   double wait_decel_mps2 = 2.0;     // the ego waits only if this braking stops it before the line
   double stop_margin_m = 0.2;       // it waits this far before the stop line
-  double junction_ref_speed_weight = 1.0;  // near_intersection: sport's weight on lost speed
+  // near_intersection: lost speed weighs at least 0.1 (comfort 0.007, sport 1). Town
+  // comfort, seed 42: 0 collisions, 194.8 s (330 s before); sport's weight made comfort
+  // sport-like near every junction (RMS jerk on scurve-traffic 0.10 before, 0.58 at 1,
+  // 0.25 at 0.1; signal 0.12, 0.40, 0.23).
+  double junction_ref_speed_weight = 0.1;
 };
 
 // Whether the ego is inside an intersection (an internal lane with foes) or the next one
