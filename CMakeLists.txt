@@ -21,6 +21,7 @@ find_package(SUMO REQUIRED CONFIG)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 
+include(GNUInstallDirs)
 enable_testing()
 
 add_subdirectory(planner)

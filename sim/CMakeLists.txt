@@ -3,10 +3,20 @@ file(GLOB SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/control/*.cp
   ${CMAKE_CURRENT_SOURCE_DIR}/jobs/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/suite/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sumo/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/sweep/*.cpp)
 add_library(inlane_sim STATIC ${SIM_SOURCES})
-target_include_directories(inlane_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(inlane_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(inlane_sim PUBLIC inlane_planner SUMO::libsumocpp nlohmann_json::nlohmann_json)
-target_compile_definitions(inlane_sim PUBLIC INLANE_VERSION="${PROJECT_VERSION}"
-  INLANE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The checkout's paths mean nothing to an installed copy: build tree only.
+target_compile_definitions(inlane_sim PUBLIC $<BUILD_INTERFACE:INLANE_VERSION="${PROJECT_VERSION}">
+  $<BUILD_INTERFACE:INLANE_SOURCE_DIR="${PROJECT_SOURCE_DIR}">)
+
+# The public API (sim/inlane/controller.hpp, included as <inlane/controller.hpp>): what
+# find_package(inlane) gives as inlane::inlane (install.cmake).
+add_library(inlane_api INTERFACE)
+target_include_directories(inlane_api INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(inlane_api INTERFACE inlane_sim)
+set_target_properties(inlane_api PROPERTIES EXPORT_NAME inlane)
+add_library(inlane::inlane ALIAS inlane_api)
 
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(inlane ${CLI_SOURCES})

@@ -3,7 +3,7 @@
 
 #include "planner/smoothing/guide_line_smoother.hpp"
 #include "planner/geometry/knots.hpp"
-#include "sim/control/closed_loop.hpp"
+#include "sim/control/phase_one_builder.hpp"
 
 namespace inlane::sim {
 

@@ -9,7 +9,6 @@
 #include <string>
 
 #include "sim/control/closed_loop.hpp"
-#include "sim/control/planner_controller.hpp"
 
 namespace {
 
@@ -27,27 +26,24 @@ void run_scenario(benchmark::State& state, const std::string& scenario, double e
     return;
   }
   const fs::path out = fs::temp_directory_path() / ("inlane_closed_loop_bench_" + scenario);
-  RunSummary summary;
+  inlane::RunSummary summary;
   for (auto _ : state) {
     ClosedLoopOptions options;
     options.sumo.config_path = config.string();
     options.sumo.sumo_args = {"--seed", "42", "--no-warnings", "true"};
-    options.out_dir = out.string();
+    options.controller.out_dir = out.string();
     options.end_s = end_s;
-    PlannerControllerOptions planner;
-    planner.horizon_s = options.horizon_s;
-    planner.predictor.horizon_s = options.horizon_s;
-    planner.limits = options.limits;
-    PlannerController controller(planner);
-    summary = run_closed_loop(options, controller);
+    summary = run_closed_loop(options);
     if (!summary.complete) state.SkipWithError(("run incomplete: " + summary.reason).c_str());
   }
+  if (summary.vehicles.empty()) return;
+  const inlane::VehicleSummary& ego = summary.vehicles.front();
   state.counters["realtime_factor"] = summary.realtime_factor;
-  state.counters["plan_ms_p50"] = summary.metrics.solve_ms_p50;
-  state.counters["plan_ms_p99"] = summary.metrics.solve_ms_p99;
-  state.counters["solver_ms_p99"] = summary.metrics.solver_ms_p99;
+  state.counters["plan_ms_p50"] = ego.solve_ms_p50;
+  state.counters["plan_ms_p99"] = ego.solve_ms_p99;
+  state.counters["solver_ms_p99"] = ego.solver_ms_p99;
   state.counters["sim_s"] = summary.sim_time_s;
-  state.counters["max_abs_ac"] = summary.metrics.max_abs_ac;
+  state.counters["max_abs_ac"] = ego.max_abs_ac;
   fs::remove_all(out);
 }
 

@@ -20,7 +20,7 @@
 
 #include "planner/obstacles/path_time_graph.hpp"
 #include "planner/speed/speed_planner.hpp"
-#include "sim/control/closed_loop.hpp"
+#include "sim/control/phase_one_builder.hpp"
 #include "sim/io/knots_csv.hpp"
 #include "sim/control/planner_controller.hpp"
 

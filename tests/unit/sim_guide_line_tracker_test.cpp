@@ -6,7 +6,7 @@
 #include <cmath>
 #include <map>
 
-#include "sim/control/closed_loop.hpp"
+#include "sim/control/phase_one_builder.hpp"
 #include "sim/control/guide_line_tracker.hpp"
 
 namespace inlane::sim {

@@ -11,7 +11,7 @@
 
 #include "planner/geometry/knots.hpp"
 #include "planner/smoothing/guide_line_smoother.hpp"
-#include "sim/control/closed_loop.hpp"
+#include "sim/control/phase_one_builder.hpp"
 #include "sim/io/knots_csv.hpp"
 #include "tests/fixtures/uturn.hpp"
 

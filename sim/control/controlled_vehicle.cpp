@@ -1,0 +1,192 @@
+#include "sim/control/controlled_vehicle.hpp"
+
+#include <libsumo/libsumo.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+
+#include "sim/io/summary_json.hpp"
+
+namespace inlane::sim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// A command and the speed SUMO then drove differ by more than this: SUMO clipped it.
+constexpr double kClipTolerance_mps = 0.05;
+
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+}  // namespace
+
+ControlledVehicle::ControlledVehicle(ControlledVehicleOptions options, std::unique_ptr<Controller> driver,
+                                     LaneCache& lanes, RunSummary labels, double start_time_s, double step_s)
+    : options_(std::move(options)),
+      driver_(std::move(driver)),
+      lanes_(lanes),
+      summary_(std::move(labels)),
+      start_time_s_(start_time_s),
+      reader_(options_.id, options_.reader, lanes),
+      guide_(options_.guide, phase_one_builder(options_.phase_one), lanes.lookup()),
+      assessor_(options_.relations, sumo_link_priority),
+      metrics_(options_.limits.ac_max_mps2, step_s) {
+  summary_.ego_id = options_.id;
+  summary_.step_s = step_s;
+  if (!options_.out_dir.empty()) {
+    std::filesystem::create_directories(options_.out_dir);
+    steps_csv_.emplace(options_.out_dir + "/steps.csv");
+    artifacts_.emplace(options_.out_dir);
+    write_summary_marker();
+  }
+}
+
+// Until the run ends, summary.json says it did not finish, so that a killed run never
+// leaves an older complete summary behind.
+void ControlledVehicle::write_summary_marker() {
+  RunSummary marker = summary_;
+  marker.reason = "the run did not finish (killed or crashed before writing its summary)";
+  write_summary_json(options_.out_dir + "/summary.json", marker);
+}
+
+void ControlledVehicle::end(bool complete, const std::string& reason) {
+  if (done_) return;
+  done_ = true;
+  summary_.complete = complete;
+  summary_.reason = reason;
+}
+
+void ControlledVehicle::step(double t_s) {
+  if (done_) return;
+  try {
+    drive(t_s);
+  } catch (const std::exception& e) {
+    end(false, e.what());
+  }
+}
+
+void ControlledVehicle::drive(double t) {
+  const std::string& id = options_.id;
+  summary_.collisions += departed_ ? reader_.ego_collisions_last_step() : 0;
+  const EgoPresence presence = reader_.update_presence();
+  if (presence == EgoPresence::NotYetDeparted) {
+    if (t - start_time_s_ > options_.depart_timeout_s)
+      end(false, "the ego '" + id + "' did not depart within " +
+                     std::to_string(static_cast<int>(options_.depart_timeout_s)) + " s of simulation time");
+    else if (libsumo::Simulation::getMinExpectedNumber() == 0)
+      end(false, "the simulation has no vehicles left and the ego '" + id + "' never departed");
+    return;
+  }
+  if (presence == EgoPresence::Arrived) {
+    const bool at_end = reader_.on_last_route_edge();
+    end(at_end, at_end ? "ego arrived at the end of its route" : "ego left the simulation before the end of its route");
+    return;
+  }
+  if (presence == EgoPresence::Teleported || presence == EgoPresence::Vanished) {
+    end(false, std::string("ego ") + to_string(presence) + " (SUMO removed it from the road) at t = " +
+                   csv_number(t) + " s");
+    return;
+  }
+  if (!departed_) {
+    departed_ = true;
+    driver_->on_departure(id);
+    last_odometer_ = libsumo::Vehicle::getDistance(id);
+  }
+
+  const WorldSnapshot world = reader_.read();
+  const bool rebuilt = guide_.update(world.ego);
+  if (rebuilt) {
+    SpeedEnvelopeOptions envelope_options;
+    envelope_options.decel_mps2 = options_.envelope_decel_mps2;
+    envelope_ = SpeedEnvelope(guide_.planning_curvature(), guide_.line().length(), options_.limits,
+                              guide_.speed_limit_zones(), envelope_options);
+    if (artifacts_)
+      artifacts_->write_guide_line(guide_.line(), guide_.route_offset_m(), guide_.lanes().path.points());
+    summary_.guide_line_builds = guide_.builds();
+    summary_.guide_line_ms_max = guide_.max_build_ms();
+  }
+  const std::optional<double> previous_command = last_command_;
+  if (last_command_ && std::abs(world.ego.speed_mps - *last_command_) > kClipTolerance_mps)
+    ++summary_.sumo_clipped_steps;
+
+  const auto relations_start = Clock::now();
+  const NeighbourRelations relations = assessor_.assess(world, guide_, rebuilt, lanes_.lookup());
+  const double relations_ms = ms_since(relations_start);
+  neighbours_total_ += static_cast<double>(world.neighbours.size());
+  dropped_total_ += relations.dropped;
+  RunArtifacts* artifacts = artifacts_ ? &*artifacts_ : nullptr;
+  ControlInput input{world, guide_, envelope_, rebuilt, summary_.step_s, artifacts, lanes_.lookup(), &relations};
+  ControlOutput command = driver_->control(input);
+  // The relations are the first part of a planning step (the baseline does not plan).
+  if (command.speed_mps) command.solve_ms += relations_ms;
+  if (command.speed_mps) libsumo::Vehicle::setSpeed(id, *command.speed_mps);
+  last_command_ = command.speed_mps;
+
+  StepRow row;
+  row.t = t;
+  row.s = guide_.route_offset_m() + guide_.ego_s();
+  row.x = world.ego.x;
+  row.y = world.ego.y;
+  row.v = world.ego.speed_mps;
+  row.a = world.ego.accel_mps2;
+  row.kappa = guide_.line().kappa(guide_.ego_s());
+  row.kappa_lane = guide_.ego_lane_kappa();
+  row.speed_limit = guide_.speed_limit_at(guide_.ego_s());
+  row.v_envelope = envelope_.empty() ? kNoValue : envelope_.speed(guide_.ego_s());
+  if (world.leader_gap_m >= 0.0) {
+    row.gap = world.leader_gap_m;
+    row.ttc = time_to_collision(world.leader_gap_m, world.ego.speed_mps, world.leader_speed_mps);
+  }
+  row.rung = command.rung;
+  row.solve_ms = command.solve_ms;
+  last_row_ = metrics_.add(row);
+  if (command.speed_mps) {
+    metrics_.add_solver_ms(command.solver_ms);
+    metrics_.add_status(command.status);
+    if (command.past_budget) metrics_.add_budget_overrun();
+  }
+  if (steps_csv_) steps_csv_->write(*last_row_);
+  const double odometer = libsumo::Vehicle::getDistance(id);
+  metrics_.add_distance(std::max(0.0, odometer - last_odometer_));
+  last_odometer_ = odometer;
+  const bool sumo_held = previous_command && *previous_command > world.ego.speed_mps + 0.01;
+  const bool stalled =
+      world.ego.speed_mps < kStallSpeedMps && stand_reason(world, relations, guide_.ego_s(), sumo_held).empty();
+  stall_log_.add(stalled, t, summary_.step_s, row.s, row.x, row.y, command.held_by, command.bound_ahead_m);
+}
+
+RunSummary ControlledVehicle::summary(const RunClock& clock) const {
+  RunSummary out = summary_;
+  out.metrics = metrics_.summary();
+  StallLog stalls = stall_log_;
+  stalls.finish();  // a stall still going on counts so far
+  out.stalled_s = stalls.stalled_s();
+  out.stalls = static_cast<int>(stalls.stalls().size());
+  if (out.metrics.steps > 0) {
+    out.neighbours_per_step = neighbours_total_ / out.metrics.steps;
+    out.neighbours_dropped_per_step = dropped_total_ / out.metrics.steps;
+  }
+  out.wall_s = clock.wall_s;
+  out.sim_time_s = clock.sim_time_s;
+  out.realtime_factor = clock.wall_s > 0.0 ? clock.sim_time_s / clock.wall_s : 0.0;
+  return out;
+}
+
+RunSummary ControlledVehicle::write_outputs(const RunClock& clock) {
+  stall_log_.finish();
+  RunSummary out = summary(clock);
+  if (options_.out_dir.empty()) return out;
+  try {
+    stall_log_.write_csv(options_.out_dir + "/stalls.csv");
+  } catch (const std::exception& e) {
+    if (out.reason.empty() || out.complete) out.reason = e.what();
+    out.complete = false;
+  }
+  write_summary_json(options_.out_dir + "/summary.json", out);
+  return out;
+}
+
+}  // namespace inlane::sim

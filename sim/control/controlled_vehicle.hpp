@@ -1,0 +1,97 @@
+#pragma once
+// One vehicle the loop controls, with everything that is its own: the world read around
+// it, its guide line, its neighbours' relations to its path, its speed controller (the
+// planner's state: warm start, budget), its metrics, stall log and output files.
+// inlane::Controller (sim/inlane/controller.hpp) steps each after SUMO's step.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "planner/speed/speed_envelope.hpp"
+#include "sim/control/controller.hpp"
+#include "sim/control/guide_line_tracker.hpp"
+#include "sim/control/phase_one_builder.hpp"
+#include "sim/io/metrics.hpp"
+#include "sim/io/run_artifacts.hpp"
+#include "sim/io/run_summary.hpp"
+#include "sim/io/stall_log.hpp"
+#include "sim/io/steps_csv.hpp"
+#include "sim/sumo/lane_cache.hpp"
+#include "sim/sumo/neighbour_relations.hpp"
+#include "sim/sumo/sumo_world_reader.hpp"
+
+namespace inlane::sim {
+
+struct ControlledVehicleOptions {
+  std::string id = "ego";
+  WorldReaderOptions reader;
+  GuideLineTrackerOptions guide;  // lookahead_m as it is used (already resolved)
+  PhaseOneOptions phase_one;
+  NeighbourRelationOptions relations;
+  SpeedLimits limits;  // the envelope's, and a_c,max of the metrics
+  double envelope_decel_mps2 = 2.0;
+  double depart_timeout_s = 300.0;  // SUMO seconds after start_time_s
+  std::string out_dir;              // empty: no files
+};
+
+// SUMO time covered and wall time, for the summary (the run's, not the vehicle's).
+struct RunClock {
+  double sim_time_s = 0.0;
+  double wall_s = 0.0;
+};
+
+class ControlledVehicle {
+ public:
+  // labels: the run's summary fields that do not change (controller, preset, config,
+  // command, horizon, limits). start_time_s: SUMO time when the run started. Opens the
+  // output files and marks summary.json "did not finish"; throws when it cannot.
+  ControlledVehicle(ControlledVehicleOptions options, std::unique_ptr<Controller> driver, LaneCache& lanes,
+                    RunSummary labels, double start_time_s, double step_s);
+
+  // After a SUMO step that ended at t_s: presence, world, guide line, relations, the
+  // driver's command to SUMO, the step's row. Never throws: trouble ends the vehicle.
+  void step(double t_s);
+  // Ends it (no-op when already done).
+  void end(bool complete, const std::string& reason);
+
+  const std::string& id() const { return options_.id; }
+  bool departed() const { return departed_; }
+  bool done() const { return done_; }
+  bool complete() const { return summary_.complete; }  // once done
+  const std::string& reason() const { return summary_.reason; }
+  int steps() const { return metrics_.steps(); }
+  const std::optional<StepRow>& last_row() const { return last_row_; }
+  const std::optional<double>& last_command() const { return last_command_; }
+
+  RunSummary summary(const RunClock& clock) const;  // so far
+  // The final summary, written to summary.json with stalls.csv (a failure to write
+  // stalls.csv makes the run incomplete).
+  RunSummary write_outputs(const RunClock& clock);
+
+ private:
+  void drive(double t_s);
+  void write_summary_marker();
+
+  ControlledVehicleOptions options_;
+  std::unique_ptr<Controller> driver_;
+  LaneCache& lanes_;
+  RunSummary summary_;  // labels, then counters as the run goes
+  double start_time_s_;
+  std::optional<StepsCsvWriter> steps_csv_;
+  std::optional<RunArtifacts> artifacts_;
+  SumoWorldReader reader_;
+  GuideLineTracker guide_;
+  NeighbourRelationAssessor assessor_;
+  SpeedEnvelope envelope_;
+  MetricsAccumulator metrics_;
+  StallLog stall_log_;
+  double neighbours_total_ = 0.0;
+  double dropped_total_ = 0.0;
+  bool departed_ = false;
+  bool done_ = false;
+  std::optional<double> last_command_;
+  std::optional<StepRow> last_row_;
+  double last_odometer_ = 0.0;
+};
+
+}  // namespace inlane::sim
