@@ -1,0 +1,135 @@
+// The public API (sim/inlane/controller.hpp) in process: options are checked up front
+// with the field named, the controller needs a running SUMO, and a caller's loop sees
+// the vehicle wait, drive under the planner's command and end as finish()/abort() say.
+// Each test runs in its own process (gtest_discover_tests), one libsumo run each.
+#include <gtest/gtest.h>
+#include <libsumo/libsumo.h>
+
+#include <filesystem>
+#include <string>
+
+#include "sim/inlane/controller.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string uturn_config() { return (fs::path(INLANE_SOURCE_DIR) / "routes" / "uturn.sumocfg").string(); }
+
+void start_uturn() {
+  libsumo::Simulation::start(inlane::sumo_command_line(uturn_config(), {"--seed", "42", "--no-warnings", "true"}));
+}
+
+bool starts_with(const std::string& text, const std::string& prefix) { return text.rfind(prefix, 0) == 0; }
+
+TEST(ControllerApi, DefaultOptionsAreValid) { EXPECT_EQ(inlane::validate(inlane::ControllerOptions{}), ""); }
+
+TEST(ControllerApi, BadOptionsNameTheField) {
+  inlane::ControllerOptions o;
+  o.horizon_s = 0.0;
+  EXPECT_TRUE(starts_with(inlane::validate(o), "horizon_s:")) << inlane::validate(o);
+  o = {};
+  o.vehicles.ids = {};
+  EXPECT_TRUE(starts_with(inlane::validate(o), "vehicles.ids:")) << inlane::validate(o);
+  o = {};
+  o.planning.dt_s = 5.0;  // more than half the 8 s horizon
+  EXPECT_TRUE(starts_with(inlane::validate(o), "planning.dt_s:")) << inlane::validate(o);
+  o = {};
+  o.limits.a_min_mps2 = 1.0;
+  EXPECT_TRUE(starts_with(inlane::validate(o), "limits.a_min_mps2")) << inlane::validate(o);
+  o = {};
+  o.guide_line.knot_spacing_m = 0.1;
+  EXPECT_TRUE(starts_with(inlane::validate(o), "guide_line.knot_spacing_m:")) << inlane::validate(o);
+  EXPECT_THROW(inlane::Controller{o}, std::invalid_argument);
+}
+
+TEST(ControllerApi, NeedsARunningSimulation) {
+  EXPECT_THROW(inlane::Controller{inlane::ControllerOptions{}}, std::logic_error);
+}
+
+TEST(ControllerApi, UnreadableConfigNamesTheFile) {
+  try {
+    inlane::sumo_command_line("/nonexistent/x.sumocfg");
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/x.sumocfg"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ControllerApi, CallersLoopDrivesTheEgoWithThePlanner) {
+  start_uturn();
+  inlane::Controller controller(inlane::ControllerOptions{});  // ego, planner, no files
+  ASSERT_TRUE(controller.vehicle("ego"));
+  EXPECT_EQ(controller.vehicle("ego")->status, inlane::VehicleStatus::Waiting);
+  EXPECT_FALSE(controller.vehicle("nobody"));
+  constexpr int kSteps = 50;
+  for (int i = 0; i < kSteps; ++i) {
+    libsumo::Simulation::step();
+    controller.step();
+  }
+  const auto ego = controller.vehicle("ego");
+  ASSERT_TRUE(ego && ego->last);
+  EXPECT_EQ(ego->status, inlane::VehicleStatus::Driving);
+  EXPECT_EQ(ego->steps, kSteps);  // the ego departs at t = 0
+  EXPECT_DOUBLE_EQ(ego->last->t, libsumo::Simulation::getTime());
+  EXPECT_NE(ego->last->rung, "sumo");
+  ASSERT_TRUE(ego->last->command_mps);
+  EXPECT_FALSE(controller.finished());
+  EXPECT_EQ(controller.summary().vehicles.at(0).steps, kSteps);
+
+  const inlane::RunSummary summary = controller.finish();
+  EXPECT_TRUE(summary.complete);
+  EXPECT_EQ(summary.reason, "end time reached");
+  ASSERT_EQ(summary.vehicles.size(), 1u);
+  EXPECT_GT(summary.vehicles[0].distance_m, 10.0);
+  EXPECT_LE(summary.vehicles[0].max_abs_ac, 2.05);
+  EXPECT_NE(summary.vehicles[0].json.find("\"steps\": 50"), std::string::npos);
+  EXPECT_NEAR(summary.sim_time_s, kSteps * 0.1, 1e-9);
+  // The run is over: stepping on changes nothing.
+  libsumo::Simulation::step();
+  controller.step();
+  EXPECT_EQ(controller.vehicle("ego")->steps, kSteps);
+  EXPECT_EQ(controller.vehicle("ego")->status, inlane::VehicleStatus::Done);
+  libsumo::Simulation::close();
+}
+
+TEST(ControllerApi, AVehicleThatNeverDepartsEndsIncomplete) {
+  start_uturn();
+  inlane::ControllerOptions options;
+  options.vehicles.ids = {"nobody"};
+  options.driver = inlane::Driver::Sumo;
+  inlane::Controller controller(options);
+  for (int i = 0; i < 5; ++i) {
+    libsumo::Simulation::step();
+    controller.step();
+  }
+  EXPECT_EQ(controller.vehicle("nobody")->status, inlane::VehicleStatus::Waiting);
+  const inlane::RunSummary summary = controller.finish();
+  EXPECT_FALSE(summary.complete);
+  EXPECT_NE(summary.reason.find("'nobody' did not depart"), std::string::npos) << summary.reason;
+  EXPECT_EQ(summary.vehicles.at(0).steps, 0);
+  libsumo::Simulation::close();
+}
+
+TEST(ControllerApi, AbortEndsTheRunIncompleteWithTheReasonAndWritesTheFiles) {
+  start_uturn();
+  const fs::path out = fs::temp_directory_path() / "inlane_controller_api_test_abort";
+  fs::remove_all(out);
+  inlane::ControllerOptions options;
+  options.out_dir = out.string();
+  inlane::Controller controller(options);
+  for (int i = 0; i < 10; ++i) {
+    libsumo::Simulation::step();
+    controller.step();
+  }
+  const inlane::RunSummary summary = controller.abort("stopped by the caller");
+  EXPECT_FALSE(summary.complete);
+  EXPECT_EQ(summary.reason, "stopped by the caller");
+  EXPECT_EQ(controller.finish().reason, "stopped by the caller");  // the run already ended
+  for (const char* file : {"steps.csv", "summary.json", "stalls.csv", "guide_line.csv", "plans.csv"})
+    EXPECT_TRUE(fs::exists(out / file)) << file;
+  libsumo::Simulation::close();
+  fs::remove_all(out);
+}
+
+}  // namespace
