@@ -68,7 +68,7 @@ void ControlledVehicle::step(double t_s) {
   }
 }
 
-void ControlledVehicle::drive(double t) {
+bool ControlledVehicle::present(double t) {
   const std::string& id = options_.id;
   summary_.collisions += departed_ ? reader_.ego_collisions_last_step() : 0;
   const EgoPresence presence = reader_.update_presence();
@@ -78,36 +78,42 @@ void ControlledVehicle::drive(double t) {
                      std::to_string(static_cast<int>(options_.depart_timeout_s)) + " s of simulation time");
     else if (libsumo::Simulation::getMinExpectedNumber() == 0)
       end(false, "the simulation has no vehicles left and the ego '" + id + "' never departed");
-    return;
+    return false;
   }
   if (presence == EgoPresence::Arrived) {
     const bool at_end = reader_.on_last_route_edge();
     end(at_end, at_end ? "ego arrived at the end of its route" : "ego left the simulation before the end of its route");
-    return;
+    return false;
   }
   if (presence == EgoPresence::Teleported || presence == EgoPresence::Vanished) {
     end(false, std::string("ego ") + to_string(presence) + " (SUMO removed it from the road) at t = " +
                    csv_number(t) + " s");
-    return;
+    return false;
   }
   if (!departed_) {
     departed_ = true;
     driver_->on_departure(id);
     last_odometer_ = libsumo::Vehicle::getDistance(id);
   }
+  return true;
+}
 
+bool ControlledVehicle::update_guide_line(const EgoState& ego) {
+  if (!guide_.update(ego)) return false;
+  SpeedEnvelopeOptions envelope_options;
+  envelope_options.decel_mps2 = options_.envelope_decel_mps2;
+  envelope_ = SpeedEnvelope(guide_.planning_curvature(), guide_.line().length(), options_.limits,
+                            guide_.speed_limit_zones(), envelope_options);
+  if (artifacts_) artifacts_->write_guide_line(guide_.line(), guide_.route_offset_m(), guide_.lanes().path.points());
+  summary_.guide_line_builds = guide_.builds();
+  summary_.guide_line_ms_max = guide_.max_build_ms();
+  return true;
+}
+
+void ControlledVehicle::drive(double t) {
+  if (!present(t)) return;
   const WorldSnapshot world = reader_.read();
-  const bool rebuilt = guide_.update(world.ego);
-  if (rebuilt) {
-    SpeedEnvelopeOptions envelope_options;
-    envelope_options.decel_mps2 = options_.envelope_decel_mps2;
-    envelope_ = SpeedEnvelope(guide_.planning_curvature(), guide_.line().length(), options_.limits,
-                              guide_.speed_limit_zones(), envelope_options);
-    if (artifacts_)
-      artifacts_->write_guide_line(guide_.line(), guide_.route_offset_m(), guide_.lanes().path.points());
-    summary_.guide_line_builds = guide_.builds();
-    summary_.guide_line_ms_max = guide_.max_build_ms();
-  }
+  const bool rebuilt = update_guide_line(world.ego);
   const std::optional<double> previous_command = last_command_;
   if (last_command_ && std::abs(world.ego.speed_mps - *last_command_) > kClipTolerance_mps)
     ++summary_.sumo_clipped_steps;
@@ -122,9 +128,13 @@ void ControlledVehicle::drive(double t) {
   ControlOutput command = driver_->control(input);
   // The relations are the first part of a planning step (the baseline does not plan).
   if (command.speed_mps) command.solve_ms += relations_ms;
-  if (command.speed_mps) libsumo::Vehicle::setSpeed(id, *command.speed_mps);
+  if (command.speed_mps) libsumo::Vehicle::setSpeed(options_.id, *command.speed_mps);
   last_command_ = command.speed_mps;
+  record(t, world, relations, command, previous_command);
+}
 
+void ControlledVehicle::record(double t, const WorldSnapshot& world, const NeighbourRelations& relations,
+                               const ControlOutput& command, const std::optional<double>& previous_command) {
   StepRow row;
   row.t = t;
   row.s = guide_.route_offset_m() + guide_.ego_s();
@@ -149,7 +159,7 @@ void ControlledVehicle::drive(double t) {
     if (command.past_budget) metrics_.add_budget_overrun();
   }
   if (steps_csv_) steps_csv_->write(*last_row_);
-  const double odometer = libsumo::Vehicle::getDistance(id);
+  const double odometer = libsumo::Vehicle::getDistance(options_.id);
   metrics_.add_distance(std::max(0.0, odometer - last_odometer_));
   last_odometer_ = odometer;
   const bool sumo_held = previous_command && *previous_command > world.ego.speed_mps + 0.01;

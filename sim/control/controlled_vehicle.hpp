@@ -70,6 +70,11 @@ class ControlledVehicle {
 
  private:
   void drive(double t_s);
+  // Presence after the step: false when it is not driving (waiting, or it ended now).
+  bool present(double t_s);
+  bool update_guide_line(const EgoState& ego);  // true when rebuilt (envelope too)
+  void record(double t_s, const WorldSnapshot& world, const NeighbourRelations& relations,
+              const ControlOutput& command, const std::optional<double>& previous_command);
   void write_summary_marker();
 
   ControlledVehicleOptions options_;

@@ -177,6 +177,7 @@ class Controller {
   // Call once SUMO runs (libsumo::Simulation::start). Throws std::invalid_argument for
   // bad options (validate()) or an output folder it cannot write.
   explicit Controller(const ControllerOptions& options);
+  // Destroyed without finish() or abort(), it leaves summary.json saying the run did not finish.
   ~Controller();
   Controller(Controller&&) noexcept;
   Controller& operator=(Controller&&) noexcept;
