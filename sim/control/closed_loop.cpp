@@ -39,16 +39,6 @@ class ProgressLine {
   Clock::time_point last_ = Clock::now() - std::chrono::seconds(1);
 };
 
-// summary.json when no controller writes it (before SUMO starts, or it did not start).
-inlane::RunSummary write_summary_without_run(const ClosedLoopOptions& options, const std::string& reason) {
-  RunSummary summary = controller_settings(options.controller).labels;
-  summary.reason = reason;
-  if (!options.controller.out_dir.empty()) write_summary_json(options.controller.out_dir + "/summary.json", summary);
-  inlane::RunSummary out;
-  out.reason = reason;
-  return out;
-}
-
 // Steps SUMO and the controller until the end time, a stop request or the end of
 // everything the controller drives.
 inlane::RunSummary drive(const ClosedLoopOptions& options, SumoSession& session, inlane::Controller& controller) {
@@ -80,6 +70,15 @@ inlane::RunSummary drive(const ClosedLoopOptions& options, SumoSession& session,
 
 }  // namespace
 
+inlane::RunSummary write_unstarted_summary(const inlane::ControllerOptions& options, const std::string& reason) {
+  RunSummary summary = controller_settings(options).labels;
+  summary.reason = reason;
+  if (!options.out_dir.empty()) write_summary_json(options.out_dir + "/summary.json", summary);
+  inlane::RunSummary out;
+  out.reason = reason;
+  return out;
+}
+
 inlane::RunSummary run_closed_loop(const ClosedLoopOptions& options) {
   if (const std::string error = inlane::validate(options.controller); !error.empty()) {
     inlane::RunSummary out;  // bad options: nothing is written
@@ -88,7 +87,7 @@ inlane::RunSummary run_closed_loop(const ClosedLoopOptions& options) {
   }
   try {
     if (!options.controller.out_dir.empty()) std::filesystem::create_directories(options.controller.out_dir);
-    write_summary_without_run(options, "the run did not finish (killed or crashed before writing its summary)");
+    write_unstarted_summary(options.controller, "the run did not finish (killed or crashed before writing its summary)");
     SumoSessionOptions sumo_options = options.sumo;
     // SUMO must not stop before our end time; the user's own --end (later) still wins.
     if (options.end_s >= 0.0)
@@ -98,7 +97,7 @@ inlane::RunSummary run_closed_loop(const ClosedLoopOptions& options) {
     return drive(options, session, controller);
   } catch (const std::exception& e) {  // SUMO did not start, or the output folder is unusable
     try {
-      return write_summary_without_run(options, e.what());
+      return write_unstarted_summary(options.controller, e.what());
     } catch (const std::exception&) {
       inlane::RunSummary out;
       out.reason = e.what();

@@ -27,4 +27,8 @@ struct ClosedLoopOptions {
 // happened (complete=false with the reason).
 inlane::RunSummary run_closed_loop(const ClosedLoopOptions& options);
 
+// summary.json of a run no controller writes (before SUMO starts, or when it did not):
+// the run's labels, complete=false with `reason`. Returns that summary.
+inlane::RunSummary write_unstarted_summary(const inlane::ControllerOptions& options, const std::string& reason);
+
 }  // namespace inlane::sim

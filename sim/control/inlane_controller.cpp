@@ -179,7 +179,7 @@ bool Controller::finished() const { return impl_->finished(); }
 std::vector<VehicleResult> Controller::vehicles() const { return impl_->results(); }
 std::optional<VehicleResult> Controller::vehicle(const std::string& id) const { return impl_->result(id); }
 RunSummary Controller::summary() const { return impl_->summary(); }
-RunSummary Controller::finish() { return impl_->end(true, "end time reached"); }
+RunSummary Controller::finish(const std::string& reason) { return impl_->end(true, reason); }
 RunSummary Controller::abort(const std::string& reason) { return impl_->end(false, reason); }
 
 }  // namespace inlane

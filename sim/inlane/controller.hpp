@@ -194,10 +194,10 @@ class Controller {
   std::optional<VehicleResult> vehicle(const std::string& id) const;
   RunSummary summary() const;  // so far
 
-  // Ends the run where your loop ends it (end time): vehicles still driving are
-  // complete, those still waiting are not. Writes summary.json and stalls.csv. Later
-  // calls return the same summary.
-  RunSummary finish();
+  // Ends the run where your loop ends it (the end time, or SUMO's end): vehicles still
+  // driving are complete with `reason`, those still waiting are not. Writes summary.json
+  // and stalls.csv. Later calls return the same summary.
+  RunSummary finish(const std::string& reason = "end time reached");
   // Ends the run as failed (interrupted, SUMO failed in your loop): every vehicle not yet
   // done is incomplete with `reason`. Writes the files like finish().
   RunSummary abort(const std::string& reason);

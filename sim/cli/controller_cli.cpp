@@ -1,0 +1,125 @@
+#include "sim/cli/controller_cli.hpp"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+#include "sim/control/predictor.hpp"
+
+namespace inlane::cli {
+namespace po = boost::program_options;
+
+namespace {
+
+constexpr double kMaxPlanSteps = 20000.0;  // Phase II's own limit on the grid
+constexpr double kMinKnotSpacing_m = 0.5;
+
+bool finite_positive(double value) { return std::isfinite(value) && value > 0.0; }
+
+std::string check_choices(const ControllerCli& cli) {
+  if (cli.ego.empty()) return "--ego: expected a vehicle id";
+  if (cli.controller != "planner" && cli.controller != "sumo")
+    return "--controller: expected planner or sumo, got '" + cli.controller + "'";
+  if (cli.preset != "comfort" && cli.preset != "sport")
+    return "--preset: expected comfort or sport, got '" + cli.preset + "'";
+  if (cli.solver != "ipopt" && cli.solver != "stagewise")
+    return "--solver: expected ipopt or stagewise, got '" + cli.solver + "'";
+  return {};
+}
+
+std::string check_numbers(const inlane::ControllerOptions& run) {
+  if (!finite_positive(run.horizon_s) || run.horizon_s > 60.0)
+    return "--horizon: expected seconds in (0, 60], got " + std::to_string(run.horizon_s);
+  if (!finite_positive(run.planning.neighbour_radius_m)) return "--neighbour-radius: expected metres > 0";
+  if (!finite_positive(run.depart_timeout_s)) return "--depart-timeout: expected seconds > 0";
+  const double dt = run.planning.dt_s;
+  if (!finite_positive(dt) || dt > run.horizon_s / 2.0 || run.horizon_s / dt > kMaxPlanSteps)
+    return "--plan-dt: expected seconds > 0, at most half the horizon and at least 1/" +
+           std::to_string(static_cast<int>(kMaxPlanSteps)) + " of it";
+  // Finer knots only slow Phase I down (0.01 m: 90 000 knots on uturn, no end in sight).
+  if (!std::isfinite(run.guide_line.knot_spacing_m) || run.guide_line.knot_spacing_m < kMinKnotSpacing_m)
+    return "--knot-spacing: expected metres >= 0.5";
+  if (run.planning.replan_iterations < 0)
+    return "--replan-iterations: expected a count >= 0 (0: no limit), got " +
+           std::to_string(run.planning.replan_iterations);
+  if (!(std::isfinite(run.planning.replan_budget_ms) && run.planning.replan_budget_ms >= 0.0))
+    return "--replan-budget: expected milliseconds >= 0 (0: no budget), got " +
+           std::to_string(run.planning.replan_budget_ms);
+  if (!finite_positive(run.guide_line.max_deviation_m)) return "--max-deviation: expected metres > 0";
+  return {};
+}
+
+}  // namespace
+
+void add_controller_options(po::options_description& desc, ControllerCli& cli) {
+  inlane::ControllerOptions& run = cli.run;
+  desc.add_options()
+      ("ego", po::value<std::string>(&cli.ego)->default_value("ego"), "id of the vehicle to drive")
+      ("controller", po::value<std::string>(&cli.controller)->default_value("planner"),
+       "planner (the two-phase planner commands the speed) or sumo (SUMO's own model)")
+      ("preset", po::value<std::string>(&cli.preset)->default_value("comfort"), "planner weights: comfort or sport")
+      ("solver", po::value<std::string>(&cli.solver)->default_value("ipopt"),
+       "Phase II first rung: ipopt, or stagewise (the banded interior-point solver, Ipopt behind it)")
+      ("horizon", po::value<double>(&run.horizon_s)->default_value(8.0, "8"), "planning horizon, s")
+      ("out", po::value<std::string>(&run.out_dir), "output folder (required; created)")
+      ("prediction", po::value<std::string>(&cli.prediction)->default_value("constant-speed"),
+       "neighbour prediction: constant-speed or constant-acceleration (to standstill)")
+      ("neighbour-radius", po::value<double>(&run.planning.neighbour_radius_m)->default_value(150.0, "150"),
+       "radius of the SUMO context subscription for neighbours, m")
+      ("depart-timeout", po::value<double>(&run.depart_timeout_s)->default_value(300.0, "300"),
+       "SUMO seconds to wait for the ego to depart")
+      ("plan-dt", po::value<double>(&run.planning.dt_s)->default_value(0.1, "0.1"), "Phase II time grid step, s")
+      ("replan-iterations", po::value<int>(&run.planning.replan_iterations)->default_value(15),
+       "Ipopt iterations a step's replan may take (0: no limit); then the plan is Ipopt's "
+       "current iterate if it keeps every limit, else the previous plan replayed, else "
+       "(softened) the least-violating of those and braking, else Ipopt solves on "
+       "(reproducible, unlike --replan-budget)")
+      ("replan-budget", po::value<double>(&run.planning.replan_budget_ms)->default_value(0.0, "0"),
+       "wall-clock budget of a step's planning, ms (0: none), with the same fallbacks")
+      ("knot-spacing", po::value<double>(&run.guide_line.knot_spacing_m)->default_value(8.0, "8"),
+       "Phase I knot spacing along the lanes, m")
+      ("max-deviation", po::value<double>(&run.guide_line.max_deviation_m)->default_value(0.1, "0.1"),
+       "Phase I: how far a knot may move, m")
+      ("right-of-way", po::value<bool>(&run.planning.right_of_way)->default_value(true),
+       "give way by SUMO's link priorities at the next junction (false: the path-time "
+       "graph's dynamics alone decide crossings)")
+      ("lane-relations", po::value<bool>(&run.planning.lane_relations)->default_value(true),
+       "predict only neighbours whose lanes meet the ego's (follow, merge, crossing, cut-in; "
+       "false: every neighbour in the radius, its footprint alone decides)");
+}
+
+std::string check_controller_options(ControllerCli& cli, const std::string& command_line) {
+  inlane::ControllerOptions& run = cli.run;
+  if (std::string error = check_choices(cli); !error.empty()) return error;
+  if (std::string error = check_numbers(run); !error.empty()) return error;
+  try {
+    run.planning.prediction = sim::parse_prediction_model(cli.prediction) == sim::PredictionModel::ConstantSpeed
+                                  ? inlane::Prediction::ConstantSpeed
+                                  : inlane::Prediction::ConstantAcceleration;
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  run.vehicles.ids = {cli.ego};
+  run.driver = cli.controller == "planner" ? inlane::Driver::Planner : inlane::Driver::Sumo;
+  run.preset = cli.preset == "comfort" ? inlane::Preset::Comfort : inlane::Preset::Sport;
+  run.solver = cli.solver == "stagewise" ? inlane::Solver::Stagewise : inlane::Solver::Ipopt;
+  run.command_line = command_line;
+  // Whatever the checks above let through, the API checks too (one line naming the field).
+  if (std::string error = inlane::validate(run); !error.empty()) return error;
+  return {};
+}
+
+std::string check_out_folder(const std::string& dir) {
+  if (dir.empty()) return "--out: an output folder is required";
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (!error && !std::filesystem::is_directory(dir, error)) error = std::make_error_code(std::errc::not_a_directory);
+  if (!error && access(dir.c_str(), W_OK) != 0) error = std::error_code(errno, std::generic_category());
+  if (error) return "--out: cannot create or write the folder '" + dir + "': " + error.message();
+  return {};
+}
+
+}  // namespace inlane::cli
