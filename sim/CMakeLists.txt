@@ -21,4 +21,22 @@ add_library(inlane::inlane ALIAS inlane_api)
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(inlane ${CLI_SOURCES})
 target_link_libraries(inlane PRIVATE inlane_sim Boost::program_options)
+
+# The same SUMO side built against libtraci, for `inlane attach` (a TraCI client of a SUMO
+# someone else runs): no source differs, sumo/traci_namespace.hpp maps libsumo:: onto
+# libtraci's classes. A separate library and executable: both builds in one binary would
+# define every symbol twice.
+file(GLOB SIM_TRACI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/control/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sumo/*.cpp)
+add_library(inlane_sim_traci STATIC ${SIM_TRACI_SOURCES})
+target_include_directories(inlane_sim_traci PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(inlane_sim_traci PUBLIC LIBTRACI=1 INLANE_VERSION="${PROJECT_VERSION}")
+target_compile_options(inlane_sim_traci PUBLIC -include ${CMAKE_CURRENT_SOURCE_DIR}/sumo/traci_namespace.hpp)
+target_link_libraries(inlane_sim_traci PUBLIC inlane_planner SUMO::libtracicpp nlohmann_json::nlohmann_json)
+
+add_executable(inlane-attach ${CMAKE_CURRENT_SOURCE_DIR}/attach/attach_main.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/attach/attach_loop.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/controller_cli.cpp)
+target_link_libraries(inlane-attach PRIVATE inlane_sim_traci Boost::program_options)
+add_dependencies(inlane inlane-attach)  # `inlane attach` runs it
+
 include(install.cmake)

@@ -10,7 +10,7 @@ set_target_properties(inlane_planner PROPERTIES EXPORT_NAME planner)
 set_target_properties(inlane_sim PROPERTIES EXPORT_NAME sim)
 install(TARGETS inlane_planner inlane_sim inlane_api EXPORT inlaneTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(TARGETS inlane RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS inlane inlane-attach RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${CMAKE_CURRENT_LIST_DIR}/inlane/controller.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/inlane)
 install(EXPORT inlaneTargets NAMESPACE inlane:: DESTINATION ${INLANE_CMAKE_DIR})
 

@@ -8,6 +8,7 @@ int smooth_command(int argc, char** argv);  // Phase I offline: knots CSV -> gui
 int plan_command(int argc, char** argv);    // Phase I + II offline: the paper's experiments
 int sim_command(int argc, char** argv);     // one closed-loop SUMO run
 int suite_command(int argc, char** argv);   // every scenario x controller x preset, with report
-int sweep_command(int argc, char** argv);   // scenarios x presets x seeds, locally or on Slurm
+int sweep_command(int argc, char** argv);
+int attach_command(int argc, char** argv);  // runs inlane-attach: a TraCI client of someone else's SUMO   // scenarios x presets x seeds, locally or on Slurm
 
 }  // namespace inlane::cli

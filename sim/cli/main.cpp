@@ -18,6 +18,7 @@ constexpr Subcommand kSubcommands[] = {
     {"smooth", inlane::cli::smooth_command, "Phase I: smooth a polyline into a spiral guide line"},
     {"plan", inlane::cli::plan_command, "Phase I + II offline: plan a speed profile along a road"},
     {"sim", inlane::cli::sim_command, "drive a SUMO scenario's ego with the planner or SUMO"},
+    {"attach", inlane::cli::attach_command, "drive the ego of a SUMO that another program runs (TraCI)"},
     {"suite", inlane::cli::suite_command, "run every scenario with every controller, write a report"},
     {"sweep", inlane::cli::sweep_command, "many seeds x scenarios x presets, locally or on Slurm, with statistics"},
 };
