@@ -15,7 +15,7 @@ file(REMOVE_RECURSE ${WORK})
 set(prefix ${WORK}/prefix)
 run("cmake --install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
 foreach(file include/inlane/controller.hpp lib/libinlane_sim.a lib/libinlane_planner.a
-             lib/cmake/inlane/inlaneConfig.cmake lib/cmake/inlane/inlaneTargets.cmake bin/inlane)
+             lib/cmake/inlane/inlaneConfig.cmake lib/cmake/inlane/inlaneTargets.cmake bin/inlane bin/inlane-attach)
   if(NOT EXISTS ${prefix}/${file})
     message(FATAL_ERROR "cmake --install did not install ${file}")
   endif()
