@@ -29,10 +29,21 @@ target_link_libraries(inlane PRIVATE inlane_sim Boost::program_options)
 file(GLOB SIM_TRACI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/control/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sumo/*.cpp)
 add_library(inlane_sim_traci STATIC ${SIM_TRACI_SOURCES})
-target_include_directories(inlane_sim_traci PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(inlane_sim_traci PUBLIC LIBTRACI=1 INLANE_VERSION="${PROJECT_VERSION}")
-target_compile_options(inlane_sim_traci PUBLIC -include ${CMAKE_CURRENT_SOURCE_DIR}/sumo/traci_namespace.hpp)
+# In the build tree only: what compiles these sources (and sim/attach) the libtraci way.
+target_include_directories(inlane_sim_traci PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_compile_definitions(inlane_sim_traci PUBLIC $<BUILD_INTERFACE:LIBTRACI=1>
+  $<BUILD_INTERFACE:INLANE_VERSION="${PROJECT_VERSION}">)
+target_compile_options(inlane_sim_traci PUBLIC
+  $<BUILD_INTERFACE:-include ${CMAKE_CURRENT_SOURCE_DIR}/sumo/traci_namespace.hpp>)
 target_link_libraries(inlane_sim_traci PUBLIC inlane_planner SUMO::libtracicpp nlohmann_json::nlohmann_json)
+
+# The public API for a user's own libtraci loop: inlane::inlane_traci (the same header).
+add_library(inlane_api_traci INTERFACE)
+target_include_directories(inlane_api_traci INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(inlane_api_traci INTERFACE inlane_sim_traci)
+set_target_properties(inlane_api_traci PROPERTIES EXPORT_NAME inlane_traci)
+add_library(inlane::inlane_traci ALIAS inlane_api_traci)
 
 add_executable(inlane-attach ${CMAKE_CURRENT_SOURCE_DIR}/attach/attach_main.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/attach/attach_loop.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/controller_cli.cpp)

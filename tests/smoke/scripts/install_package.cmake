@@ -1,6 +1,6 @@
 # cmake --install into a temporary prefix, then build examples/ out of tree against it as
-# another project would (find_package(inlane) -> inlane::inlane), run the example and
-# check it drives like the installed `inlane sim` (cmake -P):
+# another project would (find_package(inlane) -> inlane::inlane, inlane::inlane_traci),
+# run both examples and check they drive like the installed `inlane sim` (cmake -P):
 #   -DBUILD_DIR=inlane's build -DSOURCE_DIR=checkout -DWORK=scratch dir -DCONFIG=x.sumocfg
 #   -DEND=10 -DPYTHON=python3 -DCHECK=same_physics.py -DMIN_ROWS=n
 function(run what)
@@ -14,7 +14,7 @@ endfunction()
 file(REMOVE_RECURSE ${WORK})
 set(prefix ${WORK}/prefix)
 run("cmake --install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
-foreach(file include/inlane/controller.hpp lib/libinlane_sim.a lib/libinlane_planner.a
+foreach(file include/inlane/controller.hpp lib/libinlane_sim.a lib/libinlane_sim_traci.a lib/libinlane_planner.a
              lib/cmake/inlane/inlaneConfig.cmake lib/cmake/inlane/inlaneTargets.cmake bin/inlane bin/inlane-attach)
   if(NOT EXISTS ${prefix}/${file})
     message(FATAL_ERROR "cmake --install did not install ${file}")
@@ -30,9 +30,13 @@ if(NOT inlane_dir STREQUAL "inlane_DIR:PATH=${prefix}/lib/cmake/inlane")
 endif()
 run("building the example" ${CMAKE_COMMAND} --build ${WORK}/build -j2)
 
-run("the installed example" ${WORK}/build/drive_scenario ${CONFIG} ${END} ${WORK}/example)
-message(STATUS "example: ${last_output}")
+foreach(example drive_scenario drive_scenario_traci)
+  run("the installed ${example}" ${WORK}/build/${example} ${CONFIG} ${END} ${WORK}/${example})
+  message(STATUS "${example}: ${last_output}")
+endforeach()
 run("the installed inlane sim" ${prefix}/bin/inlane sim --config ${CONFIG} --end ${END} --out ${WORK}/cli
     -- --seed 42 --no-warnings true)
-run("same_physics.py" ${PYTHON} ${CHECK} ${WORK}/example ${WORK}/cli --min-rows ${MIN_ROWS})
-message(STATUS "${last_output}")
+foreach(example drive_scenario drive_scenario_traci)
+  run("same_physics.py" ${PYTHON} ${CHECK} ${WORK}/${example} ${WORK}/cli --min-rows ${MIN_ROWS})
+  message(STATUS "${example}: ${last_output}")
+endforeach()
