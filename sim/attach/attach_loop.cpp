@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "sim/control/closed_loop.hpp"
+#include "sim/io/steps_csv.hpp"
 
 namespace inlane::sim {
 namespace {
@@ -13,11 +14,13 @@ std::string address(const AttachOptions& options) { return options.host + ":" + 
 
 // Steps with the other clients until our vehicles are done, the end time, or SUMO stops
 // serving us.
-inlane::RunSummary drive(inlane::Controller& controller, double end_s) {
+inlane::RunSummary drive(inlane::Controller& controller, const AttachOptions& options) {
   try {
     const double step_s = libsumo::Simulation::getDeltaT();
     // SUMO time is in whole milliseconds; compare with half a step of slack (as inlane sim).
-    while (end_s < 0.0 || libsumo::Simulation::getTime() + 0.5 * step_s < end_s) {
+    while (options.end_s < 0.0 || libsumo::Simulation::getTime() + 0.5 * step_s < options.end_s) {
+      if (options.stop_requested && *options.stop_requested)
+        return controller.abort("interrupted by a signal at t = " + csv_number(libsumo::Simulation::getTime()) + " s");
       libsumo::Simulation::step();  // returns once every client has asked for this step
       controller.step();
       if (controller.finished()) break;
@@ -58,7 +61,7 @@ inlane::RunSummary run_attached(const AttachOptions& options) {
     inlane::RunSummary summary;
     {
       inlane::Controller controller(options.controller);
-      summary = drive(controller, options.end_s);
+      summary = drive(controller, options);
     }
     leave();
     return summary;

@@ -5,6 +5,7 @@
 // lets inlane::Controller read the world, plan and command, exactly as `inlane sim` does
 // in its own loop; the other client(s) drive the simulation. Built against libtraci only
 // (inlane_sim_traci, sim/sumo/traci_namespace.hpp).
+#include <csignal>
 #include <string>
 
 #include "sim/inlane/controller.hpp"
@@ -18,6 +19,8 @@ struct AttachOptions {
   int connect_retries = 60;  // one a second: SUMO may still be loading
   double end_s = -1.0;       // leave at this SUMO time (negative: when done or SUMO ends)
   inlane::ControllerOptions controller;  // its out_dir receives the run's files
+  // Set (e.g. by a SIGINT handler) to leave after the current step, incomplete.
+  const volatile std::sig_atomic_t* stop_requested = nullptr;
 };
 
 // Runs until the controlled vehicles are done or the end time (then leaves, and SUMO

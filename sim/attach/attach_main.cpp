@@ -30,6 +30,10 @@ const char* kUsage =
     "Exit 0 when the run completed; 1 when it did not (no SUMO at the port, the ego never\n"
     "departed or left early: summary.json says why); 2 on bad options.\n\noptions";
 
+// Ctrl-C (or a kill) leaves after the current step with the files written.
+volatile std::sig_atomic_t g_stop_requested = 0;
+extern "C" void request_stop(int) { g_stop_requested = 1; }
+
 int usage_error(const std::string& message) {
   std::cerr << "inlane attach: " << message << '\n';
   return kExitUsage;
@@ -79,6 +83,9 @@ int main(int argc, char** argv) {
   options.controller = cli.run;
   options.controller.config_path = "attached to " + options.host + ":" + std::to_string(options.port);
 
+  options.stop_requested = &g_stop_requested;
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
   const inlane::RunSummary summary = inlane::sim::run_attached(options);
   if (!summary.complete) {
     std::cerr << "inlane attach: run incomplete: " << summary.reason << " (" << cli.run.out_dir << "/summary.json)\n";

@@ -5,6 +5,9 @@
 #  - api_install_package: cmake --install into a scratch prefix, examples/ built out of
 #    tree against it with find_package(inlane), run, and compared with the installed CLI.
 set(INLANE_API_CHECK ${CMAKE_CURRENT_LIST_DIR}/scripts/same_physics.py)
+# The comparison itself: fabricated runs, each kind of difference caught, timings ignored.
+add_test(NAME same_physics_self_test COMMAND /usr/bin/python3 ${INLANE_API_CHECK} --self-test)
+set_tests_properties(same_physics_self_test PROPERTIES LABELS unit TIMEOUT 60)
 foreach(example drive_scenario drive_scenario_traci)
   add_test(NAME api_${example}_uturn
            COMMAND ${CMAKE_COMMAND} -DEXAMPLE=$<TARGET_FILE:${example}> -DINLANE=$<TARGET_FILE:inlane>
