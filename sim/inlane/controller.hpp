@@ -15,6 +15,9 @@
 // guide line, Phase II speed profile) and commands each vehicle's speed for the next
 // step (Vehicle::setSpeed); with Driver::Sumo it only measures SUMO's own driver.
 // `inlane sim` is this same loop. Only standard-library types cross this header.
+// From a libtraci loop (SUMO in its own process, or one that another client steps) link
+// inlane::inlane_traci and SUMO::libtracicpp instead of inlane::inlane and
+// SUMO::libsumocpp: the same class on the libtraci build (`inlane attach` runs on it).
 //
 // The planner assumes SUMO's ballistic update (--step-method.ballistic true: a commanded
 // speed is the speed at the end of the step); sumo_command_line() adds it, with
