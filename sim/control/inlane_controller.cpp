@@ -82,7 +82,12 @@ class Controller::Impl {
 
   void step() {
     if (finished_) return;
-    last_time_s_ = libsumo::Simulation::getTime();
+    try {
+      last_time_s_ = libsumo::Simulation::getTime();
+    } catch (const std::exception& e) {  // SUMO is gone: nothing can be controlled any more
+      for (auto& vehicle : vehicles_) vehicle->end(false, std::string("SUMO: ") + e.what());
+      return;
+    }
     for (auto& vehicle : vehicles_) vehicle->step(last_time_s_);
   }
 

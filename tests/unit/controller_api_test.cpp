@@ -132,4 +132,20 @@ TEST(ControllerApi, AbortEndsTheRunIncompleteWithTheReasonAndWritesTheFiles) {
   fs::remove_all(out);
 }
 
+TEST(ControllerApi, SteppingAfterSumoClosedEndsTheVehicleInsteadOfThrowing) {
+  start_uturn();
+  inlane::Controller controller(inlane::ControllerOptions{});
+  for (int i = 0; i < 3; ++i) {
+    libsumo::Simulation::step();
+    controller.step();
+  }
+  libsumo::Simulation::close();
+  EXPECT_NO_THROW(controller.step());
+  EXPECT_TRUE(controller.finished());
+  const inlane::RunSummary summary = controller.finish();
+  EXPECT_FALSE(summary.complete);
+  EXPECT_EQ(summary.reason.rfind("SUMO: ", 0), 0u) << summary.reason;  // getTime refused
+  EXPECT_EQ(summary.vehicles.at(0).steps, 3);
+}
+
 }  // namespace
