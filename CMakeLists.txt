@@ -21,9 +21,11 @@ find_package(SUMO REQUIRED CONFIG)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 
+include(GNUInstallDirs)
 enable_testing()
 
 add_subdirectory(planner)
 add_subdirectory(sim)
 add_subdirectory(nets)
+add_subdirectory(examples)
 add_subdirectory(tests)

@@ -3,11 +3,51 @@ file(GLOB SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/control/*.cp
   ${CMAKE_CURRENT_SOURCE_DIR}/jobs/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/suite/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sumo/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/sweep/*.cpp)
 add_library(inlane_sim STATIC ${SIM_SOURCES})
-target_include_directories(inlane_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(inlane_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(inlane_sim PUBLIC inlane_planner SUMO::libsumocpp nlohmann_json::nlohmann_json)
-target_compile_definitions(inlane_sim PUBLIC INLANE_VERSION="${PROJECT_VERSION}"
-  INLANE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The checkout's paths mean nothing to an installed copy: build tree only.
+target_compile_definitions(inlane_sim PUBLIC $<BUILD_INTERFACE:INLANE_VERSION="${PROJECT_VERSION}">
+  $<BUILD_INTERFACE:INLANE_SOURCE_DIR="${PROJECT_SOURCE_DIR}">)
+
+# The public API (sim/inlane/controller.hpp, included as <inlane/controller.hpp>): what
+# find_package(inlane) gives as inlane::inlane (install.cmake).
+add_library(inlane_api INTERFACE)
+target_include_directories(inlane_api INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(inlane_api INTERFACE inlane_sim)
+set_target_properties(inlane_api PROPERTIES EXPORT_NAME inlane)
+add_library(inlane::inlane ALIAS inlane_api)
 
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(inlane ${CLI_SOURCES})
 target_link_libraries(inlane PRIVATE inlane_sim Boost::program_options)
+
+# The same SUMO side built against libtraci, for `inlane attach` (a TraCI client of a SUMO
+# someone else runs): no source differs, sumo/traci_namespace.hpp maps libsumo:: onto
+# libtraci's classes. A separate library and executable: both builds in one binary would
+# define every symbol twice.
+file(GLOB SIM_TRACI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/control/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sumo/*.cpp)
+add_library(inlane_sim_traci STATIC ${SIM_TRACI_SOURCES})
+# In the build tree only: what compiles these sources (and sim/attach) the libtraci way.
+target_include_directories(inlane_sim_traci PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_compile_definitions(inlane_sim_traci PUBLIC $<BUILD_INTERFACE:LIBTRACI=1>
+  $<BUILD_INTERFACE:INLANE_VERSION="${PROJECT_VERSION}">)
+target_compile_options(inlane_sim_traci PUBLIC
+  $<BUILD_INTERFACE:-include ${CMAKE_CURRENT_SOURCE_DIR}/sumo/traci_namespace.hpp>)
+target_link_libraries(inlane_sim_traci PUBLIC inlane_planner SUMO::libtracicpp nlohmann_json::nlohmann_json)
+
+# The public API for a user's own libtraci loop: inlane::inlane_traci (the same header).
+add_library(inlane_api_traci INTERFACE)
+target_include_directories(inlane_api_traci INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(inlane_api_traci INTERFACE inlane_sim_traci)
+set_target_properties(inlane_api_traci PROPERTIES EXPORT_NAME inlane_traci)
+add_library(inlane::inlane_traci ALIAS inlane_api_traci)
+
+add_executable(inlane-attach ${CMAKE_CURRENT_SOURCE_DIR}/attach/attach_main.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/attach/attach_loop.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/controller_cli.cpp)
+target_link_libraries(inlane-attach PRIVATE inlane_sim_traci Boost::program_options)
+add_dependencies(inlane inlane-attach)  # `inlane attach` runs it
+
+include(install.cmake)
