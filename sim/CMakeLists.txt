@@ -50,4 +50,10 @@ add_executable(inlane-attach ${CMAKE_CURRENT_SOURCE_DIR}/attach/attach_main.cpp
 target_link_libraries(inlane-attach PRIVATE inlane_sim_traci Boost::program_options)
 add_dependencies(inlane inlane-attach)  # `inlane attach` runs it
 
+# `inlane sim --gui` runs inlane-gui: `inlane sim` built against libtraci, with sumo-gui.
+add_executable(inlane-gui ${CMAKE_CURRENT_SOURCE_DIR}/gui/gui_main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/gui/gui_view.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/sim_command.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/controller_cli.cpp)
+target_link_libraries(inlane-gui PRIVATE inlane_sim_traci Boost::program_options)
+add_dependencies(inlane inlane-gui)
+
 include(install.cmake)

@@ -13,7 +13,7 @@ set_target_properties(inlane_sim PROPERTIES EXPORT_NAME sim)
 set_target_properties(inlane_sim_traci PROPERTIES EXPORT_NAME sim_traci)
 install(TARGETS inlane_planner inlane_sim inlane_api inlane_sim_traci inlane_api_traci EXPORT inlaneTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(TARGETS inlane inlane-attach RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS inlane inlane-attach inlane-gui RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${CMAKE_CURRENT_LIST_DIR}/inlane/controller.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/inlane)
 install(EXPORT inlaneTargets NAMESPACE inlane:: DESTINATION ${INLANE_CMAKE_DIR})
 

@@ -12,6 +12,11 @@
 #include "sim/cli/commands.hpp"
 #include "sim/cli/controller_cli.hpp"
 #include "sim/control/closed_loop.hpp"
+#ifdef LIBTRACI
+#include "sim/gui/gui_view.hpp"
+#else
+#include "sim/cli/sibling.hpp"
+#endif
 
 namespace inlane::cli {
 namespace po = boost::program_options;
@@ -24,12 +29,15 @@ constexpr int kExitUsage = 2;
 const char* kUsage =
     "usage: inlane sim --config SCENARIO.sumocfg [--ego ego] [--controller planner|sumo]\n"
     "                  [--preset comfort|sport] [--solver ipopt|stagewise] [--horizon 8]\n"
-    "                  [--end SECONDS] --out DIR\n"
+    "                  [--end SECONDS] [--gui [--screenshot PNG --screenshot-at T]] --out DIR\n"
     "                  [-- SUMO_ARGS...]\n\n"
     "Drives the ego of a SUMO scenario with the two-phase planner (or leaves it to SUMO's\n"
     "own car-following model) and writes DIR/steps.csv, DIR/summary.json, and\n"
     "DIR/guide_line.csv, knots.csv, plans.csv, path_time.csv for the report. Everything\n"
     "after -- goes to SUMO unchanged (e.g. --fcd-output f.xml --collision-output c.xml).\n"
+    "--gui runs the same in sumo-gui (over TraCI; needs a display): controlled vehicles\n"
+    "coloured by the rung that planned them (green optimal, orange a fallback, red braking),\n"
+    "their planned path drawn, parameters inlane.ac, inlane.ac_lane, inlane.rung.\n"
     "Exit 0 when the run completed; 1 when it did not (the ego never departed or left\n"
     "early, SUMO refused an argument or failed, Ctrl-C: summary.json says why, steps.csv\n"
     "keeps the rows so far); 2 on bad options or input (nothing is written).\n\noptions";
@@ -62,7 +70,10 @@ int sim_command(int argc, char** argv) {
       ("config", po::value<std::string>(&options.sumo.config_path), "the scenario's .sumocfg (required)")
       ("end", po::value<double>(&end_s), "stop at this SUMO time, s (default: the config's end)")
       ("progress", po::value<bool>(&options.progress)->default_value(true),
-       "progress line on stderr (only when stderr is a terminal)");
+       "progress line on stderr (only when stderr is a terminal)")
+      ("gui", po::bool_switch(), "run in sumo-gui (the same physics as without it)")
+      ("screenshot", po::value<std::string>(), "with --gui: save the view as this image (PNG)")
+      ("screenshot-at", po::value<double>()->default_value(10.0), "with --gui: SUMO time of the screenshot, s");
   add_controller_options(desc, cli);
 
   po::variables_map vm;
@@ -77,6 +88,10 @@ int sim_command(int argc, char** argv) {
     std::cout << desc << '\n';
     return 0;
   }
+  const bool gui = vm["gui"].as<bool>();
+#ifndef LIBTRACI
+  if (gui) return run_sibling("inlane-gui", "sim --gui", argc, argv);
+#endif
   const auto usage_error = [](const std::string& message) {
     std::cerr << "inlane sim: " << message << '\n';
     return kExitUsage;
@@ -98,6 +113,17 @@ int sim_command(int argc, char** argv) {
   options.controller = cli.run;
   options.controller.config_path = options.sumo.config_path;
 
+  if (vm.count("screenshot") && !gui) return usage_error("--screenshot: needs --gui");
+#ifdef LIBTRACI
+  sim::GuiViewOptions view_options;
+  if (vm.count("screenshot")) view_options.screenshot_path = vm["screenshot"].as<std::string>();
+  view_options.screenshot_at_s = vm["screenshot-at"].as<double>();
+  sim::GuiView view(view_options);
+  options.sumo.binary = "sumo-gui";
+  // Start at once, close at the end, no delay between steps.
+  options.sumo.sumo_args.insert(options.sumo.sumo_args.begin(), {"--start", "--quit-on-end", "--delay", "0", "--window-size", "1280,800"});
+  options.after_step = [&view](const inlane::Controller& controller, double t_s) { view.show(controller, t_s); };
+#endif
   options.stop_requested = &g_stop_requested;
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);

@@ -56,6 +56,7 @@ inlane::RunSummary drive(const ClosedLoopOptions& options, SumoSession& session,
       }
       session.step();
       controller.step();
+      if (options.after_step) options.after_step(controller, session.time_s());
       if (controller.finished()) break;
       if (progress.enabled())
         if (const auto result = controller.vehicle(ego); result && result->last) progress.update(*result->last);

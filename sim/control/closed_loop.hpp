@@ -3,6 +3,7 @@
 // let inlane::Controller (sim/inlane/controller.hpp, the public API a user's own loop
 // calls the same way) read the world, plan and command; end at the end time.
 #include <csignal>
+#include <functional>
 #include <string>
 
 #include "sim/control/phase_one_builder.hpp"
@@ -18,6 +19,8 @@ struct ClosedLoopOptions {
   bool progress = false;                 // a progress line on stderr (when it is a terminal)
   // Set (e.g. by a SIGINT handler) to end the run after the current step, incomplete.
   const volatile std::sig_atomic_t* stop_requested = nullptr;
+  // Called after each step's controller.step() (inlane sim --gui draws the plans).
+  std::function<void(const inlane::Controller&, double t_s)> after_step;
 };
 
 // Runs to the end and writes DIR/steps.csv (as it goes), DIR/summary.json and the

@@ -21,6 +21,21 @@ double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
+// The guide line from the ego's front to end_s, about 1 m apart (empty for end_s < 0).
+std::vector<double> path_ahead(const GuideLineTracker& guide, double end_s) {
+  std::vector<double> xy;
+  if (end_s < 0.0 || !guide.ready()) return xy;
+  const double from = guide.ego_s();
+  const int pieces = std::clamp(static_cast<int>(std::ceil(end_s - from)), 1, 200);
+  xy.reserve(2 * (pieces + 1));
+  for (int i = 0; i <= pieces; ++i) {
+    const GuidePoint p = guide.line().evaluate(from + (end_s - from) * i / pieces);
+    xy.push_back(p.x);
+    xy.push_back(p.y);
+  }
+  return xy;
+}
+
 }  // namespace
 
 ControlledVehicle::ControlledVehicle(ControlledVehicleOptions options, std::unique_ptr<Controller> driver,
@@ -130,6 +145,7 @@ void ControlledVehicle::drive(double t) {
   if (command.speed_mps) command.solve_ms += relations_ms;
   if (command.speed_mps) libsumo::Vehicle::setSpeed(options_.id, *command.speed_mps);
   last_command_ = command.speed_mps;
+  planned_path_ = path_ahead(guide_, command.plan_end_s);
   record(t, world, relations, command, previous_command);
 }
 

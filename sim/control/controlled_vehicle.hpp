@@ -62,6 +62,8 @@ class ControlledVehicle {
   int steps() const { return metrics_.steps(); }
   const std::optional<StepRow>& last_row() const { return last_row_; }
   const std::optional<double>& last_command() const { return last_command_; }
+  // The guide line from the front to where the last plan ends, x0, y0, x1, y1, ...
+  const std::vector<double>& planned_path() const { return planned_path_; }
 
   RunSummary summary(const RunClock& clock) const;  // so far
   // The final summary, written to summary.json with stalls.csv (a failure to write
@@ -94,6 +96,7 @@ class ControlledVehicle {
   double dropped_total_ = 0.0;
   bool departed_ = false;
   bool done_ = false;
+  std::vector<double> planned_path_;
   std::optional<double> last_command_;
   std::optional<StepRow> last_row_;
   double last_odometer_ = 0.0;

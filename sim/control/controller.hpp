@@ -37,6 +37,7 @@ struct ControlOutput {
   std::string held_by = "none";
   double bound_ahead_m = -1.0;
   int predicted_neighbours = 0;  // neighbours that entered the path-time graph
+  double plan_end_s = -1.0;      // guide-line s where the plan ends (< 0: no plan)
 };
 
 class Controller {

@@ -139,7 +139,10 @@ class Controller::Impl {
     out.id = vehicle.id();
     out.status = vehicle.done() ? VehicleStatus::Done : vehicle.departed() ? VehicleStatus::Driving : VehicleStatus::Waiting;
     out.steps = vehicle.steps();
-    if (vehicle.last_row()) out.last = public_step(*vehicle.last_row(), vehicle.last_command());
+    if (vehicle.last_row()) {
+      out.last = public_step(*vehicle.last_row(), vehicle.last_command());
+      out.last->planned_path = vehicle.planned_path();
+    }
     out.complete = vehicle.complete();
     out.reason = vehicle.reason();
     return out;

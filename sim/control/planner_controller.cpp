@@ -333,6 +333,7 @@ ControlOutput PlannerController::control(const ControlInput& input) {
   out.speed_mps = std::max(0.0, plan_at(plan.trajectory, input.step_s).v);
   out.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   out.predicted_neighbours = static_cast<int>(predictions.size());
+  if (!plan.trajectory.empty()) out.plan_end_s = plan.trajectory.back().s;
 
   if (input.artifacts && input.world.time_s - last_snapshot_time_s_ >= options_.snapshot_period_s - 1e-9) {
     last_snapshot_time_s_ = input.world.time_s;

@@ -114,6 +114,9 @@ struct VehicleStep {
   std::string rung;         // ipopt, stagewise, slsqp, braking, ..., or sumo
   double solve_ms = 0.0;    // the whole planning step
   std::optional<double> command_mps;  // the speed commanded for the next step (none: SUMO drives)
+  // Where the current plan takes the front: the guide line from the front to the plan's
+  // end, as x0, y0, x1, y1, ... (m, about 1 m apart; empty when SUMO drives).
+  std::vector<double> planned_path;
 };
 
 enum class VehicleStatus {

@@ -110,7 +110,7 @@ std::vector<std::string> sumo_command_line(const SumoSessionOptions& options) {
   if (text.find("<configuration") == std::string::npos && text.find("<sumoConfiguration") == std::string::npos)
     throw std::invalid_argument(options.config_path + ": not a SUMO config (expected a <configuration> element)");
 
-  std::vector<std::string> cmd = {"sumo", "-c", options.config_path};
+  std::vector<std::string> cmd = {options.binary, "-c", options.config_path};
   const auto& user = options.sumo_args;
   if (!config_sets(text, "step-length") && !args_contain(user, "--step-length")) {
     std::ostringstream step;

@@ -18,6 +18,8 @@ struct SumoSessionOptions {
   std::vector<std::string> sumo_args;  // passed to SUMO unchanged (after `--` on the CLI)
   int default_seed = 42;               // used only when neither the config nor sumo_args set one
   double default_step_length_s = 0.1;  // likewise for --step-length
+  // The program: libsumo ignores it; libtraci starts it ("sumo-gui" for inlane sim --gui).
+  std::string binary = "sumo";
 };
 
 // The full SUMO command line: -c CONFIG, our defaults for what the user left unset
