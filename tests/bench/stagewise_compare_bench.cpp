@@ -93,7 +93,8 @@ void BM_StagewiseTrace(benchmark::State& state) {
     state.SkipWithError("set STAGEWISE_TRACE_SEED");
     return;
   }
-  const auto c = test_problems::random_case(std::stoull(seed));
+  const std::uint64_t k = std::stoull(seed);
+  const auto c = test_problems::random_case(k, k % 3 == 0 ? 41 : 81);  // as BM_StagewiseVsIpopt
   const SpeedProblem problem(c.definition);
   auto settings = test_problems::tight_stagewise(problem.definition().soft);
   settings.on_iteration = [](const StagewiseIteration& it) {

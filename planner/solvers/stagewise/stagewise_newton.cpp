@@ -17,6 +17,15 @@ constexpr double kDeltaC = 1e-8;
 // zero pivot otherwise, e.g. the first continuity rows with the start state fixed); the
 // iterative refinement then solves the system without it.
 constexpr double kDeltaCFactor = 1e-9;
+// Two equations give a row slack's step, equal in exact arithmetic: the row's
+// linearisation (ds = J dx + (g - s) - dc dy) and the slack's stationarity (ds = (dy -
+// r_s) / Ss). Near its bound (Ss large) the row's form carries the rounding of J dx
+// (~1e-16 |J| |dx|) into the bound multiplier's step amplified by Ss (up to 1e15 at
+// mu 1e-10): the dual residual then stalls at 1e-5..1e-2 and the solve never ends
+// (softened problems, whose active soft rows sit at gaps of 1e-12). The slack's form
+// keeps -y - vl + vu exact after a full step; far from the bound (Ss small) it would
+// amplify dy's rounding instead, so the row's form is kept there.
+constexpr double kSlackFromDual = 1.0;
 
 }  // namespace
 
@@ -193,9 +202,13 @@ void StagewiseWork::direction() {
   const SparsityPattern& jp = nlp.jacobian_pattern();
   for (int j = 0; j < n; ++j) d.x[j] = fixed[j] ? 0.0 : sol[vp[j]];
   for (int r = 0; r < m; ++r) d.y[r] = order.row_position[r] >= 0 ? sol[order.row_position[r]] : 0.0;
-  for (int i = 0; i < ni; ++i) {  // the row's linearisation J dx - ds - dc dy = -(g - s)
+  for (int i = 0; i < ni; ++i) {
     const int r = ineq_row[i];
-    double jd = 0.0;
+    if (sigma_s[i] > kSlackFromDual) {  // the slack's own equation Ss ds - dy = -r_s
+      d.s[i] = (d.y[r] - r_s[i]) / sigma_s[i];
+      continue;
+    }
+    double jd = 0.0;  // the row's linearisation J dx - ds - dc dy = -(g - s)
     for (int k = row_begin[r]; k < row_begin[r + 1]; ++k) jd += jac[row_entry[k]] * d.x[jp.cols[row_entry[k]]];
     d.s[i] = jd + c_resid[r] - delta_c * d.y[r];
   }
