@@ -16,7 +16,7 @@ inline IpoptSettings reference_ipopt() {
   s.tolerance = 1e-10;
   s.max_iterations = 3000;
   s.max_cpu_s = 30.0;
-  s.numeric_options = {{"constr_viol_tol", 1e-9}};
+  s.numeric_options = {{"constr_viol_tol", 1e-9}, {"bound_relax_factor", 0.0}};
   return s;
 }
 
