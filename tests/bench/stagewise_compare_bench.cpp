@@ -83,7 +83,7 @@ void BM_StagewiseVsIpopt(benchmark::State& state) {
   state.counters["soft_matched"] = soft.matched;
   state.counters["soft_compared"] = soft.compared;
 }
-BENCHMARK(BM_StagewiseVsIpopt)->Arg(200)->Arg(10000)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_StagewiseVsIpopt)->Arg(200)->Arg(2000)->Arg(10000)->Iterations(1)->Unit(benchmark::kSecond);
 
 // Not a statistic: the iterations of one random case, for a failure the comparison listed:
 //   STAGEWISE_TRACE_SEED=k [STAGEWISE_TRACE_IPOPT=1] stagewise_compare_bench --benchmark_filter=Trace

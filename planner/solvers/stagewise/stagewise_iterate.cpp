@@ -2,8 +2,6 @@
 // function, step lengths and the barrier parameter.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "planner/solvers/stagewise/stagewise_work.hpp"
 
@@ -106,11 +104,6 @@ double StagewiseWork::kkt_error(double barrier) {
   const double total = static_cast<double>(m + count_z);
   const double s_d = std::max(kScaleMax, (sum_y + sum_z) / std::max(1.0, total)) / kScaleMax;
   const double s_c = std::max(kScaleMax, sum_z / std::max(1, count_z)) / kScaleMax;
-  if (getenv("SWDBG") && barrier == 0.0) {
-    int jd=-1; double dm=0; for (int j=0;j<n;++j){ if(fixed[j])continue; double e=std::abs(gl_x[j] - it.zl[j] + it.zu[j]); if(e>dm){dm=e;jd=j;}}
-    int id=-1; double di=0; for (int i=0;i<ni;++i){ double e=std::abs(-it.y[ineq_row[i]] - it.vl[i] + it.vu[i]); if(e>di){di=e;id=i;}}
-    fprintf(stderr,"   dual %.2e (x %d: %.2e x=%.3e zl=%.3e zu=%.3e g=%.3e) (s %d: %.2e y=%.6e vl=%.3e vu=%.3e hl%d hu%d sl=%.3e su=%.3e s=%.12e) primal %.2e compl %.2e sd %.2e sc %.2e\n", dual, jd, dm, jd>=0?it.x[jd]:0., jd>=0?it.zl[jd]:0., jd>=0?it.zu[jd]:0., jd>=0?gl_x[jd]:0., id, di, it.y[ineq_row[id]], it.vl[id], it.vu[id], (int)has_sl[id], (int)has_su[id], sl[id], su[id], it.s[id], primal, compl_err, s_d, s_c);
-  }
   return std::max({dual / s_d, primal, compl_err / s_c});
 }
 
