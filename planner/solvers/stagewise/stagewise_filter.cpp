@@ -47,6 +47,58 @@ void augment(StagewiseWork& w, const Point& p) {
   w.filter.emplace_back((1.0 - kGammaTheta) * p.theta, p.phi - kGammaPhi * p.theta);
 }
 
+// Backtracking from alpha_max against the point p (the iterate, or the watchdog's).
+double backtrack(StagewiseWork& w, const Point& p, double alpha_max, double tau, bool allow_soc) {
+  double theta_t = 0.0, phi_t = 0.0;
+  for (double alpha = alpha_max; alpha >= kMinStep; alpha *= 0.5) {
+    evaluate_trial(w, alpha, theta_t, phi_t);
+    Verdict v = judge(w, p, theta_t, phi_t, alpha);
+    double accepted = alpha;
+    if (v == Verdict::Reject && allow_soc && alpha == alpha_max && theta_t >= p.theta) {  // second-order correction
+      w.d_saved = w.d;
+      for (int r = 0; r < w.m; ++r) w.c_resid[r] = alpha * w.c_resid[r] + (w.is_eq[r] ? w.gt[r] - w.gl[r] : 0.0);
+      for (int i = 0; i < w.ni; ++i) w.c_resid[w.ineq_row[i]] += w.gt[w.ineq_row[i]] - w.st[i];
+      w.direction();
+      accepted = w.max_step_primal(tau);
+      evaluate_trial(w, accepted, theta_t, phi_t);
+      v = judge(w, p, theta_t, phi_t, accepted);
+      if (v == Verdict::Reject) w.d = w.d_saved;
+    }
+    if (v == Verdict::Reject) continue;
+    if (v == Verdict::Decrease) augment(w, p);
+    return accepted;
+  }
+  return 0.0;
+}
+
+// Ipopt's watchdog_shortened_iter_trigger and watchdog_trial_iter_max.
+constexpr int kWatchdogTrigger = 10, kWatchdogTrials = 3;
+
+// One watchdog iteration: the full step, taken unless it is not finite; acceptable to
+// the watchdog's point ends the watchdog; after kWatchdogTrials unacceptable ones the
+// iterate and direction go back to the watchdog's point for an ordinary line search.
+// (Ipopt's first steps on a softened start are cut to 1e-3 by the filter for a dozen
+// iterations and then left by its watchdog; without one the solver crept on and failed.)
+double watchdog_step(StagewiseWork& w, double alpha_max, double tau) {
+  StagewiseWork::Watchdog& wd = w.watchdog;
+  const Point ref{wd.theta, wd.phi, wd.slope};
+  double theta_t = 0.0, phi_t = 0.0;
+  evaluate_trial(w, alpha_max, theta_t, phi_t);
+  const Verdict v = judge(w, ref, theta_t, phi_t, alpha_max);
+  const bool finite = std::isfinite(theta_t) && std::isfinite(phi_t);
+  if (v != Verdict::Reject || (finite && ++wd.trials <= kWatchdogTrials)) {
+    if (v != Verdict::Reject) wd.active = false, wd.shortened = 0;
+    return alpha_max;
+  }
+  wd.active = false;
+  wd.shortened = 0;
+  w.it = wd.start;
+  w.d = wd.direction;
+  w.mu = wd.mu;
+  w.nlp.constraints(w.it.x.data(), w.g.data());
+  return backtrack(w, ref, wd.alpha_max, tau, false);
+}
+
 }  // namespace
 
 double StagewiseWork::filter_line_search(double alpha_max, double tau) {
@@ -54,26 +106,18 @@ double StagewiseWork::filter_line_search(double alpha_max, double tau) {
   double step_size = 0.0;
   for (int j = 0; j < n; ++j) step_size = std::max(step_size, std::abs(d.x[j]) / (1.0 + std::abs(it.x[j])));
   if (step_size < 10.0 * kEps) return alpha_max;  // nothing left to decide
-  double theta_t = 0.0, phi_t = 0.0;
-  for (double alpha = alpha_max; alpha >= kMinStep; alpha *= 0.5) {
-    evaluate_trial(*this, alpha, theta_t, phi_t);
-    Verdict v = judge(*this, p, theta_t, phi_t, alpha);
-    double accepted = alpha;
-    if (v == Verdict::Reject && alpha == alpha_max && theta_t >= p.theta) {  // second-order correction
-      d_saved = d;
-      for (int r = 0; r < m; ++r) c_resid[r] = alpha * c_resid[r] + (is_eq[r] ? gt[r] - gl[r] : 0.0);
-      for (int i = 0; i < ni; ++i) c_resid[ineq_row[i]] += gt[ineq_row[i]] - st[i];
-      direction();
-      accepted = max_step_primal(tau);
-      evaluate_trial(*this, accepted, theta_t, phi_t);
-      v = judge(*this, p, theta_t, phi_t, accepted);
-      if (v == Verdict::Reject) d = d_saved;
-    }
-    if (v == Verdict::Reject) continue;
-    if (v == Verdict::Decrease) augment(*this, p);
-    return accepted;
+  if (!watchdog.active && watchdog.shortened >= kWatchdogTrigger) {
+    watchdog.active = true;
+    watchdog.trials = 0;
+    watchdog.start = it;
+    watchdog.direction = d;
+    watchdog.theta = p.theta, watchdog.phi = p.phi, watchdog.slope = p.slope;
+    watchdog.mu = mu, watchdog.alpha_max = alpha_max;
   }
-  return 0.0;
+  if (watchdog.active) return watchdog_step(*this, alpha_max, tau);
+  const double alpha = backtrack(*this, p, alpha_max, tau, true);
+  watchdog.shortened = alpha > 0.0 && alpha < alpha_max ? watchdog.shortened + 1 : 0;
+  return alpha;
 }
 
 }  // namespace inlane

@@ -68,6 +68,8 @@ void StagewiseWork::initialise(const SolveResult* warm) {
   nu = 1.0;
   delta_w_last = 0.0;
   filter.clear();
+  watchdog.active = false;
+  watchdog.shortened = watchdog.trials = 0;
   nlp.constraints(it.x.data(), g.data());
   const double theta0 = infeasibility(g.data(), it.s.data());
   theta_max = 1e4 * std::max(1.0, theta0);

@@ -55,6 +55,7 @@ StagewiseWork::StagewiseWork(const NlpProblem& problem, const std::vector<int>& 
   order = order_kkt(nlp, variable_stage, fixed, in_kkt, set.max_half_bandwidth);
   kkt = BandedLdlt(order.size, order.half_bandwidth);
   it.resize(n, ni, m), d.resize(n, ni, m), d_saved.resize(n, ni, m);
+  watchdog.start.resize(n, ni, m), watchdog.direction.resize(n, ni, m), best.resize(n, ni, m);
   c_resid.assign(m, 0.0);
   filter.reserve(kFilterCapacity);
   xt.assign(n, 0.0), st.assign(ni, 0.0), gt.assign(m, 0.0);
@@ -161,6 +162,18 @@ bool finite_point(const std::vector<double>& v) {
 
 namespace {
 
+// An iterate within the acceptable tolerance and feasible is kept when it is the best so far.
+void remember_acceptable(StagewiseWork& w, double error, bool feasible, int iter) {
+  if (!feasible || error > w.set.acceptable_tolerance || error >= w.best_error) return;
+  w.best = w.it;
+  w.best_error = error;
+  w.best_iteration = iter;
+}
+
+// With the barrier at its floor, an acceptable point not bettered for this many
+// iterations ends the solve (as Ipopt's acceptable_iter, without "in a row").
+constexpr int kStallIterations = 10;
+
 // Why the iteration ends at this point, or nullptr to go on (Ipopt's tests and names);
 // success tells whether the point counts as a solution.
 const char* stop_reason(const StagewiseWork& w, double error, bool feasible, int iter, int& acceptable,
@@ -175,9 +188,25 @@ const char* stop_reason(const StagewiseWork& w, double error, bool feasible, int
     success = true;
     return "Solved_To_Acceptable_Level";
   }
+  if (w.monotone && w.mu <= w.set.tolerance / 10.0 && w.best_error < kNlpInfinity &&
+      iter - w.best_iteration >= kStallIterations)
+    return "Stalled";
   if (iter >= w.set.max_iterations) return "Maximum_Iterations_Exceeded";
   if (w.set.max_wall_ms > 0.0 && elapsed_ms(t0) > w.set.max_wall_ms) return "Maximum_WallTime_Exceeded";
   return nullptr;
+}
+
+// A solve ending without convergence returns the best acceptable iterate when it has
+// one (Ipopt returns its current point as acceptable when its line search or
+// restoration fails there). Softened problems need this: their active soft rows pair a
+// row slack and an L1 slack at gaps of 1e-12..1e-13 near the end, below the rounding
+// of the rows' values (1e-14), and the dual residuals then jump between 1e-9 and 1.
+void fall_back_to_best(StagewiseWork& w, SolveResult& result) {
+  if (result.success || w.best_error >= kNlpInfinity) return;
+  if (result.status == "Maximum_WallTime_Exceeded") return;  // the planner's budget rules decide
+  w.it = w.best;
+  result.success = true;
+  result.status = "Solved_To_Acceptable_Level";
 }
 
 void report_iteration(StagewiseWork& w, int iter, double error, double alpha, double tau) {
@@ -207,6 +236,8 @@ SolveResult StagewiseSolver::solve(const SolveResult* warm_start) {
   result.solver = SolverKind::Stagewise;
   w.initialise(warm_start);
   w.factorizations = 0;
+  w.best_error = kNlpInfinity;
+  w.best_iteration = 0;
   int iter = 0, acceptable = 0;
   for (;; ++iter) {
     w.evaluate();
@@ -216,6 +247,7 @@ SolveResult StagewiseSolver::solve(const SolveResult* warm_start) {
     }
     const double error = w.kkt_error(0.0);
     const bool feasible = max_residual(w) <= w.set.constraint_violation_tolerance;
+    remember_acceptable(w, error, feasible, iter);
     if (const char* reason = stop_reason(w, error, feasible, iter, acceptable, t0, result.success)) {
       result.status = reason;
       break;
@@ -242,6 +274,7 @@ SolveResult StagewiseSolver::solve(const SolveResult* warm_start) {
     w.take_step(alpha, w.max_step_dual(tau));
   }
   result.iterations = iter;
+  fall_back_to_best(w, result);
   fill_result(w, result);
   result.solve_ms = elapsed_ms(t0);
   return result;

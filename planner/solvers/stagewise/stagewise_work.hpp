@@ -51,6 +51,21 @@ struct StagewiseWork {
   // Filter line search (stagewise_filter.cpp): (theta, barrier) pairs, capacity fixed.
   std::vector<std::pair<double, double>> filter;
   double theta_max = 0.0, theta_min = 0.0;
+  // Ipopt's watchdog (stagewise_filter.cpp): after kWatchdogTrigger shortened steps in a
+  // row, full steps are taken for a few iterations from a stored point; when none of
+  // them is acceptable to it, the line search goes back to that point and direction.
+  struct Watchdog {
+    bool active = false;
+    int shortened = 0, trials = 0;
+    PrimalDual start, direction;
+    double theta = 0.0, phi = 0.0, slope = 0.0, mu = 0.0, alpha_max = 0.0;
+  } watchdog;
+  // The iterate with the least KKT error among those within the acceptable tolerance
+  // and feasible (best_error: its error; infinity: none yet), returned when the solve
+  // ends without converging, and the iteration it was seen at.
+  PrimalDual best;
+  double best_error = 0.0;
+  int best_iteration = 0;
   int factorizations = 0;  // in the current solve (with the inertia corrections)
 
   // stagewise_newton.cpp
