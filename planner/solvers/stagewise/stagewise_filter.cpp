@@ -36,6 +36,16 @@ void evaluate_trial(StagewiseWork& w, double alpha, double& theta_t, double& phi
   for (int j = 0; j < w.n; ++j) w.xt[j] = w.it.x[j] + alpha * w.d.x[j];
   for (int i = 0; i < w.ni; ++i) w.st[i] = w.it.s[i] + alpha * w.d.s[i];
   w.nlp.constraints(w.xt.data(), w.gt.data());
+  // Ipopt's "magic step" for slacks: a one-sided row's slack moves to the row's value
+  // when that is further from the bound (less infeasibility and a lower barrier, x
+  // unchanged). Without it the slacks of inactive nonlinear rows (v^2 - E(s) at -30)
+  // lag their rows by the linearisation error of large steps, theta grows to 1e2 along
+  // the watchdog's full steps, and the watchdog gives up where Ipopt's succeeds.
+  for (int i = 0; i < w.ni; ++i) {
+    if (w.has_sl[i] == w.has_su[i]) continue;
+    const double gi = w.gt[w.ineq_row[i]];
+    if (w.has_su[i] ? gi < w.st[i] : gi > w.st[i]) w.st[i] = gi;
+  }
   theta_t = w.infeasibility(w.gt.data(), w.st.data());
   phi_t = w.barrier(w.xt.data(), w.st.data());
 }
@@ -105,19 +115,28 @@ double StagewiseWork::filter_line_search(double alpha_max, double tau) {
   const Point p{infeasibility(g.data(), it.s.data()), barrier(it.x.data(), it.s.data()), merit_slope()};
   double step_size = 0.0;
   for (int j = 0; j < n; ++j) step_size = std::max(step_size, std::abs(d.x[j]) / (1.0 + std::abs(it.x[j])));
-  if (step_size < 10.0 * kEps) return alpha_max;  // nothing left to decide
-  if (!watchdog.active && watchdog.shortened >= kWatchdogTrigger) {
+  if (step_size < 10.0 * kEps) {  // nothing left to decide
+    for (int i = 0; i < ni; ++i) st[i] = it.s[i] + alpha_max * d.s[i];
+    return alpha_max;
+  }
+  const auto start_watchdog = [&] {
     watchdog.active = true;
     watchdog.trials = 0;
     watchdog.start = it;
     watchdog.direction = d;
     watchdog.theta = p.theta, watchdog.phi = p.phi, watchdog.slope = p.slope;
     watchdog.mu = mu, watchdog.alpha_max = alpha_max;
-  }
+  };
+  if (!watchdog.active && watchdog.shortened >= kWatchdogTrigger) start_watchdog();
   if (watchdog.active) return watchdog_step(*this, alpha_max, tau);
   const double alpha = backtrack(*this, p, alpha_max, tau, true);
   watchdog.shortened = alpha > 0.0 && alpha < alpha_max ? watchdog.shortened + 1 : 0;
-  return alpha;
+  if (alpha > 0.0) return alpha;
+  // No step is acceptable: where Ipopt would enter its restoration phase, the watchdog's
+  // full steps are tried first (this point and direction are stored, so a failed
+  // watchdog comes back here and fails the same way).
+  start_watchdog();
+  return watchdog_step(*this, alpha_max, tau);
 }
 
 }  // namespace inlane

@@ -196,7 +196,7 @@ void StagewiseWork::take_step(double alpha, double alpha_z) {
     if (has_xu[j]) it.zu[j] = clamp_multiplier(it.zu[j] + alpha_z * d.zu[j], mu, xu[j] - it.x[j]);
   }
   for (int i = 0; i < ni; ++i) {
-    it.s[i] += alpha * d.s[i];
+    it.s[i] = set.filter ? st[i] : it.s[i] + alpha * d.s[i];  // the filter's trial slacks (magic step)
     if (has_sl[i]) it.vl[i] = clamp_multiplier(it.vl[i] + alpha_z * d.vl[i], mu, it.s[i] - sl[i]);
     if (has_su[i]) it.vu[i] = clamp_multiplier(it.vu[i] + alpha_z * d.vu[i], mu, su[i] - it.s[i]);
   }
