@@ -102,17 +102,26 @@ SpeedProblem::SpeedProblem(SpeedProblemDefinition definition) : def_(std::move(d
     set_hess_offsets_.push_back(static_cast<int>(all.rows.size()));
     set->hessian_structure(all);
   }
+  // Entries bucketed by their row (a stable counting sort: O(entries), where sorting
+  // all keys took a tenth of a warm replan); within a row's few entries, an entry's
+  // first occurrence is the earliest with the same column.
   const int entries = static_cast<int>(all.rows.size());
-  std::vector<long long> keys(entries);
-  for (int e = 0; e < entries; ++e)
-    keys[e] = static_cast<long long>(std::max(all.rows[e], all.cols[e])) * num_variables_ + std::min(all.rows[e], all.cols[e]);
-  const auto key = [&](int e) { return keys[e]; };
-  std::vector<int> by_key(entries);
-  for (int e = 0; e < entries; ++e) by_key[e] = e;
-  std::sort(by_key.begin(), by_key.end(), [&](int a, int b) { return keys[a] != keys[b] ? keys[a] < keys[b] : a < b; });
+  std::vector<int> bucket(num_variables_ + 1, 0);
+  for (int e = 0; e < entries; ++e) ++bucket[std::max(all.rows[e], all.cols[e]) + 1];
+  for (int r = 0; r < num_variables_; ++r) bucket[r + 1] += bucket[r];
+  std::vector<int> by_row(entries), cursor(bucket.begin(), bucket.end() - 1);
+  for (int e = 0; e < entries; ++e) by_row[cursor[std::max(all.rows[e], all.cols[e])]++] = e;
   std::vector<int> first_of(entries), slot_of_first(entries, -1);
-  for (int k = 0; k < entries; ++k)
-    first_of[by_key[k]] = k > 0 && key(by_key[k]) == key(by_key[k - 1]) ? first_of[by_key[k - 1]] : by_key[k];
+  for (int r = 0; r < num_variables_; ++r)
+    for (int q = bucket[r]; q < bucket[r + 1]; ++q) {
+      const int e = by_row[q], col = std::min(all.rows[e], all.cols[e]);
+      first_of[e] = e;
+      for (int p = bucket[r]; p < q; ++p)
+        if (std::min(all.rows[by_row[p]], all.cols[by_row[p]]) == col) {
+          first_of[e] = first_of[by_row[p]];
+          break;
+        }
+    }
   hessian_slot_.resize(entries);
   for (int e = 0; e < entries; ++e) {
     int& slot = slot_of_first[first_of[e]];

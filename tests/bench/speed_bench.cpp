@@ -157,3 +157,14 @@ void BM_StagewiseClosedLoopReplanSport(benchmark::State& state) { closed_loop_re
 BENCHMARK(BM_StagewiseClosedLoopReplanSport)->Arg(81)->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+namespace {
+// A fixed count of closed-loop replans, for instruction counts that compare versions
+// (callgrind counts every run Google Benchmark makes to settle its iteration count):
+//   valgrind --tool=callgrind --toggle-collect='inlane::SpeedPlanner::replan*'
+//     speed_bench --benchmark_filter=BM_StagewiseClosedLoopReplan150
+void BM_StagewiseClosedLoopReplan150(benchmark::State& state) {
+  closed_loop_replans(state, inlane::SpeedPreset::Comfort, true);
+}
+BENCHMARK(BM_StagewiseClosedLoopReplan150)->Arg(81)->Iterations(150)->Unit(benchmark::kMillisecond);
+}  // namespace

@@ -112,7 +112,7 @@ double watchdog_step(StagewiseWork& w, double alpha_max, double tau) {
 }  // namespace
 
 double StagewiseWork::filter_line_search(double alpha_max, double tau) {
-  const Point p{infeasibility(g.data(), it.s.data()), barrier(it.x.data(), it.s.data()), merit_slope()};
+  const Point p{infeasibility(g.data(), it.s.data()), barrier_at_iterate(), merit_slope()};
   double step_size = 0.0;
   for (int j = 0; j < n; ++j) step_size = std::max(step_size, std::abs(d.x[j]) / (1.0 + std::abs(it.x[j])));
   if (step_size < 10.0 * kEps) {  // nothing left to decide

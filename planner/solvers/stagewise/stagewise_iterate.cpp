@@ -109,8 +109,15 @@ double StagewiseWork::kkt_error(double barrier) {
   return std::max({dual / s_d, primal, compl_err / s_c});
 }
 
-// The barrier function f - mu sum log(slacks) (scaled f).
+// The barrier function f - mu sum log(slacks) (scaled f); at the iterate from the
+// objective evaluate() computed (the line searches need it once per iteration).
 double StagewiseWork::barrier(const double* x, const double* s) const {
+  return obj_scale * nlp.objective(x) - mu * log_slacks(x, s);
+}
+
+double StagewiseWork::barrier_at_iterate() const { return f - mu * log_slacks(it.x.data(), it.s.data()); }
+
+double StagewiseWork::log_slacks(const double* x, const double* s) const {
   double logs = 0.0;
   for (int j = 0; j < n; ++j) {
     if (fixed[j]) continue;
@@ -121,7 +128,7 @@ double StagewiseWork::barrier(const double* x, const double* s) const {
     if (has_sl[i]) logs += std::log(s[i] - sl[i]);
     if (has_su[i]) logs += std::log(su[i] - s[i]);
   }
-  return obj_scale * nlp.objective(x) - mu * logs;
+  return logs;
 }
 
 // |c|_1 + |g_d - s|_1.

@@ -134,7 +134,7 @@ double line_search(StagewiseWork& w, double alpha_max, double tau) {
     if (w.nu < nu_needed) w.nu = nu_needed + 1.0;
   }
   const double dmerit = slope - w.nu * theta;
-  const double m0 = w.merit(w.it.x.data(), w.it.s.data(), w.g.data());
+  const double m0 = w.barrier_at_iterate() + w.nu * theta;
   double step_size = 0.0;
   for (int j = 0; j < w.n; ++j) step_size = std::max(step_size, std::abs(w.d.x[j]) / (1.0 + std::abs(w.it.x[j])));
   if (step_size < 10.0 * kEps) return alpha_max;  // nothing left to decide

@@ -78,6 +78,8 @@ struct StagewiseWork {
   void initialise(const SolveResult* warm);
   double kkt_error(double barrier);  // scaled, as Ipopt's E_mu
   double barrier(const double* x, const double* s) const;
+  double barrier_at_iterate() const;  // needs f from evaluate() at it.x
+  double log_slacks(const double* x, const double* s) const;
   double infeasibility(const double* gx, const double* s) const;
   double merit(const double* x, const double* s, const double* gx) const;
   double merit_slope() const;
