@@ -74,8 +74,9 @@ TEST(StagewiseSolver, BandFollowsTheStagesOfSpeedProblems) {
 // relative, except where the two found different local optima (the centripetal rows
 // are nonconvex): those are counted and must stay rare; constraint violation <= 1e-6
 // whenever the stagewise solver reports success; same active centripetal rows.
-// Softened problems (infeasible starts) are counted apart: there the solver is weaker
-// (see the report in the test output), and the planner has Ipopt behind it.
+// Softened problems (infeasible starts) are counted apart (see the report in the test
+// output): 28 % of them failed before the slack step, the watchdog, the magic step and
+// the best acceptable iterate (stagewise_compare_bench: 1.3 % of 691 in 2000 cases).
 struct Tally {
   int compared = 0, matched = 0, failed = 0;
 };
@@ -111,7 +112,7 @@ TEST(StagewiseSolver, MatchesIpoptOnRandomProblems) {
   EXPECT_GE(hard.compared + soft.compared, 180);
   EXPECT_GE(hard.matched, hard.compared * 98 / 100);
   EXPECT_EQ(hard.failed, 0);
-  EXPECT_GE(soft.matched, soft.compared * 45 / 100);  // see the report line: the weak spot
+  EXPECT_GE(soft.matched, soft.compared * 95 / 100);
 }
 
 // Regression cases from the random runs (seed, grid points). Where the stagewise solver
@@ -125,10 +126,22 @@ struct RegressionCase {
 constexpr double kIpoptViolation = 1e-5;
 // Softened (200-case run), then the hard ones of the 10 000-case run
 // (stagewise_compare_bench: every hard failure and every differing objective).
+// Then the softened failures left after this session's fixes (2000-case run, commit
+// 64ec6e4: the start needs more than the watchdog, Ipopt restores).
 constexpr RegressionCase kStagewiseFailed[] = {
     {17, 81},   {26, 81},   {27, 81},   {35, 81},   {38, 81},   {39, 81},   {42, 81},   {50, 81},
     {61, 81},   {82, 81},   {85, 81},   {93, 81},   {1230, 41}, {1384, 81}, {3150, 41}, {3748, 81},
-    {5111, 81}, {5520, 41}, {5738, 81}, {7322, 81}};
+    {5111, 81}, {5520, 41}, {5738, 81}, {7322, 81}, {383, 81},  {533, 81},  {575, 81},  {832, 81},
+    {1064, 81}, {1180, 81}, {1235, 81}, {1340, 81}, {1403, 81}};
+// Softened cases that failed before (the 200-case run: the row slack's step from the
+// row, the dual residual stalling at gaps of 1e-12; 5372: the filter creeping with
+// steps of 1e-3 until a watchdog; 268: the lagging slacks of inactive rows) and must
+// now converge to Ipopt's objective (grid points as stagewise_compare_bench: 41 for
+// seeds divisible by 3).
+constexpr RegressionCase kSoftenedFixed[] = {
+    {17, 81},  {26, 81},  {35, 81},  {38, 81},  {39, 81},  {50, 81},  {54, 41},  {61, 81},
+    {82, 81},  {85, 81},  {104, 81}, {107, 81}, {127, 81}, {140, 81}, {147, 41}, {152, 81},
+    {173, 81}, {181, 81}, {188, 81}, {190, 81}, {195, 41}, {268, 81}, {5372, 81}};
 constexpr RegressionCase kOtherOptimum[] = {{18, 81},   {51, 81},   {71, 81},   {72, 81},   {79, 81},   {87, 81},
                                             {100, 81},  {1678, 81}, {2720, 81}, {2866, 81}, {4693, 81}, {7228, 81},
                                             {7304, 81}, {7537, 81}, {8108, 81}};
@@ -161,6 +174,19 @@ TEST(StagewiseSolver, RegressionCasesIpoptsAnswerChecked) {
     EXPECT_LE(r.objective_rel, 2e-2) << c.describe;  // seed 7228: 1.1e-2, the stagewise optimum lower
     std::printf("[ report ] %s: ipopt f %.9g, stagewise f %.9g\n", c.describe.c_str(), r.ipopt.objective,
                 r.stagewise.objective);
+  }
+}
+
+TEST(StagewiseSolver, SoftenedCasesThatFailedConvergeToIpoptsObjective) {
+  for (const RegressionCase& rc : kSoftenedFixed) {
+    const auto c = random_case(rc.seed, rc.points);
+    ASSERT_TRUE(c.definition.soft) << c.describe;
+    const SpeedProblem problem(c.definition);
+    const auto r = compare_solvers(problem);
+    ASSERT_TRUE(r.ipopt.success) << c.describe;
+    EXPECT_TRUE(r.stagewise.success) << c.describe << ": " << r.stagewise.status;
+    EXPECT_LE(r.stagewise.max_violation, 1e-6) << c.describe;
+    EXPECT_LE(r.objective_rel, 1e-6) << c.describe;
   }
 }
 
