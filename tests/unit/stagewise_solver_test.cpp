@@ -142,6 +142,10 @@ constexpr RegressionCase kSoftenedFixed[] = {
     {17, 81},  {26, 81},  {35, 81},  {38, 81},  {39, 81},  {50, 81},  {54, 41},  {61, 81},
     {82, 81},  {85, 81},  {104, 81}, {107, 81}, {127, 81}, {140, 81}, {147, 41}, {152, 81},
     {173, 81}, {181, 81}, {188, 81}, {190, 81}, {195, 41}, {268, 81}, {5372, 81}};
+// Hard cases of the 10 000-case run that ran out of iterations with the l1 merit
+// function; the filter line search takes over when it stalls (stagewise_solver.cpp).
+constexpr RegressionCase kHardFixed[] = {{1230, 41}, {1384, 81}, {3150, 41}, {3748, 81},
+                                         {5111, 81}, {5520, 41}, {5738, 81}, {7322, 81}};
 constexpr RegressionCase kOtherOptimum[] = {{18, 81},   {51, 81},   {71, 81},   {72, 81},   {79, 81},   {87, 81},
                                             {100, 81},  {1678, 81}, {2720, 81}, {2866, 81}, {4693, 81}, {7228, 81},
                                             {7304, 81}, {7537, 81}, {8108, 81}};
@@ -177,17 +181,20 @@ TEST(StagewiseSolver, RegressionCasesIpoptsAnswerChecked) {
   }
 }
 
-TEST(StagewiseSolver, SoftenedCasesThatFailedConvergeToIpoptsObjective) {
-  for (const RegressionCase& rc : kSoftenedFixed) {
-    const auto c = random_case(rc.seed, rc.points);
-    ASSERT_TRUE(c.definition.soft) << c.describe;
-    const SpeedProblem problem(c.definition);
-    const auto r = compare_solvers(problem);
-    ASSERT_TRUE(r.ipopt.success) << c.describe;
-    EXPECT_TRUE(r.stagewise.success) << c.describe << ": " << r.stagewise.status;
-    EXPECT_LE(r.stagewise.max_violation, 1e-6) << c.describe;
-    EXPECT_LE(r.objective_rel, 1e-6) << c.describe;
-  }
+void expect_converges_to_ipopts_objective(const RegressionCase& rc, bool soft) {
+  const auto c = random_case(rc.seed, rc.points);
+  ASSERT_EQ(c.definition.soft, soft) << c.describe;
+  const SpeedProblem problem(c.definition);
+  const auto r = compare_solvers(problem);
+  ASSERT_TRUE(r.ipopt.success) << c.describe;
+  EXPECT_TRUE(r.stagewise.success) << c.describe << ": " << r.stagewise.status;
+  EXPECT_LE(r.stagewise.max_violation, 1e-6) << c.describe;
+  EXPECT_LE(r.objective_rel, 1e-6) << c.describe;
+}
+
+TEST(StagewiseSolver, CasesThatFailedConvergeToIpoptsObjective) {
+  for (const RegressionCase& rc : kSoftenedFixed) expect_converges_to_ipopts_objective(rc, true);
+  for (const RegressionCase& rc : kHardFixed) expect_converges_to_ipopts_objective(rc, false);
 }
 
 // A solve allocates its result only: the count does not grow with the iterations.

@@ -75,6 +75,8 @@ void StagewiseWork::initialise(const SolveResult* warm) {
   theta_max = 1e4 * std::max(1.0, theta0);
   theta_min = 1e-4 * std::max(1.0, theta0);
   monotone = !set.adaptive_mu;
+  filter_mode = set.filter;
+  l1_shortened = 0;
 }
 
 // Ipopt's scaled optimality error at the barrier parameter `barrier` (0: the NLP's).
@@ -203,7 +205,7 @@ void StagewiseWork::take_step(double alpha, double alpha_z) {
     if (has_xu[j]) it.zu[j] = clamp_multiplier(it.zu[j] + alpha_z * d.zu[j], mu, xu[j] - it.x[j]);
   }
   for (int i = 0; i < ni; ++i) {
-    it.s[i] = set.filter ? st[i] : it.s[i] + alpha * d.s[i];  // the filter's trial slacks (magic step)
+    it.s[i] = filter_mode ? st[i] : it.s[i] + alpha * d.s[i];  // the filter's trial slacks (magic step)
     if (has_sl[i]) it.vl[i] = clamp_multiplier(it.vl[i] + alpha_z * d.vl[i], mu, it.s[i] - sl[i]);
     if (has_su[i]) it.vu[i] = clamp_multiplier(it.vu[i] + alpha_z * d.vu[i], mu, su[i] - it.s[i]);
   }

@@ -14,6 +14,11 @@ constexpr double kMinStep = 1e-12;
 constexpr double kPenaltyRho = 0.1;
 constexpr double kEps = 2.2e-16;
 constexpr size_t kFilterCapacity = 256;
+// Shortened l1 steps in a row after which the filter line search takes over: on warm
+// hard replans from an infeasible shifted plan (theta 0.1) the l1 merit function took
+// steps of 1e-3 for 60 iterations (the closed loop's p99: Ipopt behind it), where the
+// filter's watchdog and magic step converge.
+constexpr int kL1Shortened = 5;
 
 bool finite_side(double v) { return std::abs(v) < kNlpInfinity * 0.99999; }
 
@@ -260,8 +265,13 @@ SolveResult StagewiseSolver::solve(const SolveResult* warm_start) {
     w.constraint_residuals();
     w.direction();
     const double tau = std::max(0.99, 1.0 - w.mu);
-    const double alpha = w.set.filter ? w.filter_line_search(w.max_step_primal(tau), tau)
-                                      : line_search(w, w.max_step_primal(tau), tau);
+    const double alpha_max = w.max_step_primal(tau);
+    const double alpha = w.filter_mode ? w.filter_line_search(alpha_max, tau) : line_search(w, alpha_max, tau);
+    if (!w.filter_mode) w.l1_shortened = alpha > 0.0 && alpha < alpha_max ? w.l1_shortened + 1 : 0;
+    if (!w.filter_mode && (alpha == 0.0 || w.l1_shortened >= kL1Shortened)) {
+      w.filter_mode = true;  // the l1 merit function stalls: the filter and its watchdog from here
+      if (alpha == 0.0) continue;
+    }
     if (alpha == 0.0 && !w.monotone) {  // adaptive barrier lost: go on monotone from here
       w.monotone = true;
       continue;

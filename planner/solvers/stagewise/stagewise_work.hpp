@@ -51,6 +51,10 @@ struct StagewiseWork {
   // Filter line search (stagewise_filter.cpp): (theta, barrier) pairs, capacity fixed.
   std::vector<std::pair<double, double>> filter;
   double theta_max = 0.0, theta_min = 0.0;
+  // The filter line search in use: from the start when set.filter, else from the
+  // iteration the l1 merit function stalls (stagewise_solver.cpp).
+  bool filter_mode = false;
+  int l1_shortened = 0;
   // Ipopt's watchdog (stagewise_filter.cpp): after kWatchdogTrigger shortened steps in a
   // row, full steps are taken for a few iterations from a stored point; when none of
   // them is acceptable to it, the line search goes back to that point and direction.
