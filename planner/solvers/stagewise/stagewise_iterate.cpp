@@ -68,11 +68,15 @@ void StagewiseWork::initialise(const SolveResult* warm) {
   nu = 1.0;
   delta_w_last = 0.0;
   filter.clear();
+  watchdog.active = false;
+  watchdog.shortened = watchdog.trials = 0;
   nlp.constraints(it.x.data(), g.data());
   const double theta0 = infeasibility(g.data(), it.s.data());
   theta_max = 1e4 * std::max(1.0, theta0);
   theta_min = 1e-4 * std::max(1.0, theta0);
   monotone = !set.adaptive_mu;
+  filter_mode = set.filter;
+  l1_shortened = 0;
 }
 
 // Ipopt's scaled optimality error at the barrier parameter `barrier` (0: the NLP's).
@@ -107,8 +111,15 @@ double StagewiseWork::kkt_error(double barrier) {
   return std::max({dual / s_d, primal, compl_err / s_c});
 }
 
-// The barrier function f - mu sum log(slacks) (scaled f).
+// The barrier function f - mu sum log(slacks) (scaled f); at the iterate from the
+// objective evaluate() computed (the line searches need it once per iteration).
 double StagewiseWork::barrier(const double* x, const double* s) const {
+  return obj_scale * nlp.objective(x) - mu * log_slacks(x, s);
+}
+
+double StagewiseWork::barrier_at_iterate() const { return f - mu * log_slacks(it.x.data(), it.s.data()); }
+
+double StagewiseWork::log_slacks(const double* x, const double* s) const {
   double logs = 0.0;
   for (int j = 0; j < n; ++j) {
     if (fixed[j]) continue;
@@ -119,7 +130,7 @@ double StagewiseWork::barrier(const double* x, const double* s) const {
     if (has_sl[i]) logs += std::log(s[i] - sl[i]);
     if (has_su[i]) logs += std::log(su[i] - s[i]);
   }
-  return obj_scale * nlp.objective(x) - mu * logs;
+  return logs;
 }
 
 // |c|_1 + |g_d - s|_1.
@@ -194,7 +205,7 @@ void StagewiseWork::take_step(double alpha, double alpha_z) {
     if (has_xu[j]) it.zu[j] = clamp_multiplier(it.zu[j] + alpha_z * d.zu[j], mu, xu[j] - it.x[j]);
   }
   for (int i = 0; i < ni; ++i) {
-    it.s[i] += alpha * d.s[i];
+    it.s[i] = filter_mode ? st[i] : it.s[i] + alpha * d.s[i];  // the filter's trial slacks (magic step)
     if (has_sl[i]) it.vl[i] = clamp_multiplier(it.vl[i] + alpha_z * d.vl[i], mu, it.s[i] - sl[i]);
     if (has_su[i]) it.vu[i] = clamp_multiplier(it.vu[i] + alpha_z * d.vu[i], mu, su[i] - it.s[i]);
   }

@@ -14,6 +14,11 @@ constexpr double kMinStep = 1e-12;
 constexpr double kPenaltyRho = 0.1;
 constexpr double kEps = 2.2e-16;
 constexpr size_t kFilterCapacity = 256;
+// Shortened l1 steps in a row after which the filter line search takes over: on warm
+// hard replans from an infeasible shifted plan (theta 0.1) the l1 merit function took
+// steps of 1e-3 for 60 iterations (the closed loop's p99: Ipopt behind it), where the
+// filter's watchdog and magic step converge.
+constexpr int kL1Shortened = 5;
 
 bool finite_side(double v) { return std::abs(v) < kNlpInfinity * 0.99999; }
 
@@ -55,6 +60,7 @@ StagewiseWork::StagewiseWork(const NlpProblem& problem, const std::vector<int>& 
   order = order_kkt(nlp, variable_stage, fixed, in_kkt, set.max_half_bandwidth);
   kkt = BandedLdlt(order.size, order.half_bandwidth);
   it.resize(n, ni, m), d.resize(n, ni, m), d_saved.resize(n, ni, m);
+  watchdog.start.resize(n, ni, m), watchdog.direction.resize(n, ni, m), best.resize(n, ni, m);
   c_resid.assign(m, 0.0);
   filter.reserve(kFilterCapacity);
   xt.assign(n, 0.0), st.assign(ni, 0.0), gt.assign(m, 0.0);
@@ -133,7 +139,7 @@ double line_search(StagewiseWork& w, double alpha_max, double tau) {
     if (w.nu < nu_needed) w.nu = nu_needed + 1.0;
   }
   const double dmerit = slope - w.nu * theta;
-  const double m0 = w.merit(w.it.x.data(), w.it.s.data(), w.g.data());
+  const double m0 = w.barrier_at_iterate() + w.nu * theta;
   double step_size = 0.0;
   for (int j = 0; j < w.n; ++j) step_size = std::max(step_size, std::abs(w.d.x[j]) / (1.0 + std::abs(w.it.x[j])));
   if (step_size < 10.0 * kEps) return alpha_max;  // nothing left to decide
@@ -161,6 +167,18 @@ bool finite_point(const std::vector<double>& v) {
 
 namespace {
 
+// An iterate within the acceptable tolerance and feasible is kept when it is the best so far.
+void remember_acceptable(StagewiseWork& w, double error, bool feasible, int iter) {
+  if (!feasible || error > w.set.acceptable_tolerance || error >= w.best_error) return;
+  w.best = w.it;
+  w.best_error = error;
+  w.best_iteration = iter;
+}
+
+// With the barrier at its floor, an acceptable point not bettered for this many
+// iterations ends the solve (as Ipopt's acceptable_iter, without "in a row").
+constexpr int kStallIterations = 10;
+
 // Why the iteration ends at this point, or nullptr to go on (Ipopt's tests and names);
 // success tells whether the point counts as a solution.
 const char* stop_reason(const StagewiseWork& w, double error, bool feasible, int iter, int& acceptable,
@@ -175,9 +193,25 @@ const char* stop_reason(const StagewiseWork& w, double error, bool feasible, int
     success = true;
     return "Solved_To_Acceptable_Level";
   }
+  if (w.monotone && w.mu <= w.set.tolerance / 10.0 && w.best_error < kNlpInfinity &&
+      iter - w.best_iteration >= kStallIterations)
+    return "Stalled";
   if (iter >= w.set.max_iterations) return "Maximum_Iterations_Exceeded";
   if (w.set.max_wall_ms > 0.0 && elapsed_ms(t0) > w.set.max_wall_ms) return "Maximum_WallTime_Exceeded";
   return nullptr;
+}
+
+// A solve ending without convergence returns the best acceptable iterate when it has
+// one (Ipopt returns its current point as acceptable when its line search or
+// restoration fails there). Softened problems need this: their active soft rows pair a
+// row slack and an L1 slack at gaps of 1e-12..1e-13 near the end, below the rounding
+// of the rows' values (1e-14), and the dual residuals then jump between 1e-9 and 1.
+void fall_back_to_best(StagewiseWork& w, SolveResult& result) {
+  if (result.success || w.best_error >= kNlpInfinity) return;
+  if (result.status == "Maximum_WallTime_Exceeded") return;  // the planner's budget rules decide
+  w.it = w.best;
+  result.success = true;
+  result.status = "Solved_To_Acceptable_Level";
 }
 
 void report_iteration(StagewiseWork& w, int iter, double error, double alpha, double tau) {
@@ -207,6 +241,8 @@ SolveResult StagewiseSolver::solve(const SolveResult* warm_start) {
   result.solver = SolverKind::Stagewise;
   w.initialise(warm_start);
   w.factorizations = 0;
+  w.best_error = kNlpInfinity;
+  w.best_iteration = 0;
   int iter = 0, acceptable = 0;
   for (;; ++iter) {
     w.evaluate();
@@ -216,6 +252,7 @@ SolveResult StagewiseSolver::solve(const SolveResult* warm_start) {
     }
     const double error = w.kkt_error(0.0);
     const bool feasible = max_residual(w) <= w.set.constraint_violation_tolerance;
+    remember_acceptable(w, error, feasible, iter);
     if (const char* reason = stop_reason(w, error, feasible, iter, acceptable, t0, result.success)) {
       result.status = reason;
       break;
@@ -228,8 +265,13 @@ SolveResult StagewiseSolver::solve(const SolveResult* warm_start) {
     w.constraint_residuals();
     w.direction();
     const double tau = std::max(0.99, 1.0 - w.mu);
-    const double alpha = w.set.filter ? w.filter_line_search(w.max_step_primal(tau), tau)
-                                      : line_search(w, w.max_step_primal(tau), tau);
+    const double alpha_max = w.max_step_primal(tau);
+    const double alpha = w.filter_mode ? w.filter_line_search(alpha_max, tau) : line_search(w, alpha_max, tau);
+    if (!w.filter_mode) w.l1_shortened = alpha > 0.0 && alpha < alpha_max ? w.l1_shortened + 1 : 0;
+    if (!w.filter_mode && (alpha == 0.0 || w.l1_shortened >= kL1Shortened)) {
+      w.filter_mode = true;  // the l1 merit function stalls: the filter and its watchdog from here
+      if (alpha == 0.0) continue;
+    }
     if (alpha == 0.0 && !w.monotone) {  // adaptive barrier lost: go on monotone from here
       w.monotone = true;
       continue;
@@ -242,6 +284,7 @@ SolveResult StagewiseSolver::solve(const SolveResult* warm_start) {
     w.take_step(alpha, w.max_step_dual(tau));
   }
   result.iterations = iter;
+  fall_back_to_best(w, result);
   fill_result(w, result);
   result.solve_ms = elapsed_ms(t0);
   return result;

@@ -51,6 +51,25 @@ struct StagewiseWork {
   // Filter line search (stagewise_filter.cpp): (theta, barrier) pairs, capacity fixed.
   std::vector<std::pair<double, double>> filter;
   double theta_max = 0.0, theta_min = 0.0;
+  // The filter line search in use: from the start when set.filter, else from the
+  // iteration the l1 merit function stalls (stagewise_solver.cpp).
+  bool filter_mode = false;
+  int l1_shortened = 0;
+  // Ipopt's watchdog (stagewise_filter.cpp): after kWatchdogTrigger shortened steps in a
+  // row, full steps are taken for a few iterations from a stored point; when none of
+  // them is acceptable to it, the line search goes back to that point and direction.
+  struct Watchdog {
+    bool active = false;
+    int shortened = 0, trials = 0;
+    PrimalDual start, direction;
+    double theta = 0.0, phi = 0.0, slope = 0.0, mu = 0.0, alpha_max = 0.0;
+  } watchdog;
+  // The iterate with the least KKT error among those within the acceptable tolerance
+  // and feasible (best_error: its error; infinity: none yet), returned when the solve
+  // ends without converging, and the iteration it was seen at.
+  PrimalDual best;
+  double best_error = 0.0;
+  int best_iteration = 0;
   int factorizations = 0;  // in the current solve (with the inertia corrections)
 
   // stagewise_newton.cpp
@@ -63,6 +82,8 @@ struct StagewiseWork {
   void initialise(const SolveResult* warm);
   double kkt_error(double barrier);  // scaled, as Ipopt's E_mu
   double barrier(const double* x, const double* s) const;
+  double barrier_at_iterate() const;  // needs f from evaluate() at it.x
+  double log_slacks(const double* x, const double* s) const;
   double infeasibility(const double* gx, const double* s) const;
   double merit(const double* x, const double* s, const double* gx) const;
   double merit_slope() const;
