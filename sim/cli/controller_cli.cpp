@@ -5,7 +5,9 @@
 #include <cerrno>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "sim/control/predictor.hpp"
 
@@ -19,8 +21,26 @@ constexpr double kMinKnotSpacing_m = 0.5;
 
 bool finite_positive(double value) { return std::isfinite(value) && value > 0.0; }
 
+std::vector<std::string> comma_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::string item;
+  std::istringstream list(text);
+  while (std::getline(list, item, ',')) out.push_back(item);
+  if (!text.empty() && text.back() == ',') out.push_back("");
+  return out;
+}
+
+std::string check_vehicles(const ControllerCli& cli) {
+  for (const std::string& id : comma_list(cli.ego))
+    if (id.empty()) return "--ego: expected vehicle ids separated by commas, got '" + cli.ego + "'";
+  for (const std::string& type : comma_list(cli.control_vtype))
+    if (type.empty()) return "--control-vtype: expected vType ids separated by commas, got '" + cli.control_vtype + "'";
+  if (!(cli.penetration >= 0.0 && cli.penetration <= 1.0))
+    return "--penetration: expected a share in [0, 1], got " + std::to_string(cli.penetration);
+  return {};
+}
+
 std::string check_choices(const ControllerCli& cli) {
-  if (cli.ego.empty()) return "--ego: expected a vehicle id";
   if (cli.controller != "planner" && cli.controller != "sumo")
     return "--controller: expected planner or sumo, got '" + cli.controller + "'";
   if (cli.preset != "comfort" && cli.preset != "sport")
@@ -57,7 +77,14 @@ std::string check_numbers(const inlane::ControllerOptions& run) {
 void add_controller_options(po::options_description& desc, ControllerCli& cli) {
   inlane::ControllerOptions& run = cli.run;
   desc.add_options()
-      ("ego", po::value<std::string>(&cli.ego)->default_value("ego"), "id of the vehicle to drive")
+      ("ego", po::value<std::string>(&cli.ego)->default_value("ego"),
+       "id of the vehicle to drive, or several, comma-separated (a fleet)")
+      ("control-vtype", po::value<std::string>(&cli.control_vtype),
+       "also drive every vehicle of these vTypes (comma-separated) from the step it departs (a fleet)")
+      ("penetration", po::value<double>(&cli.penetration)->default_value(0.0, "0"),
+       "also drive this share (0-1) of the departing vehicles, drawn from --seed and each id (a fleet)")
+      ("seed", po::value<unsigned>(&cli.seed)->default_value(42),
+       "seed of the --penetration draw (SUMO's own --seed goes after --)")
       ("controller", po::value<std::string>(&cli.controller)->default_value("planner"),
        "planner (the two-phase planner commands the speed) or sumo (SUMO's own model)")
       ("preset", po::value<std::string>(&cli.preset)->default_value("comfort"), "planner weights: comfort or sport")
@@ -102,7 +129,12 @@ std::string check_controller_options(ControllerCli& cli, const std::string& comm
   } catch (const std::invalid_argument& e) {
     return e.what();
   }
-  run.vehicles.ids = {cli.ego};
+  if (std::string error = check_vehicles(cli); !error.empty()) return error;
+  // --ego '' lists none (a fleet of vTypes or a share alone).
+  run.vehicles.ids = comma_list(cli.ego);
+  run.vehicles.vtypes = comma_list(cli.control_vtype);
+  run.vehicles.penetration = cli.penetration;
+  run.vehicles.seed = cli.seed;
   run.driver = cli.controller == "planner" ? inlane::Driver::Planner : inlane::Driver::Sumo;
   run.preset = cli.preset == "comfort" ? inlane::Preset::Comfort : inlane::Preset::Sport;
   run.solver = cli.solver == "stagewise" ? inlane::Solver::Stagewise : inlane::Solver::Ipopt;

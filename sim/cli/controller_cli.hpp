@@ -11,7 +11,10 @@ namespace inlane::cli {
 
 struct ControllerCli {
   inlane::ControllerOptions run;
-  std::string ego = "ego";
+  std::string ego = "ego";       // comma-separated ids
+  std::string control_vtype;     // comma-separated vType ids
+  double penetration = 0.0;
+  unsigned seed = 42;
   std::string controller = "planner";
   std::string preset = "comfort";
   std::string solver = "ipopt";

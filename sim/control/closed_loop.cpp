@@ -42,7 +42,9 @@ class ProgressLine {
 // Steps SUMO and the controller until the end time, a stop request or the end of
 // everything the controller drives.
 inlane::RunSummary drive(const ClosedLoopOptions& options, SumoSession& session, inlane::Controller& controller) {
-  const std::string& ego = options.controller.vehicles.ids.front();
+  // The progress line follows the first listed vehicle (none: no progress line).
+  const std::vector<std::string>& ids = options.controller.vehicles.ids;
+  const std::string ego = ids.empty() ? std::string() : ids.front();
   ProgressLine progress(options.progress);
   try {
     const double step_s = session.step_length_s();

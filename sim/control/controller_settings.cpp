@@ -19,10 +19,14 @@ SpeedLimits speed_limits(const Limits& l) {
 }
 
 std::string validate_vehicles(const VehicleSelection& vehicles) {
-  if (vehicles.ids.size() != 1)
-    return "vehicles.ids: expected exactly one vehicle id (fleets are not supported yet), got " +
-           std::to_string(vehicles.ids.size());
-  if (vehicles.ids.front().empty()) return "vehicles.ids: expected a vehicle id, got an empty one";
+  for (const std::string& id : vehicles.ids)
+    if (id.empty()) return "vehicles.ids: expected vehicle ids, got an empty one";
+  for (const std::string& type : vehicles.vtypes)
+    if (type.empty()) return "vehicles.vtypes: expected vType ids, got an empty one";
+  if (!(vehicles.penetration >= 0.0 && vehicles.penetration <= 1.0))
+    return "vehicles.penetration: expected a share in [0, 1], got " + std::to_string(vehicles.penetration);
+  if (vehicles.ids.empty() && vehicles.vtypes.empty() && vehicles.penetration == 0.0)
+    return "vehicles.ids: expected at least one id (or vtypes, or a penetration > 0), got none";
   return {};
 }
 
@@ -81,7 +85,7 @@ ControllerSettings controller_settings(const inlane::ControllerOptions& options)
   labels.preset = to_string(options.preset);
   labels.config = options.config_path;
   labels.command = options.command_line;
-  labels.ego_id = options.vehicles.ids.front();
+  labels.ego_id = options.vehicles.ids.empty() ? std::string() : options.vehicles.ids.front();
   labels.horizon_s = options.horizon_s;
   labels.ac_limit_mps2 = limits.ac_max_mps2;
   labels.limits = limits;

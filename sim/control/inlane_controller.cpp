@@ -3,9 +3,13 @@
 #include <libsumo/libsumo.h>
 
 #include <chrono>
+#include <set>
 #include <stdexcept>
 
 #include "sim/control/controller_settings.hpp"
+#include "sim/control/vehicle_selection.hpp"
+#include "sim/io/atomic_file.hpp"
+#include "sim/io/fleet_outputs.hpp"
 #include "sim/io/summary_json.hpp"
 
 namespace inlane {
@@ -70,31 +74,39 @@ class Controller::Impl {
     if (!libsumo::Simulation::isLoaded())
       throw std::logic_error("inlane::Controller: no SUMO simulation is running (start it first)");
     settings_ = sim::controller_settings(options);
+    selection_ = options.vehicles;
+    out_dir_ = options.out_dir;
     start_time_s_ = last_time_s_ = libsumo::Simulation::getTime();
-    const double step_s = libsumo::Simulation::getDeltaT();
-    for (const std::string& id : options.vehicles.ids) {
-      sim::ControlledVehicleOptions vehicle = settings_.vehicle;
-      vehicle.id = id;
-      vehicles_.push_back(std::make_unique<sim::ControlledVehicle>(vehicle, sim::make_driver(settings_), lanes_,
-                                                                   settings_.labels, start_time_s_, step_s));
-    }
+    step_s_ = libsumo::Simulation::getDeltaT();
+    for (const std::string& id : options.vehicles.ids) add_vehicle(id);
   }
 
   void step() {
     if (finished_) return;
     try {
       last_time_s_ = libsumo::Simulation::getTime();
+      if (picks_up()) pick_up_departures();
     } catch (const std::exception& e) {  // SUMO is gone: nothing can be controlled any more
       for (auto& vehicle : vehicles_) vehicle->end(false, std::string("SUMO: ") + e.what());
       return;
     }
-    for (auto& vehicle : vehicles_) vehicle->step(last_time_s_);
+    for (size_t i = 0; i < vehicles_.size(); ++i) {
+      vehicles_[i]->step(last_time_s_);
+      if (fleet_[i].vtype.empty() && vehicles_[i]->departed()) note_departure(i);
+    }
   }
 
+  // Listed ids: when each is done; vTypes or a share: when SUMO has no vehicle left to
+  // depart and every controlled one is done (else the end time ends the run).
   bool finished() const {
     for (const auto& vehicle : vehicles_)
       if (!vehicle->done()) return false;
-    return true;
+    if (!picks_up()) return true;
+    try {
+      return libsumo::Simulation::getMinExpectedNumber() == 0;
+    } catch (const std::exception&) {
+      return true;
+    }
   }
 
   std::vector<VehicleResult> results() const {
@@ -128,12 +140,53 @@ class Controller::Impl {
     std::vector<sim::RunSummary> parts;
     const sim::RunClock run_clock = clock();
     for (auto& vehicle : vehicles_) parts.push_back(vehicle->write_outputs(run_clock));
+    if (selection_.fleet() && !out_dir_.empty()) write_fleet_outputs(parts, run_clock);
     final_ = combine(parts);
     finished_ = true;
     return final_;
   }
 
  private:
+  bool picks_up() const { return !selection_.vtypes.empty() || selection_.penetration > 0.0; }
+
+  void add_vehicle(const std::string& id) {
+    sim::ControlledVehicleOptions vehicle = settings_.vehicle;
+    vehicle.id = id;
+    // A fleet: each vehicle's files in a folder of its own.
+    if (selection_.fleet() && !out_dir_.empty()) vehicle.out_dir = out_dir_ + "/vehicles/" + id;
+    sim::RunSummary labels = settings_.labels;
+    labels.ego_id = id;
+    vehicles_.push_back(std::make_unique<sim::ControlledVehicle>(vehicle, sim::make_driver(settings_), lanes_, labels,
+                                                                 last_time_s_, step_s_));
+    fleet_.push_back({});
+    controlled_.insert(id);
+  }
+
+  // Vehicles SUMO inserted in its last step that the selection takes (listed ids are
+  // already there; in SUMO's order of insertion, so runs are reproducible).
+  void pick_up_departures() {
+    for (const std::string& id : libsumo::Simulation::getDepartedIDList()) {
+      if (controlled_.count(id) > 0) continue;
+      if (sim::is_selected(selection_, id, libsumo::Vehicle::getTypeID(id))) add_vehicle(id);
+    }
+  }
+
+  void note_departure(size_t i) {
+    try {
+      fleet_[i].vtype = libsumo::Vehicle::getTypeID(vehicles_[i]->id());
+    } catch (const std::exception&) {
+      fleet_[i].vtype = "?";  // already gone again
+    }
+    fleet_[i].depart_s = last_time_s_;
+  }
+
+  void write_fleet_outputs(const std::vector<sim::RunSummary>& parts, const sim::RunClock& run_clock) {
+    std::vector<sim::FleetVehicle> rows;
+    for (size_t i = 0; i < parts.size(); ++i) rows.push_back({fleet_[i].vtype, fleet_[i].depart_s, parts[i]});
+    sim::write_file_atomically(out_dir_ + "/vehicles.csv", sim::vehicles_csv(rows));
+    sim::write_file_atomically(out_dir_ + "/summary.json",
+                               sim::fleet_summary_json(rows, settings_.labels, run_clock.sim_time_s, run_clock.wall_s));
+  }
   static VehicleResult result(const sim::ControlledVehicle& vehicle) {
     VehicleResult out;
     out.id = vehicle.id();
@@ -171,6 +224,15 @@ class Controller::Impl {
   sim::ControllerSettings settings_;
   sim::LaneCache lanes_;  // static lane data, shared by the vehicles
   std::vector<std::unique_ptr<sim::ControlledVehicle>> vehicles_;
+  struct FleetInfo {
+    std::string vtype;  // empty until it departed
+    double depart_s = 0.0;
+  };
+  std::vector<FleetInfo> fleet_;     // one per vehicles_
+  std::set<std::string> controlled_;  // ids in vehicles_
+  inlane::VehicleSelection selection_;
+  std::string out_dir_;
+  double step_s_ = 0.1;
   double start_time_s_ = 0.0;
   double last_time_s_ = 0.0;
   bool finished_ = false;

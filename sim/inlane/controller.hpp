@@ -52,11 +52,19 @@ struct Limits {
   double ac_max_mps2 = 2.0;
 };
 
-// Which vehicles the controller drives. Each gets its own planner state (guide line,
-// warm start, budget) and is picked up the step it departs. Today: exactly one id.
-// (Fleets, issue 14, add vTypes and a penetration share here.)
+// Which vehicles the controller drives: the listed ids, every vehicle of the listed
+// vTypes, and a share `penetration` of all departing vehicles, drawn from `seed` and the
+// vehicle's id alone (so that the vehicles of P = 0.25 are among those of P = 0.5). Each
+// gets its own planner state (guide line, warm start, budget) and is picked up the step it
+// departs; it is released when it arrives or SUMO removes it. One listed id and nothing
+// else is a single-ego run (its files in out_dir itself); anything more is a fleet (each
+// vehicle's files in out_dir/vehicles/ID/, with out_dir/vehicles.csv and summary.json).
 struct VehicleSelection {
   std::vector<std::string> ids = {"ego"};
+  std::vector<std::string> vtypes;
+  double penetration = 0.0;  // [0, 1]
+  unsigned seed = 42;
+  bool fleet() const { return ids.size() != 1 || !vtypes.empty() || penetration > 0.0; }
 };
 
 struct PlanningOptions {

@@ -1,0 +1,13 @@
+# Fleets (several controlled vehicles in one run): listed ids (scurve-traffic's ego and
+# the scripted cut-in car), and a share of its random traffic drawn from --seed (without
+# the lateral-limit check: its prefill cars are inserted at full speed in bends); each
+# vehicle's files in DIR/vehicles/ID/, DIR/vehicles.csv and the fleet's summary.json
+# (tests/smoke/scripts/check_fleet.py).
+add_test(NAME fleet_listed_ids
+         COMMAND ${CMAKE_COMMAND} -E env SUMO_HOME=/usr/share/sumo
+                 sh -c "$<TARGET_FILE:inlane> sim --config ${PROJECT_SOURCE_DIR}/routes/scurve-traffic.sumocfg --ego ego,cutin --end 30 --out ${CMAKE_BINARY_DIR}/smoke/fleet-ids -- --seed 42 --no-warnings true >/dev/null && /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/check_fleet.py ${CMAKE_BINARY_DIR}/smoke/fleet-ids 2")
+set_tests_properties(fleet_listed_ids PROPERTIES LABELS "smoke;fleet" TIMEOUT 300 PASS_REGULAR_EXPRESSION "fleet ok")
+add_test(NAME fleet_penetration_scurve
+         COMMAND ${CMAKE_COMMAND} -E env SUMO_HOME=/usr/share/sumo
+                 sh -c "$<TARGET_FILE:inlane> sim --config ${PROJECT_SOURCE_DIR}/routes/scurve-traffic.sumocfg --ego '' --penetration 0.1 --end 30 --out ${CMAKE_BINARY_DIR}/smoke/fleet-share -- --seed 42 --no-warnings true >/dev/null && /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/check_fleet.py ${CMAKE_BINARY_DIR}/smoke/fleet-share 3 --skip-ac")
+set_tests_properties(fleet_penetration_scurve PROPERTIES LABELS "smoke;fleet" TIMEOUT 300 PASS_REGULAR_EXPRESSION "fleet ok")

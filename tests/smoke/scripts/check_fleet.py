@@ -1,0 +1,47 @@
+#!/usr/bin/env python3
+"""check_fleet.py OUT MIN_VEHICLES [--skip-ac]: a fleet run's files (README "Fleets"): vehicles.csv with
+one row per controlled vehicle, each vehicle's own folder with its steps.csv and
+summary.json, and the fleet's summary.json agreeing with them; every vehicle under the
+lateral limit on the guide line and on the lanes (+0.05), no collision, no stall.
+--skip-ac leaves the lateral limit out: vehicles SUMO inserts at full speed in a bend
+(scenario prefill, departSpeed max at random positions) start over it, whoever drives."""
+import csv
+import json
+import os
+import sys
+
+
+def main(out, min_vehicles, check_ac):
+    with open(os.path.join(out, "vehicles.csv")) as f:
+        rows = list(csv.DictReader(f))
+    summary = json.load(open(os.path.join(out, "summary.json")))
+    problems = []
+    if len(rows) < min_vehicles:
+        problems.append(f"{len(rows)} vehicles controlled, expected at least {min_vehicles}")
+    if summary["vehicles"] != len(rows):
+        problems.append(f"summary.json says {summary['vehicles']} vehicles, vehicles.csv has {len(rows)}")
+    limit = summary["ac_limit_mps2"] + 0.05
+    for row in rows:
+        folder = os.path.join(out, "vehicles", row["id"])
+        with open(os.path.join(folder, "steps.csv")) as f:
+            steps = sum(1 for _ in f) - 1
+        own = json.load(open(os.path.join(folder, "summary.json")))
+        if own["ego"] != row["id"]:
+            problems.append(f"{folder}/summary.json is about {own['ego']}")
+        if steps < 10:
+            problems.append(f"{row['id']}: {steps} steps")
+        for key in ("max_abs_ac", "max_abs_ac_lane"):
+            if check_ac and float(row[key]) > limit:
+                problems.append(f"{row['id']}: {key} {row[key]} > {limit}")
+        if int(row["collisions"]) != 0:
+            problems.append(f"{row['id']}: {row['collisions']} collision steps")
+        if float(row["stalled"]) > 0.0:
+            problems.append(f"{row['id']}: stalled {row['stalled']} s")
+    if problems:
+        sys.exit("; ".join(problems))
+    print(f"fleet ok: {len(rows)} vehicles, {summary['vehicles_complete']} complete, "
+          f"max |a_c| {summary['max_abs_ac']:.2f} / {summary['max_abs_ac_lane']:.2f}")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1], int(sys.argv[2]), "--skip-ac" not in sys.argv[3:])
