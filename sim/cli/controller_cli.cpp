@@ -84,7 +84,8 @@ void add_controller_options(po::options_description& desc, ControllerCli& cli) {
       ("penetration", po::value<double>(&cli.penetration)->default_value(0.0, "0"),
        "also drive this share (0-1) of the departing vehicles, drawn from --seed and each id (a fleet)")
       ("seed", po::value<unsigned>(&cli.seed)->default_value(42),
-       "seed of the --penetration draw (SUMO's own --seed goes after --)")
+       "seed of the --penetration draw; inlane sim also gives it to SUMO unless SUMO's "
+       "arguments after -- set --seed")
       ("controller", po::value<std::string>(&cli.controller)->default_value("planner"),
        "planner (the two-phase planner commands the speed) or sumo (SUMO's own model)")
       ("preset", po::value<std::string>(&cli.preset)->default_value("comfort"), "planner weights: comfort or sport")

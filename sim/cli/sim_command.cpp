@@ -3,6 +3,7 @@
 // on the public API sim/inlane/controller.hpp).
 #include <boost/program_options.hpp>
 
+#include <algorithm>
 #include <csignal>
 #include <cmath>
 #include <iostream>
@@ -110,6 +111,10 @@ int sim_command(int argc, char** argv) {
   }
   if (const std::string error = check_out_folder(cli.run.out_dir); !error.empty()) return usage_error(error);
   options.end_s = end_s;
+  // One seed for the run: --seed is also SUMO's unless SUMO's own arguments give one.
+  const auto& sumo_args = options.sumo.sumo_args;
+  if (!vm["seed"].defaulted() && std::find(sumo_args.begin(), sumo_args.end(), "--seed") == sumo_args.end())
+    options.sumo.sumo_args.insert(options.sumo.sumo_args.begin(), {"--seed", std::to_string(cli.seed)});
   options.controller = cli.run;
   options.controller.config_path = options.sumo.config_path;
 

@@ -11,3 +11,10 @@ add_test(NAME fleet_penetration_scurve
          COMMAND ${CMAKE_COMMAND} -E env SUMO_HOME=/usr/share/sumo
                  sh -c "$<TARGET_FILE:inlane> sim --config ${PROJECT_SOURCE_DIR}/routes/scurve-traffic.sumocfg --ego '' --penetration 0.1 --end 30 --out ${CMAKE_BINARY_DIR}/smoke/fleet-share -- --seed 42 --no-warnings true >/dev/null && /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/check_fleet.py ${CMAKE_BINARY_DIR}/smoke/fleet-share 3 --skip-ac")
 set_tests_properties(fleet_penetration_scurve PROPERTIES LABELS "smoke;fleet" TIMEOUT 300 PASS_REGULAR_EXPRESSION "fleet ok")
+
+# `inlane sim --seed N` (the penetration draw's seed) is SUMO's seed too unless SUMO's
+# own arguments set one: the same run as `-- --seed N` (town: random traffic).
+add_test(NAME sim_seed_reaches_sumo
+         COMMAND ${CMAKE_COMMAND} -E env SUMO_HOME=/usr/share/sumo
+                 sh -c "$<TARGET_FILE:inlane> sim --config ${PROJECT_SOURCE_DIR}/routes/town.sumocfg --seed 7 --end 15 --out ${CMAKE_BINARY_DIR}/smoke/seed-own -- --no-warnings true >/dev/null && $<TARGET_FILE:inlane> sim --config ${PROJECT_SOURCE_DIR}/routes/town.sumocfg --end 15 --out ${CMAKE_BINARY_DIR}/smoke/seed-sumo -- --seed 7 --no-warnings true >/dev/null && /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/same_physics.py ${CMAKE_BINARY_DIR}/smoke/seed-own ${CMAKE_BINARY_DIR}/smoke/seed-sumo")
+set_tests_properties(sim_seed_reaches_sumo PROPERTIES LABELS "smoke;cli" TIMEOUT 300 PASS_REGULAR_EXPRESSION "same physics")
