@@ -67,13 +67,7 @@ inlane::RunSummary run_attached(const AttachOptions& options) {
     return summary;
   } catch (const std::exception& e) {
     leave();
-    try {
-      return write_unstarted_summary(options.controller, e.what());
-    } catch (const std::exception&) {
-      inlane::RunSummary out;
-      out.reason = e.what();
-      return out;
-    }
+    return failed_run_summary(options.controller, e.what());
   }
 }
 

@@ -73,6 +73,16 @@ inlane::RunSummary drive(const ClosedLoopOptions& options, SumoSession& session,
 
 }  // namespace
 
+inlane::RunSummary failed_run_summary(const inlane::ControllerOptions& options, const std::string& reason) {
+  try {
+    return write_unstarted_summary(options, reason);
+  } catch (const std::exception&) {  // not even summary.json could be written
+    inlane::RunSummary out;
+    out.reason = reason;
+    return out;
+  }
+}
+
 inlane::RunSummary write_unstarted_summary(const inlane::ControllerOptions& options, const std::string& reason) {
   RunSummary summary = controller_settings(options).labels;
   summary.reason = reason;
@@ -99,13 +109,7 @@ inlane::RunSummary run_closed_loop(const ClosedLoopOptions& options) {
     inlane::Controller controller(options.controller);
     return drive(options, session, controller);
   } catch (const std::exception& e) {  // SUMO did not start, or the output folder is unusable
-    try {
-      return write_unstarted_summary(options.controller, e.what());
-    } catch (const std::exception&) {
-      inlane::RunSummary out;
-      out.reason = e.what();
-      return out;
-    }
+    return failed_run_summary(options.controller, e.what());
   }
 }
 

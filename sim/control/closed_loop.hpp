@@ -33,5 +33,8 @@ inlane::RunSummary run_closed_loop(const ClosedLoopOptions& options);
 // summary.json of a run no controller writes (before SUMO starts, or when it did not):
 // the run's labels, complete=false with `reason`. Returns that summary.
 inlane::RunSummary write_unstarted_summary(const inlane::ControllerOptions& options, const std::string& reason);
+// The same for a run that failed; when summary.json cannot be written either, the
+// summary alone (never throws).
+inlane::RunSummary failed_run_summary(const inlane::ControllerOptions& options, const std::string& reason);
 
 }  // namespace inlane::sim
