@@ -17,10 +17,35 @@ std::vector<int> speed_variable_stages(const SpeedProblem& problem) {
   return stage;
 }
 
+namespace {
+
+bool out_of_budget(const SolveResult& r) {
+  return r.status == "Maximum_WallTime_Exceeded" || r.status == "Maximum_Iterations_Exceeded";
+}
+
+}  // namespace
+
 SolveResult solve_stagewise(const SpeedProblem& problem, const StagewiseSettings& settings,
                             const SolveResult* warm_start) {
   StagewiseSolver solver(problem, speed_variable_stages(problem), settings);
-  return solver.solve(warm_start);
+  SolveResult r = solver.solve(warm_start);
+  if (!warm_start || r.success || out_of_budget(r)) return r;
+  // A warm start whose line search failed (hard replans from a shifted plan far from
+  // feasible: osm-town sport, 20 of 4500 replans) gets one cold start from the same
+  // states with the cold barrier and push, in what is left of the budget; Ipopt
+  // behind it takes over only when that fails too.
+  StagewiseSettings cold = settings;
+  const StagewiseSettings defaults;
+  cold.mu_init = defaults.mu_init;
+  cold.bound_push = defaults.bound_push;
+  cold.max_iterations = settings.max_iterations - r.iterations;
+  if (settings.max_wall_ms > 0.0) cold.max_wall_ms = settings.max_wall_ms - r.solve_ms;
+  if (cold.max_iterations <= 0 || (settings.max_wall_ms > 0.0 && cold.max_wall_ms <= 0.0)) return r;
+  StagewiseSolver retry(problem, speed_variable_stages(problem), cold);
+  SolveResult second = retry.solve();
+  second.iterations += r.iterations;
+  second.solve_ms += r.solve_ms;
+  return second;
 }
 
 }  // namespace inlane

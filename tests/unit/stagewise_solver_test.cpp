@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "planner/solvers/stagewise/banded_ldlt.hpp"
+#include "planner/speed/speed_planner.hpp"
 #include "planner/speed/speed_stagewise.hpp"
 #include "tests/support/random_speed_problems.hpp"
 #include "tests/support/solver_comparison.hpp"
@@ -195,6 +196,36 @@ void expect_converges_to_ipopts_objective(const RegressionCase& rc, bool soft) {
 TEST(StagewiseSolver, CasesThatFailedConvergeToIpoptsObjective) {
   for (const RegressionCase& rc : kSoftenedFixed) expect_converges_to_ipopts_objective(rc, true);
   for (const RegressionCase& rc : kHardFixed) expect_converges_to_ipopts_objective(rc, false);
+}
+
+// solve_stagewise: a warm start that fails (here: multipliers of the wrong size by
+// orders of magnitude) is retried cold from the same states within the budget left.
+TEST(StagewiseSolver, FailedWarmStartIsRetriedCold) {
+  int retried = 0;
+  for (std::uint64_t seed : {3u, 4u, 5u, 7u, 8u}) {
+    const auto c = random_case(seed);
+    if (c.definition.soft) continue;
+    const SpeedProblem problem(c.definition);
+    SolveResult warm;
+    warm.x.assign(problem.num_variables(), 0.0);
+    problem.initial_point(warm.x.data());
+    warm.lambda.assign(problem.num_constraints(), 1e6);
+    warm.z_lower.assign(problem.num_variables(), 1e6);
+    warm.z_upper.assign(problem.num_variables(), 1e6);
+    StagewiseSettings settings = SpeedPlannerSettings::default_stagewise_warm();
+    settings.max_iterations = 60;
+    StagewiseSolver alone(problem, speed_variable_stages(problem), settings);
+    const SolveResult first = alone.solve(&warm);
+    if (first.success || first.status == "Maximum_Iterations_Exceeded") continue;  // nothing to retry
+    ++retried;
+    const SolveResult r = solve_stagewise(problem, settings, &warm);
+    const SolveResult cold = solve_stagewise(problem, SpeedPlannerSettings::default_stagewise());
+    EXPECT_TRUE(r.success) << c.describe << ": " << first.status << ", then " << r.status;
+    EXPECT_GT(r.iterations, first.iterations) << c.describe;  // both attempts counted
+    EXPECT_NEAR(r.objective, cold.objective, 1e-4 * std::max(1.0, std::abs(cold.objective))) << c.describe;
+  }
+  std::printf("[ report ] %d warm starts failed and were retried\n", retried);
+  EXPECT_GE(retried, 1);
 }
 
 // A solve allocates its result only: the count does not grow with the iterations.
