@@ -49,6 +49,8 @@ double SpeedEnvelope::speed_sq(double s, double* derivative) const {
   if (derivative) *derivative = 0.0;
   if (v_sq_.empty()) return 0.0;
   const int last = static_cast<int>(v_sq_.size()) - 1;
+  // A solver's NaN iterate must not index the table (static_cast<int>(NaN) read out of bounds).
+  if (std::isnan(s)) return s;
   if (s <= 0.0) return v_sq_.front();
   const double u = s / ds_;
   if (u >= last) return v_sq_.back();

@@ -20,6 +20,16 @@ namespace {
 constexpr int kExitFailure = 1;
 constexpr int kExitUsage = 2;
 constexpr double kMaxGridSteps = 20000.0;  // Phase II's own limit (SpeedPlanner::validate_input)
+// The ranges a road vehicle's plan can mean. Beyond them Phase II's numbers overflow
+// (--v0 1e308 crashed in the speed envelope) or its solvers fail for nothing to learn.
+constexpr double kMaxSpeed_mps = 100.0;
+constexpr double kMinLimit = 0.01;       // |a|, |jerk|, ac limits: m/s^2, m/s^3
+constexpr double kMaxLimit = 100.0;
+constexpr double kMaxDistance_m = 1e6;   // --lead's S0, --buffer
+constexpr double kMaxTime_s = 1e6;       // --lead's T_END
+constexpr double kMaxTimeGap_s = 60.0;
+constexpr double kMaxEgoSize_m = 100.0;
+constexpr double kMaxWeight = 1e6;
 
 const char* kUsage =
     "usage: inlane plan --knots FILE.csv [--v0 15] [--a0 0] [--vref 20] [--horizon 18] [--dt 0.1]\n"
@@ -47,18 +57,24 @@ std::string parse_lead(const std::string& text, sim::LeadVehicle& lead) {
   }
   if (values.size() != 3) return "--lead: expected three numbers S0,V,T_END, got '" + text + "'";
   lead = {values[0], values[1], values[2]};
-  if (lead.speed_mps < 0.0) return "--lead: V must be >= 0, got " + std::to_string(lead.speed_mps);
-  if (lead.until_s < 0.0) return "--lead: T_END must be >= 0, got " + std::to_string(lead.until_s);
+  if (std::abs(lead.gap0_m) > kMaxDistance_m)
+    return "--lead: S0 must be within +-" + sim::number_text(kMaxDistance_m) + " m, got " + sim::number_text(lead.gap0_m);
+  if (lead.speed_mps < 0.0 || lead.speed_mps > kMaxSpeed_mps)
+    return "--lead: V must be in [0, " + sim::number_text(kMaxSpeed_mps) + "] m/s, got " + sim::number_text(lead.speed_mps);
+  if (lead.until_s < 0.0 || lead.until_s > kMaxTime_s)
+    return "--lead: T_END must be in [0, " + sim::number_text(kMaxTime_s) + "] s, got " + sim::number_text(lead.until_s);
   return {};
 }
 
 bool finite(double x) { return std::isfinite(x); }
+bool within(double x, double lo, double hi) { return x >= lo && x <= hi; }  // false for NaN
+std::string range(double lo, double hi) { return "[" + sim::number_text(lo) + ", " + sim::number_text(hi) + "]"; }
 
 // The options' own names in the messages (the planner validates again, by field).
 std::string option_error(const SpeedPlannerInput& in, double buffer_m, double time_gap_s) {
-  if (!finite(in.start.v) || in.start.v < 0.0) return "--v0: expected a finite speed >= 0";
+  if (!within(in.start.v, 0.0, kMaxSpeed_mps)) return "--v0: expected a speed in " + range(0.0, kMaxSpeed_mps) + " m/s";
   if (!finite(in.start.a)) return "--a0: expected a finite number";
-  if (!finite(in.v_ref_mps) || in.v_ref_mps < 0.0) return "--vref: expected a finite speed >= 0";
+  if (!within(in.v_ref_mps, 0.0, kMaxSpeed_mps)) return "--vref: expected a speed in " + range(0.0, kMaxSpeed_mps) + " m/s";
   if (!finite(in.dt_s) || in.dt_s <= 0.0) return "--dt: expected a finite time step > 0";
   if (!finite(in.horizon_s) || in.horizon_s < in.dt_s) return "--horizon: expected a finite time >= --dt";
   if (in.horizon_s / in.dt_s > kMaxGridSteps)
@@ -66,18 +82,22 @@ std::string option_error(const SpeedPlannerInput& in, double buffer_m, double ti
            sim::number_text(in.horizon_s / in.dt_s);
   if (in.task == SpeedTask::Stop && (!finite(in.stop_s) || in.stop_s < 0.0))
     return "--stop-s: expected a finite arc length >= 0 (the start is at s = 0)";
-  const std::pair<const char*, double> positive_limits[] = {{"--v-max", in.limits.v_max_mps},
-                                                            {"--a-max", in.limits.a_max_mps2},
+  if (!within(in.limits.v_max_mps, kMinLimit, kMaxSpeed_mps))
+    return "--v-max: expected a speed in " + range(kMinLimit, kMaxSpeed_mps) + " m/s";
+  const std::pair<const char*, double> positive_limits[] = {{"--a-max", in.limits.a_max_mps2},
                                                             {"--jerk-max", in.limits.jerk_max_mps3},
                                                             {"--ac-max", in.limits.ac_max_mps2}};
   for (const auto& [option, value] : positive_limits)
-    if (!finite(value) || value <= 0.0) return std::string(option) + ": expected a finite number > 0";
+    if (!within(value, kMinLimit, kMaxLimit)) return std::string(option) + ": expected a number in " + range(kMinLimit, kMaxLimit);
   const std::pair<const char*, double> negative_limits[] = {{"--a-min", in.limits.a_min_mps2},
                                                             {"--jerk-min", in.limits.jerk_min_mps3}};
   for (const auto& [option, value] : negative_limits)
-    if (!finite(value) || value >= 0.0) return std::string(option) + ": expected a finite number < 0";
-  if (!finite(buffer_m) || buffer_m < 0.0) return "--buffer: expected a finite number >= 0";
-  if (!finite(time_gap_s) || time_gap_s < 0.0) return "--time-gap: expected a finite number >= 0";
+    if (!within(value, -kMaxLimit, -kMinLimit)) return std::string(option) + ": expected a number in " + range(-kMaxLimit, -kMinLimit);
+  if (!within(buffer_m, 0.0, kMaxDistance_m)) return "--buffer: expected metres in " + range(0.0, kMaxDistance_m);
+  if (!within(time_gap_s, 0.0, kMaxTimeGap_s)) return "--time-gap: expected seconds in " + range(0.0, kMaxTimeGap_s);
+  const SpeedWeights& w = in.weights;
+  for (const double weight : {w.accel, w.jerk, w.centripetal, w.ref_speed, w.end_s, w.end_v, w.end_a})
+    if (!within(weight, 0.0, kMaxWeight)) return "--weights: expected every weight in " + range(0.0, kMaxWeight);
   return validate_limits(in.limits);
 }
 
@@ -150,6 +170,10 @@ int plan_command(int argc, char** argv) {
   else if (solver_name != "ipopt")
     return usage_error("--solver: expected ipopt, stagewise or slsqp, got '" + solver_name + "'");
   if (const std::string e = option_error(in, job.buffer_m, job.time_gap_s); !e.empty()) return usage_error(e);
+  if (!within(job.ego.length_m, kMinLimit, kMaxEgoSize_m))
+    return usage_error("--ego-length: expected metres in " + range(kMinLimit, kMaxEgoSize_m));
+  if (!within(job.ego.width_m, kMinLimit, kMaxEgoSize_m))
+    return usage_error("--ego-width: expected metres in " + range(kMinLimit, kMaxEgoSize_m));
   if (!lead_text.empty()) {
     sim::LeadVehicle lead;
     if (const std::string e = parse_lead(lead_text, lead); !e.empty()) return usage_error(e);

@@ -16,6 +16,7 @@
 #include "sim/cli/commands.hpp"
 #include "sim/control/closed_loop.hpp"
 #include "sim/control/planner_controller.hpp"
+#include "sim/io/number_text.hpp"
 
 namespace inlane::cli {
 namespace po = boost::program_options;
@@ -26,6 +27,10 @@ constexpr int kExitIncomplete = 1;
 constexpr int kExitUsage = 2;
 constexpr double kMaxPlanSteps = 20000.0;    // Phase II's own limit on the grid
 constexpr double kMinKnotSpacing_m = 0.5;
+// Phase I's discs: below a millimetre the smoother fails on every rung (1e-300: the run
+// ended in "kkt ordering: half-bandwidth 136 exceeds 64"), above a kilometre they mean nothing.
+constexpr double kMinDeviation_m = 1e-3;
+constexpr double kMaxDeviation_m = 1e3;
 
 const char* kUsage =
     "usage: inlane sim --config SCENARIO.sumocfg [--ego ego] [--controller planner|sumo]\n"
@@ -138,9 +143,9 @@ int sim_command(int argc, char** argv) {
   if (solver != "ipopt" && solver != "stagewise")
     return usage_error("--solver: expected ipopt or stagewise, got '" + solver + "'");
   if (!finite_positive(options.horizon_s) || options.horizon_s > 60.0)
-    return usage_error("--horizon: expected seconds in (0, 60], got " + std::to_string(options.horizon_s));
+    return usage_error("--horizon: expected seconds in (0, 60], got " + sim::number_text(options.horizon_s));
   if (vm.count("end") && !(std::isfinite(end_s) && end_s >= 0.0))
-    return usage_error("--end: expected SUMO seconds >= 0, got " + std::to_string(end_s));
+    return usage_error("--end: expected SUMO seconds >= 0, got " + sim::number_text(end_s));
   if (!finite_positive(options.reader.neighbour_radius_m))
     return usage_error("--neighbour-radius: expected metres > 0");
   if (!finite_positive(options.depart_timeout_s)) return usage_error("--depart-timeout: expected seconds > 0");
@@ -156,8 +161,10 @@ int sim_command(int argc, char** argv) {
                        std::to_string(replan_budget_iterations));
   if (!(std::isfinite(replan_budget_ms) && replan_budget_ms >= 0.0))
     return usage_error("--replan-budget: expected milliseconds >= 0 (0: no budget), got " +
-                       std::to_string(replan_budget_ms));
-  if (!finite_positive(options.phase_one.max_deviation_m)) return usage_error("--max-deviation: expected metres > 0");
+                       sim::number_text(replan_budget_ms));
+  if (!(options.phase_one.max_deviation_m >= kMinDeviation_m && options.phase_one.max_deviation_m <= kMaxDeviation_m))
+    return usage_error("--max-deviation: expected metres in [" + sim::number_text(kMinDeviation_m) + ", " +
+                       sim::number_text(kMaxDeviation_m) + "], got " + sim::number_text(options.phase_one.max_deviation_m));
   sim::PlannerControllerOptions planner_options;
   try {
     planner_options.predictor.model = sim::parse_prediction_model(prediction);
@@ -204,7 +211,11 @@ int sim_command(int argc, char** argv) {
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   if (!summary.complete) {
-    std::cerr << "inlane sim: run incomplete: " << summary.reason << " (" << options.out_dir << "/summary.json)\n";
+    // One line: SUMO's messages can span several (a route file's "In file ... At line ...").
+    std::string reason = summary.reason;
+    for (char& c : reason)
+      if (c == '\n' || c == '\r') c = ' ';
+    std::cerr << "inlane sim: run incomplete: " << reason << " (" << options.out_dir << "/summary.json)\n";
     return kExitIncomplete;
   }
   return 0;

@@ -66,6 +66,10 @@ int suite_command(int argc, char** argv) {
     std::cerr << "inlane suite: --out is required (see --help)\n";
     return 2;
   }
+  if (options.seed < 0) {
+    std::cerr << "inlane suite: --seed: expected a whole number >= 0, got " << options.seed << '\n';
+    return 2;
+  }
   if (options.jobs < 1) {
     std::cerr << "inlane suite: --jobs: expected a number of runs at once >= 1, got " << options.jobs << '\n';
     return 2;
@@ -87,9 +91,20 @@ int suite_command(int argc, char** argv) {
     std::cerr << "inlane suite: " << e.what() << '\n';
     return 2;
   }
-  fs::create_directories(options.out_dir);
+  std::error_code out_error;
+  fs::create_directories(options.out_dir, out_error);
+  if (out_error) {
+    std::cerr << "inlane suite: --out: cannot create the folder '" << options.out_dir.string() << "': " << out_error.message() << '\n';
+    return 2;
+  }
 
-  const auto runs = sim::run_suite(options);
+  std::vector<sim::SuiteRun> runs;
+  try {
+    runs = sim::run_suite(options);
+  } catch (const std::invalid_argument& e) {  // what only the folders show (no scenario in --routes-dir)
+    std::cerr << "inlane suite: " << e.what() << '\n';
+    return 2;
+  }
   std::vector<sim::SuiteRow> rows;
   for (const auto& run : runs) rows.push_back(sim::read_suite_row(run, options.out_dir));
 

@@ -112,7 +112,9 @@ std::vector<sim::SweepRun> plan_or_resume(const CliValues& v, sim::SweepRequest&
   request.routes_dir = fs::absolute(v.routes_dir);
   sim::validate_sweep_request(request);
   const auto runs = sim::expand_sweep(request);
-  fs::create_directories(request.out_dir);
+  std::error_code error;
+  fs::create_directories(request.out_dir, error);
+  if (error) throw std::invalid_argument("--out: cannot create the folder '" + request.out_dir.string() + "': " + error.message());
   sim::write_runs_csv(runs_csv, runs);
   return runs;
 }

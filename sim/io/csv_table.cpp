@@ -9,6 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sim/io/text_excerpt.hpp"
+
 namespace inlane::sim {
 namespace {
 
@@ -86,7 +88,7 @@ double CsvTable::number(const CsvRow& row, int column, const std::string& name) 
   char* end = nullptr;
   const double value = std::strtod(text.c_str(), &end);
   if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value))
-    fail_field(row.line, name, "expected a finite number, got '" + text + "'");
+    fail_field(row.line, name, "expected a finite number, got '" + text_excerpt(text) + "'");
   return value;
 }
 

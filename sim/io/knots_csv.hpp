@@ -9,6 +9,10 @@
 
 namespace inlane::sim {
 
+// |x|, |y| beyond this are refused: a map frame in metres (UTM northings reach 1e7 m);
+// a road of 1e308 m would overflow every arc length and sample count after it.
+constexpr double kMaxKnotCoordinate_m = 1e7;
+
 // Throws std::runtime_error("FILE:LINE: field 'x': expected ...") on bad input.
 std::vector<Point2> read_knots_csv(const std::string& path);
 

@@ -6,7 +6,9 @@
 #include <unordered_map>
 
 #include "sim/io/csv_table.hpp"
+#include "sim/io/knots_csv.hpp"
 #include "sim/io/number_text.hpp"
+#include "sim/io/text_excerpt.hpp"
 
 namespace inlane::sim {
 namespace {
@@ -15,6 +17,9 @@ enum Column { kId, kT, kX, kY, kHeading, kLength, kWidth, kColumnCount };
 constexpr std::array<const char*, kColumnCount> kColumnNames = {"id", "t", "x", "y", "heading", "length", "width"};
 constexpr const char* kExpectedHeader = "id,t,x,y,heading,length,width";
 constexpr double kPi = 3.14159265358979323846;
+// Beyond these a row is a unit or typing mistake, and arithmetic on it overflows.
+constexpr double kMaxTime_s = 1e6;
+constexpr double kMaxVehicleSize_m = 100.0;
 
 
 }  // namespace
@@ -29,7 +34,7 @@ std::vector<PredictedVehicle> read_obstacles_csv(const std::string& path) {
       int known = -1;
       for (int k = 0; k < kColumnCount; ++k)
         if (names[c] == kColumnNames[k]) known = k;
-      if (known < 0) header.fail(line, "header: unknown column '" + names[c] + "', expected " + kExpectedHeader);
+      if (known < 0) header.fail(line, "header: unknown column '" + text_excerpt(names[c]) + "', expected " + kExpectedHeader);
       if (column_of[known] >= 0) header.fail(line, "header: column '" + names[c] + "' appears twice");
       column_of[known] = static_cast<int>(c);
     }
@@ -57,8 +62,16 @@ std::vector<PredictedVehicle> read_obstacles_csv(const std::string& path) {
     // Degrees (SUMO's angle) are the likely mistake: radians never need more than a turn.
     if (std::abs(pose.heading) > 2.0 * kPi + 1e-9)
       field("heading", "expected radians in [-2pi, 2pi], counter-clockwise from +x, got " + number_text(pose.heading));
-    if (!(length > 0.0)) field("length", "expected a length > 0 m, got " + number_text(length));
-    if (!(width > 0.0)) field("width", "expected a width > 0 m, got " + number_text(width));
+    if (!(length > 0.0) || length > kMaxVehicleSize_m)
+      field("length", "expected a length in (0, " + number_text(kMaxVehicleSize_m) + "] m, got " + number_text(length));
+    if (!(width > 0.0) || width > kMaxVehicleSize_m)
+      field("width", "expected a width in (0, " + number_text(kMaxVehicleSize_m) + "] m, got " + number_text(width));
+    if (std::abs(pose.t_s) > kMaxTime_s)
+      field("t", "expected a time of at most " + number_text(kMaxTime_s) + " s in magnitude, got " + number_text(pose.t_s));
+    for (const auto& [name, value] : {std::pair<const char*, double>{"x", pose.x}, {"y", pose.y}})
+      if (std::abs(value) > kMaxKnotCoordinate_m)
+        field(name, "expected a coordinate of at most " + number_text(kMaxKnotCoordinate_m) + " m in magnitude, got " +
+                        number_text(value));
 
     auto [it, inserted] = index_of.emplace(id, vehicles.size());
     if (inserted) {

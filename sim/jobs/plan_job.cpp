@@ -10,9 +10,9 @@
 #include "planner/smoothing/guide_line_smoother.hpp"
 #include "planner/solvers/nlp.hpp"
 #include "sim/io/atomic_file.hpp"
-#include "sim/io/knots_csv.hpp"
 #include "sim/io/number_text.hpp"
 #include "sim/io/obstacles_csv.hpp"
+#include "sim/jobs/job_knots.hpp"
 
 namespace inlane::sim {
 namespace {
@@ -22,7 +22,7 @@ bool finite(double x) { return std::isfinite(x); }
 SmoothResult phase_one(const PlanJob& job) {
   std::vector<Point2> knots;
   try {
-    knots = read_knots_csv(job.knots_path);
+    knots = read_job_knots(job.knots_path);
   } catch (const std::runtime_error& e) {
     throw PlanInputError(e.what());
   }

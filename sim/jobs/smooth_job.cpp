@@ -10,28 +10,32 @@
 
 #include "planner/geometry/knots.hpp"
 #include "sim/io/atomic_file.hpp"
-#include "sim/io/knots_csv.hpp"
+#include "sim/jobs/job_knots.hpp"
 #include "sim/io/number_text.hpp"
 
 namespace inlane::sim {
 namespace {
 constexpr double kMaxSamples = 1e6;  // output rows; a tiny --step would never end
+// Below a millimetre Ipopt meets invalid numbers (1e-300: every rung fails); above a
+// kilometre the discs no longer describe a road.
+constexpr double kMinDeviation_m = 1e-3;
+constexpr double kMaxDeviation_m = 1e3;
+constexpr double kMinSpacing_m = 0.1;  // finer knots only slow Phase I (and 1e-300 overflows the count)
 }  // namespace
 
 SmoothJobReport run_smooth_job(const SmoothJob& job) {
   if (!std::isfinite(job.step_m) || !(job.step_m > 0.0))
     throw std::runtime_error("--step: expected a finite number > 0, got " + number_text(job.step_m));
-  if (!std::isfinite(job.max_deviation_m) || !(job.max_deviation_m > 0.0))
-    throw std::runtime_error("--max-deviation: expected a finite number > 0, got " + number_text(job.max_deviation_m));
-  if (job.spacing_m && (!std::isfinite(*job.spacing_m) || !(*job.spacing_m > 0.0)))
-    throw std::runtime_error("--spacing: expected a finite number > 0, got " + number_text(*job.spacing_m));
+  if (!(job.max_deviation_m >= kMinDeviation_m && job.max_deviation_m <= kMaxDeviation_m))
+    throw std::runtime_error("--max-deviation: expected metres in [" + number_text(kMinDeviation_m) + ", " +
+                             number_text(kMaxDeviation_m) + "], got " + number_text(job.max_deviation_m));
+  if (job.spacing_m && (!std::isfinite(*job.spacing_m) || !(*job.spacing_m >= kMinSpacing_m)))
+    throw std::runtime_error("--spacing: expected a finite number >= " + number_text(kMinSpacing_m) + " m, got " +
+                             number_text(*job.spacing_m));
 
-  const std::vector<Point2> points = read_knots_csv(job.knots_path);
   KnotSettings knot_settings;
   knot_settings.spacing_m = job.spacing_m;
-  const std::string polyline_problem = validate_polyline(points, knot_settings);
-  if (!polyline_problem.empty()) throw std::runtime_error(job.knots_path + ": " + polyline_problem);
-  const std::vector<Point2> knots = prepare_knots(points, knot_settings);
+  const std::vector<Point2> knots = read_job_knots(job.knots_path, knot_settings);
 
   SmootherSettings settings;
   settings.max_deviation_m = job.max_deviation_m;

@@ -1,5 +1,6 @@
 #include "sim/suite/suite.hpp"
 
+#include <cmath>
 #include <unistd.h>
 
 #include <algorithm>
@@ -79,7 +80,7 @@ void validate_suite_options(const SuiteOptions& options) {
   for (const auto& preset : options.presets)
     if (preset != "comfort" && preset != "sport")
       throw std::invalid_argument("--presets: '" + preset + "' is not comfort or sport");
-  if (options.end_s < 0) throw std::invalid_argument("--end: expected seconds >= 0");
+  if (!(options.end_s >= 0 && std::isfinite(options.end_s))) throw std::invalid_argument("--end: expected seconds >= 0");
   if (!(options.run_timeout_s > 0)) throw std::invalid_argument("--run-timeout: expected seconds > 0");
   if (options.jobs < 1) throw std::invalid_argument("--jobs: expected a number of runs at once >= 1");
 }

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "sim/io/atomic_file.hpp"
+#include "sim/io/text_excerpt.hpp"
 #include "sim/sweep/csv_quoting.hpp"
 #include "sim/sweep/shell_words.hpp"
 
@@ -82,7 +83,7 @@ std::vector<SweepRun> read_runs_csv(const std::filesystem::path& path) {
     if (!text.empty() && text.back() == '\r') text.pop_back();
     if (text.empty()) continue;
     if (!header_seen) {
-      if (text != kRunsCsvHeader) fail(path, line, std::string("expected the header ") + kRunsCsvHeader + ", got '" + text + "'");
+      if (text != kRunsCsvHeader) fail(path, line, std::string("expected the header ") + kRunsCsvHeader + ", got '" + text_excerpt(text) + "'");
       header_seen = true;
       continue;
     }

@@ -9,6 +9,8 @@
 namespace inlane::sim {
 namespace {
 
+constexpr long long kMaxSeeds = 100000;
+
 [[noreturn]] void fail(const std::string& item, const std::string& what) {
   throw std::invalid_argument("--seeds: '" + item + "' " + what + " (expected e.g. 1-20 or 1-5,9)");
 }
@@ -39,6 +41,9 @@ std::vector<int> parse_seed_list(const std::string& text) {
     const int first = parse_seed(trimmed(item.substr(0, dash)), item);
     const int last = dash == std::string::npos ? first : parse_seed(trimmed(item.substr(dash + 1)), item);
     if (last < first) fail(item, "ends below its start");
+    // 0-999999999 would fill gigabytes (and plan a billion runs) before anything else.
+    if (static_cast<long long>(last) - first + static_cast<long long>(seeds.size()) >= kMaxSeeds)
+      fail(item, "makes more than " + std::to_string(kMaxSeeds) + " seeds");
     for (int seed = first; seed <= last; ++seed) {
       if (!seen.insert(seed).second) fail(item, "repeats seed " + std::to_string(seed));
       seeds.push_back(seed);

@@ -1,5 +1,6 @@
 #include "sim/sweep/sweep_plan.hpp"
 
+#include <cmath>
 #include <algorithm>
 #include <set>
 #include <sstream>
@@ -55,7 +56,7 @@ void validate_sweep_request(const SweepRequest& request) {
       std::find(request.controllers.begin(), request.controllers.end(), "planner") != request.controllers.end();
   if (has_planner) check_names("--presets", request.presets, {"comfort", "sport"});
   if (request.seeds.empty()) throw std::invalid_argument("--seeds: expected at least one seed");
-  if (!(request.end_s >= 0)) throw std::invalid_argument("--end: expected seconds >= 0");
+  if (!(request.end_s >= 0 && std::isfinite(request.end_s))) throw std::invalid_argument("--end: expected seconds >= 0");
   if (request.out_dir.empty()) throw std::invalid_argument("--out: a folder is required");
 }
 
