@@ -9,6 +9,25 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+# -DINLANE_SANITIZE=ON: AddressSanitizer + UndefinedBehaviorSanitizer (any UB aborts the
+# test that meets it; float-cast-overflow catches static_cast<int>(NaN or 1e308)), e.g.
+#   cmake -B build-asan -DCMAKE_CXX_COMPILER=clang++ -DINLANE_SANITIZE=ON && ctest -L unit
+# -DINLANE_FUZZ=ON (clang only): everything built with libFuzzer's coverage hooks and the
+# fuzz targets of tests/fuzz/ added (see tests/fuzz/README.md).
+option(INLANE_SANITIZE "build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(INLANE_FUZZ "libFuzzer targets in tests/fuzz (clang)" OFF)
+if(INLANE_SANITIZE)
+  set(INLANE_SANITIZERS -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all)
+  add_compile_options(${INLANE_SANITIZERS} -fno-omit-frame-pointer -g)
+  add_link_options(${INLANE_SANITIZERS})
+endif()
+if(INLANE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "INLANE_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # SUMO's Debian package ships its CMake config outside the default search path.
 list(APPEND CMAKE_PREFIX_PATH /usr/share/sumo/cmake)
 find_package(PkgConfig REQUIRED)
@@ -27,3 +46,6 @@ add_subdirectory(planner)
 add_subdirectory(sim)
 add_subdirectory(nets)
 add_subdirectory(tests)
+if(INLANE_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()

@@ -36,3 +36,8 @@ file(GLOB SMOKE_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/smoke/*.cm
 foreach(smoke_script ${SMOKE_SCRIPTS})
   include(${smoke_script})
 endforeach()
+
+# Reliability (tests/reliability): the bad-input table over the CLI, the randomised batch;
+# the fuzz targets' short runs when clang and libFuzzer are here (tests/fuzz/fuzz_ctest.cmake).
+include(${CMAKE_CURRENT_SOURCE_DIR}/reliability/reliability.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_ctest.cmake)

@@ -238,8 +238,10 @@ std::string validate_polyline(const std::vector<Point2>& points, const KnotSetti
     return why.str();
   }
   for (std::size_t i = 0; i < points.size(); ++i) {
-    if (!std::isfinite(points[i].x) || !std::isfinite(points[i].y)) {
-      why << "point " << i << ": x and y must be finite, got (" << points[i].x << ", " << points[i].y << ")";
+    if (!std::isfinite(points[i].x) || !std::isfinite(points[i].y) || std::abs(points[i].x) > kMaxCoordinateM ||
+        std::abs(points[i].y) > kMaxCoordinateM) {
+      why << "point " << i << ": x and y must be finite and at most " << kMaxCoordinateM << " m in magnitude, got ("
+          << points[i].x << ", " << points[i].y << ")";
       return why.str();
     }
   }

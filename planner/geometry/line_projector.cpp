@@ -50,8 +50,9 @@ int LineProjector::hint_near(int hint_index, double ds_m) const {
   const int n = static_cast<int>(samples_.size());
   if (hint_index < 0 || hint_index >= n) return hint_index;
   const double steps = ds_m / spacing_m_;
-  const int k = hint_index + static_cast<int>(steps + (steps >= 0.0 ? 0.5 : -0.5));  // inline rounding
-  return std::clamp(k, 0, n - 1);
+  // Clamped before the cast: a hint 1e307 m away must not overflow int (UB).
+  const double k = std::clamp(hint_index + steps + (steps >= 0.0 ? 0.5 : -0.5), 0.0, n - 1.0);  // inline rounding
+  return static_cast<int>(k);
 }
 
 LineFoot LineProjector::project(double x, double y, int& hint_index) const {
@@ -63,6 +64,7 @@ LineFoot LineProjector::project(double x, double y, int& hint_index) const {
     // walk below refines it.
     const int stride = std::max(1, static_cast<int>(kCoarseSearchStrideM / spacing_m_));
     double best = std::numeric_limits<double>::infinity();
+    k = 0;  // a NaN point is never nearer than infinity: without this, samples_[-1]
     for (int i = 0;; i = std::min(i + stride, n - 1)) {
       const double dx = x - samples_[i].x;
       const double dy = y - samples_[i].y;

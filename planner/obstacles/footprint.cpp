@@ -162,7 +162,8 @@ std::optional<BlockedInterval> project_footprint(const LineProjector& projector,
     constexpr double kSpanToleranceM = 0.02;
     if (std::min(from_foot.s, to_foot.s) >= s_lo - kSpanToleranceM && std::max(from_foot.s, to_foot.s) <= s_hi + kSpanToleranceM)
       continue;
-    const int pieces = std::clamp(static_cast<int>(std::ceil(edge_length[e] / kMaxEdgeStepM)), 1, kMaxPiecesPerEdge);
+    // Clamped before the cast: a 1e308 m vehicle must not overflow int (UB).
+    const int pieces = static_cast<int>(std::clamp(std::ceil(edge_length[e] / kMaxEdgeStepM), 1.0, double{kMaxPiecesPerEdge}));
     const auto& from = corners[e];
     const auto& to = corners[(e + 1) % 4];
     double prev_s = from_foot.s;

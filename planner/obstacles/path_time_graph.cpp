@@ -1,5 +1,7 @@
 #include "planner/obstacles/path_time_graph.hpp"
 
+#include "planner/geometry/point2.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -8,6 +10,9 @@
 
 namespace inlane {
 namespace {
+
+constexpr double kMaxTimeS = 1e9;
+constexpr double kMaxVehicleSizeM = 1000.0;
 
 // |relative heading| <= 45 deg: moving along the line; >= 135 deg: against it; else crossing.
 const double kCos45 = std::sqrt(0.5);
@@ -37,7 +42,8 @@ bool is_crossing(double cos_relative_heading) { return std::abs(cos_relative_hea
 std::vector<double> ramp_profile(double s0, double v0, double target_accel, double jerk, double v_max,
                                  const TimeGrid& grid) {
   std::vector<double> out(grid.num_points);
-  const int substeps = std::max(1, static_cast<int>(std::ceil(grid.dt_s / 0.01)));
+  // At most 1000 substeps: a grid step of 1e308 s would overflow the count (UB) and never end.
+  const int substeps = static_cast<int>(std::clamp(std::ceil(grid.dt_s / 0.01), 1.0, 1000.0));
   const double h = grid.dt_s / substeps;
   double s = s0;
   double v = std::clamp(v0, 0.0, std::max(v0, v_max));
@@ -124,8 +130,10 @@ std::string validate_input(const EgoGeometry& ego, double ego_s_front0, double e
   if (!finite_non_negative(options.pass_ahead_accel_mps2)) return "options.pass_ahead_accel_mps2: expected a finite value >= 0";
   for (std::size_t j = 0; j < predictions.size(); ++j) {
     const PredictedVehicle& v = predictions[j];
-    if (!finite_positive(v.length)) return name_of(predictions, j) + ".length: expected a finite value > 0";
-    if (!finite_positive(v.width)) return name_of(predictions, j) + ".width: expected a finite value > 0";
+    if (!finite_positive(v.length) || v.length > kMaxVehicleSizeM)
+      return name_of(predictions, j) + ".length: expected a finite value in (0, 1000] m";
+    if (!finite_positive(v.width) || v.width > kMaxVehicleSizeM)
+      return name_of(predictions, j) + ".width: expected a finite value in (0, 1000] m";
     if (v.poses.empty()) return name_of(predictions, j) + ".poses: expected at least one pose";
     if (std::isnan(v.block_from_s) || std::isnan(v.block_to_s) || v.block_from_s > v.block_to_s)
       return name_of(predictions, j) + ".block_from_s, block_to_s: expected block_from_s <= block_to_s";
@@ -135,6 +143,10 @@ std::string validate_input(const EgoGeometry& ego, double ego_s_front0, double e
       auto where = [&] { return name_of(predictions, j) + ".poses[" + std::to_string(k) + "]"; };
       if (!std::isfinite(p.t_s) || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.heading))
         return where() + ": expected finite t_s, x, y, heading";
+      // Beyond these, corners and projections overflow to inf and NaN.
+      if (std::abs(p.x) > kMaxCoordinateM || std::abs(p.y) > kMaxCoordinateM || std::abs(p.t_s) > kMaxTimeS)
+        return where() + ": expected |x|, |y| <= " + std::to_string(kMaxCoordinateM) + " m and |t_s| <= " +
+               std::to_string(kMaxTimeS) + " s";
       if (k > 0 && !(p.t_s > v.poses[k - 1].t_s)) return where() + ".t_s: expected times in strictly increasing order";
     }
   }

@@ -114,8 +114,10 @@ std::string validate_smoother_input(const std::vector<Point2>& knots, const Smoo
     return why.str();
   }
   for (std::size_t i = 0; i < knots.size(); ++i) {
-    if (!std::isfinite(knots[i].x) || !std::isfinite(knots[i].y)) {
-      why << "knots[" << i << "]: x and y must be finite, got (" << knots[i].x << ", " << knots[i].y << ")";
+    if (!std::isfinite(knots[i].x) || !std::isfinite(knots[i].y) || std::abs(knots[i].x) > kMaxCoordinateM ||
+        std::abs(knots[i].y) > kMaxCoordinateM) {
+      why << "knots[" << i << "]: x and y must be finite and at most " << kMaxCoordinateM << " m in magnitude, got ("
+          << knots[i].x << ", " << knots[i].y << ")";
       return why.str();
     }
     if (i > 0 && std::hypot(knots[i].x - knots[i - 1].x, knots[i].y - knots[i - 1].y) < kMinKnotSpacingM) {

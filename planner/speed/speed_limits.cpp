@@ -12,7 +12,12 @@ bool finite(double x) { return std::isfinite(x); }
 
 std::string validate_limits(const SpeedLimits& l) {
   std::ostringstream out;
-  if (!finite(l.v_max_mps) || l.v_max_mps <= 0.0) out << "limits.v_max_mps must be finite and > 0, got " << l.v_max_mps;
+  // Magnitudes beyond kMaxLimitMagnitude overflow Phase II's squares (v^2 kappa, weights x (v - v_ref)^2).
+  const bool huge = std::abs(l.v_max_mps) > kMaxLimitMagnitude || std::abs(l.a_min_mps2) > kMaxLimitMagnitude ||
+                    std::abs(l.a_max_mps2) > kMaxLimitMagnitude || std::abs(l.jerk_min_mps3) > kMaxLimitMagnitude ||
+                    std::abs(l.jerk_max_mps3) > kMaxLimitMagnitude || std::abs(l.ac_max_mps2) > kMaxLimitMagnitude;
+  if (huge) out << "limits: every limit must be at most " << kMaxLimitMagnitude << " in magnitude";
+  else if (!finite(l.v_max_mps) || l.v_max_mps <= 0.0) out << "limits.v_max_mps must be finite and > 0, got " << l.v_max_mps;
   else if (!finite(l.a_min_mps2) || l.a_min_mps2 >= 0.0) out << "limits.a_min_mps2 must be finite and < 0, got " << l.a_min_mps2;
   else if (!finite(l.a_max_mps2) || l.a_max_mps2 <= 0.0) out << "limits.a_max_mps2 must be finite and > 0, got " << l.a_max_mps2;
   else if (!finite(l.jerk_min_mps3) || l.jerk_min_mps3 >= 0.0) out << "limits.jerk_min_mps3 must be finite and < 0, got " << l.jerk_min_mps3;

@@ -5,6 +5,10 @@
 
 namespace inlane {
 
+// The largest magnitude validate_limits (and SpeedPlanner::validate_input, for the start,
+// v_ref, stop_s and the weights) accepts: far beyond any road, far below overflow.
+constexpr double kMaxLimitMagnitude = 1e9;
+
 struct SpeedLimits {
   double v_max_mps = 30.0;       // v in [0, v_max]
   double a_min_mps2 = -4.0;      // braking limit (negative)

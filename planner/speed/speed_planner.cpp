@@ -97,7 +97,8 @@ const char* to_string(SpeedTask task) {
 
 int SpeedPlannerInput::num_points() const {
   if (!(dt_s > 0.0) || !finite(horizon_s) || !finite(dt_s)) return 0;
-  const double count = std::round(horizon_s / dt_s) + 1.0;
+  const double count = std::round(horizon_s / dt_s) + 1.0;  // +-inf for a denormal dt: no int cast then
+  if (!(count >= 0.0)) return 0;
   return count > kMaxPoints ? kMaxPoints + 1 : static_cast<int>(count);
 }
 
@@ -174,7 +175,12 @@ SpeedPlanner::SpeedPlanner(const GuideLine& line, SpeedPlannerSettings settings,
 std::string SpeedPlanner::validate_input(const SpeedPlannerInput& in) const {
   std::ostringstream out;
   const int n = in.num_points();
-  if (!finite(in.start.s) || !finite(in.start.v) || !finite(in.start.a)) out << "start: s, v and a must be finite";
+  const auto huge = [](double x) { return !(std::abs(x) <= kMaxLimitMagnitude); };  // NaN too
+  if (huge(in.start.s) || huge(in.start.v) || huge(in.start.a))
+    out << "start: s, v and a must be finite and at most " << kMaxLimitMagnitude << " in magnitude";
+  else if (in.task == SpeedTask::Stop && huge(in.stop_s))
+    out << "stop_s must be at most " << kMaxLimitMagnitude << " in magnitude, got " << in.stop_s;
+  else if (!finite(in.v_ref_mps) || huge(in.v_ref_mps)) out << "v_ref_mps must be finite and at most " << kMaxLimitMagnitude;
   else if (in.start.v < 0.0) out << "start.v must be >= 0, got " << in.start.v;
   else if (!finite(in.dt_s) || in.dt_s <= 0.0) out << "dt_s must be finite and > 0, got " << in.dt_s;
   else if (!finite(in.horizon_s) || in.horizon_s < in.dt_s) out << "horizon_s must be finite and >= dt_s, got " << in.horizon_s;

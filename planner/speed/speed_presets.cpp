@@ -1,5 +1,7 @@
 #include "planner/speed/speed_presets.hpp"
 
+#include "planner/speed/speed_limits.hpp"
+
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -76,8 +78,8 @@ std::string validate_weights(const SpeedWeights& w) {
       {"accel", w.accel}, {"jerk", w.jerk}, {"centripetal", w.centripetal}, {"ref_speed", w.ref_speed},
       {"end_s", w.end_s}, {"end_v", w.end_v}, {"end_a", w.end_a}};
   for (const auto& [name, value] : all)
-    if (!std::isfinite(value) || value < 0.0)
-      return std::string("weights.") + name + " must be finite and >= 0, got " + std::to_string(value);
+    if (!std::isfinite(value) || value < 0.0 || value > kMaxLimitMagnitude)
+      return std::string("weights.") + name + " must be finite, >= 0 and at most 1e9, got " + std::to_string(value);
   return {};
 }
 

@@ -1,0 +1,96 @@
+// libFuzzer target: Phase II (SpeedPlanner::validate_input, then plan) from arbitrary
+// limits, starts, tasks, weights and path-time bounds on four roads (straight, U-turn,
+// hairpin, S-bend). What validate_input refuses must come back InvalidInput with no
+// trajectory; everything else gets a full, finite trajectory, and an Optimal or Feasible
+// one keeps every limit at the grid points (tests/reliability/plan_checker.hpp).
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "planner/speed/speed_planner.hpp"
+#include "tests/fuzz/fuzz_support.hpp"
+#include "tests/reliability/plan_checker.hpp"
+#include "tests/support/guide_lines.hpp"
+
+namespace {
+
+using inlane::fuzz::number;
+using inlane::fuzz::plain;
+namespace lines = inlane::test_lines;
+
+const std::vector<inlane::GuideLine>& roads() {
+  static const std::vector<inlane::GuideLine> all = [] {
+    std::vector<inlane::GuideLine> r;
+    r.push_back(lines::straight_line(400.0));
+    r.push_back(lines::chained_line({{0, 0, 0, 0, 0}, {0, 0, 0, 0.1, 0}, {0, 0, lines::kPi, 0.1, 0}, {0, 0, lines::kPi, 0, 0},
+                                     {0, 0, lines::kPi, 0, 0}},
+                                    {50.0, lines::kPi * 10.0 - 10.0, 10.0, 200.0}));  // ~ the paper's U-turn
+    r.push_back(lines::hairpin_line(60.0, 20.0));
+    r.push_back(lines::chained_line({{0, 0, 0, 0, 0}, {0, 0, 0.6, 0.04, 0}, {0, 0, -0.6, -0.04, 0}, {0, 0, 0, 0, 0},
+                                     {0, 0, 0, 0, 0}},
+                                    {30.0, 30.0, 30.0, 300.0}));  // S-bend
+    return r;
+  }();
+  return all;
+}
+
+std::vector<double> fuzz_bounds(FuzzedDataProvider& data, int n, double s0, bool upper) {
+  std::vector<double> b;
+  if (data.ConsumeIntegralInRange<int>(0, 2) != 0) return b;
+  const double sign = upper ? 1.0 : -1.0, gap = number(data, -20.0, 80.0), speed = plain(data, 0.0, 25.0);
+  const double from = plain(data, 0.0, 1.0);
+  b.assign(n, sign * inlane::kNlpInfinity);
+  for (int i = 0; i < n; ++i) {
+    if (data.ConsumeIntegralInRange<int>(0, 30) == 0) b[i] = number(data, -50.0, 200.0);  // an odd point
+    else if (i >= from * n) b[i] = s0 + sign * gap + speed * i * 0.1;
+  }
+  return b;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* bytes, std::size_t size) {
+  FuzzedDataProvider data(bytes, size);
+  const inlane::GuideLine& line = roads()[data.ConsumeIntegralInRange<std::size_t>(0, roads().size() - 1)];
+  inlane::SpeedPlannerSettings settings;
+  const int first = data.ConsumeIntegralInRange<int>(0, 2);
+  settings.use_stagewise = first == 1;
+  settings.use_ipopt = first != 2;
+  inlane::SpeedPlannerInput in;
+  in.limits.v_max_mps = number(data, 1.0, 40.0);
+  in.limits.a_min_mps2 = number(data, -8.0, -0.5);
+  in.limits.a_max_mps2 = number(data, 0.5, 4.0);
+  in.limits.jerk_min_mps3 = number(data, -10.0, -0.5);
+  in.limits.jerk_max_mps3 = number(data, 0.5, 10.0);
+  in.limits.ac_max_mps2 = number(data, 0.5, 5.0);
+  in.weights = inlane::preset_weights(data.ConsumeBool() ? inlane::SpeedPreset::Sport : inlane::SpeedPreset::Comfort);
+  if (data.ConsumeIntegralInRange<int>(0, 3) == 0) in.weights.jerk = number(data, 0.0, 100.0);
+  if (data.ConsumeIntegralInRange<int>(0, 3) == 0) in.weights.ref_speed = number(data, 0.0, 100.0);
+  in.start = {number(data, -5.0, 150.0), number(data, 0.0, 35.0), number(data, -5.0, 3.0)};
+  in.v_ref_mps = number(data, 0.0, 35.0);
+  in.dt_s = data.ConsumeBool() ? 0.1 : number(data, 0.05, 0.5);
+  in.horizon_s = data.ConsumeBool() ? 8.0 : number(data, 0.0, 12.0);
+  if (in.num_points() > 241) return 0;  // keep executions in milliseconds
+  if (data.ConsumeIntegralInRange<int>(0, 3) == 0) {
+    in.task = inlane::SpeedTask::Stop;
+    in.stop_s = in.start.s + number(data, -5.0, 150.0);
+  }
+  const int n = in.num_points();
+  in.s_max = fuzz_bounds(data, n, in.start.s, true);
+  in.s_min = fuzz_bounds(data, n, in.start.s, false);
+
+  inlane::SpeedPlanner planner(line, settings);
+  const bool valid = planner.validate_input(in).empty();
+  const inlane::PlanResult plan = planner.plan(in);
+  if (!valid) {
+    INLANE_FUZZ_CHECK(plan.status == inlane::PlanStatus::InvalidInput && plan.trajectory.empty(),
+                      "refused input planned: status %s", inlane::to_string(plan.status));
+    return 0;
+  }
+  INLANE_FUZZ_CHECK(plan.status != inlane::PlanStatus::InvalidInput, "valid input refused: %s", plan.message.c_str());
+  const inlane::reliability::PlanCheck check = inlane::reliability::check_plan(in, plan, inlane::curvature_of(line));
+  INLANE_FUZZ_CHECK(check.ok(), "%s: %s (rung %s, %s)", inlane::to_string(plan.status), check.describe().c_str(),
+                    inlane::to_string(plan.rung), plan.message.c_str());
+  return 0;
+}

@@ -1,0 +1,11 @@
+# Reliability tests (issue 15): the bad-input table over every CLI input, the randomised
+# planning batch (1 000 cases; the >= 100 000-case run is tests/bench/random_batch_bench).
+add_executable(random_batch_test ${CMAKE_CURRENT_LIST_DIR}/random_batch_test.cpp)
+target_link_libraries(random_batch_test PRIVATE inlane_planner GTest::gtest_main)
+gtest_discover_tests(random_batch_test PROPERTIES LABELS "unit;reliability" DISCOVERY_TIMEOUT 60)
+
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME bad_inputs
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_LIST_DIR}/bad_inputs.py $<TARGET_FILE:inlane>
+                 ${CMAKE_CURRENT_BINARY_DIR}/reliability/bad_inputs --summary ${CMAKE_CURRENT_BINARY_DIR}/reliability/bad_inputs.md)
+set_tests_properties(bad_inputs PROPERTIES LABELS "cli;reliability" TIMEOUT 900)
