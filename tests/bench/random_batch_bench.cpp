@@ -3,8 +3,8 @@
 // warm, and reports the tally as counters (plans, kept, flagged, unflagged violations,
 // non-finite) and in full on stderr. The first seed is $INLANE_BATCH_SEED (default 1), so
 // that two processes can share the cores:
-//   INLANE_BATCH_SEED=1 build/tests/random_batch_bench --benchmark_filter='BM_RandomBatch/50000/0'
-//   INLANE_BATCH_SEED=50001 build/tests/random_batch_bench --benchmark_filter='BM_RandomBatch/50000/0'
+//   INLANE_BATCH_SEED=1 build/tests/random_batch_bench --benchmark_filter='BM_RandomBatch/50000/0/'
+//   INLANE_BATCH_SEED=50001 build/tests/random_batch_bench --benchmark_filter='BM_RandomBatch/50000/0/'
 // One iteration each: a batch is a measurement of the planner's reliability, its time a
 // by-product (cases per second on this machine).
 #include <benchmark/benchmark.h>

@@ -117,7 +117,8 @@ struct BatchTally {
       ++flagged;
       if (check.grid_violation > kLimitTolerance) ++flagged_violating;
       worst_flagged = std::max(worst_flagged, check.grid_violation);
-      if (check.reported_violation < check.grid_violation - 1e-3) {
+      // Beyond points 1..n-1: the start point's own violation is given, and not in the plan's figure.
+      if (check.reported_violation < check.later_violation - 1e-3) {
         ++under_reported;
         ++under_reported_by_limit[check.grid_worst_limit];
         if (under_reported_examples.size() < 5) under_reported_examples.push_back(what + ": " + check.describe());
@@ -144,7 +145,7 @@ struct BatchTally {
     std::ostringstream out;
     out << cases << " cases, " << plans << " plans in " << seconds << " s: " << kept_limits << " kept every limit, "
         << flagged << " flagged (" << flagged_violating << " breaking a limit, worst " << worst_flagged << "; "
-        << under_reported << " reporting less than they break), " << unflagged_violations
+        << under_reported << " reporting less than they break after the start), " << unflagged_violations
         << " unflagged violations (worst " << worst_unflagged << "), " << non_finite << " non-finite, " << wrong_size
         << " wrong size, " << invalid << " refused; between grid points " << between_over_tolerance
         << " unflagged plans over 1e-6 (worst " << worst_between << ")\n  status:";

@@ -34,6 +34,14 @@ TEST_F(KnotsCsv, ErrorsNameFileLineAndField) {
   EXPECT_EQ(error_of(no_y).rfind(no_y + ":1: header has no 'y' column", 0), 0u) << error_of(no_y);
   const auto nan = write("nan.csv", "x,y\n0,0\n1,nan\n");
   EXPECT_EQ(error_of(nan), nan + ":3: field 'y': expected a finite number, got 'nan'");
+  const auto huge = write("huge.csv", "x,y\n0,0\n1e308,1\n");
+  EXPECT_EQ(error_of(huge), huge + ":3: field 'x': expected a coordinate of at most 1e+07 m in magnitude, got 1e+308");
+  // Binary garbage and long fields are quoted short and printable: the message stays one line.
+  const auto binary = write("binary.csv", std::string("\x01\xff\n\x1b[2J") + std::string(500, 'z') + "\n");
+  const std::string binary_error = error_of(binary);
+  EXPECT_NE(binary_error.find("got '\\x01\\xFF'"), std::string::npos) << binary_error;
+  const auto long_number = write("long.csv", "x,y\n0,0\n" + std::string(100000, '1') + ",0\n");
+  EXPECT_LT(error_of(long_number).size(), 200u);
   const auto text = write("text.csv", "x,y\n0,0\n\nabc,1\n");
   EXPECT_EQ(error_of(text), text + ":4: field 'x': expected a finite number, got 'abc'");
   const auto empty_field = write("empty_field.csv", "x,y\n,1\n");
