@@ -73,7 +73,7 @@ std::string range(double lo, double hi) { return "[" + sim::number_text(lo) + ",
 // The options' own names in the messages (the planner validates again, by field).
 std::string option_error(const SpeedPlannerInput& in, double buffer_m, double time_gap_s) {
   if (!within(in.start.v, 0.0, kMaxSpeed_mps)) return "--v0: expected a speed in " + range(0.0, kMaxSpeed_mps) + " m/s";
-  if (!finite(in.start.a)) return "--a0: expected a finite number";
+  if (!within(in.start.a, -kMaxLimit, kMaxLimit)) return "--a0: expected an acceleration in " + range(-kMaxLimit, kMaxLimit) + " m/s^2";
   if (!within(in.v_ref_mps, 0.0, kMaxSpeed_mps)) return "--vref: expected a speed in " + range(0.0, kMaxSpeed_mps) + " m/s";
   if (!finite(in.dt_s) || in.dt_s <= 0.0) return "--dt: expected a finite time step > 0";
   if (!finite(in.horizon_s) || in.horizon_s < in.dt_s) return "--horizon: expected a finite time >= --dt";
