@@ -392,7 +392,8 @@ PathTimeGraph build_path_time_graph(const LineProjector& projector, const EgoGeo
       if (!is_upper(graph.decisions[j].decision)) continue;
       for (std::size_t b = ranges[j].begin; b < ranges[j].end; ++b) {
         if (extra[b].behind_front) continue;
-        const double bound = upper_bound_from(blocked[b].s_lo, extra[b].buffer_m, yield_cap[j]);
+        // Never below the NLP's -infinity (a 1e308 m buffer or yield line gave -1e308 < s_min).
+        const double bound = std::max(-kNlpInfinity, upper_bound_from(blocked[b].s_lo, extra[b].buffer_m, yield_cap[j]));
         const int i = blocked[b].time_index;
         if (bound < graph.s_max[i]) {
           graph.s_max[i] = bound;
