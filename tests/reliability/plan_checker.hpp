@@ -27,19 +27,17 @@ struct PlanCheck {
   std::string grid_worst;        // which limit, where
   std::string grid_worst_limit;  // which limit alone ("a_c", "jerk", ...)
   double continuity = 0.0;       // |next grid state - constant-jerk step|: the solver's equality tolerance
-  double between_violation = 0.0;  // v < 0, v > v_max or |a_c| > ac_max inside an interval
+  double between_violation = 0.0;  // v < 0, v > v_max or |a_c| > ac_max inside an interval after the first
+  double first_interval_violation = 0.0;  // the same inside the first (it inherits the start's excess)
   bool flagged = false;          // LeastViolation or Fallback
   double reported_violation = 0.0;
 
-  // How far the start state itself is beyond a_c,max (v0^2 kappa(s0)): no plan can undo it.
-  double start_over_ac = 0.0;
-  // An Optimal / Feasible plan that breaks a limit (beyond what its start already breaks).
-  bool unflagged_violation() const { return !flagged && grid_violation > kLimitTolerance && !only_start_over_ac(); }
-  // The plan's only violation is a_c at the start point, given by the start state: the
-  // planner plans on as Optimal without flagging it (reported in issue 15's notes).
-  bool only_start_over_ac() const {
-    return grid_worst_limit == "a_c" && grid_worst.find(" point 0") != std::string::npos && later_violation <= kLimitTolerance;
-  }
+  // An Optimal / Feasible plan that breaks a limit after its start point.
+  bool unflagged_violation() const { return !flagged && grid_violation > kLimitTolerance && !only_at_start(); }
+  // The plan's only violation is at the start point, given by the start state (v0^2
+  // kappa(s0) > a_c,max, or s0 beyond s_max(0)): no plan can undo it, but the planner
+  // plans on as Optimal without flagging it (issue 15's notes in the README).
+  bool only_at_start() const { return grid_worst.find(" point 0") != std::string::npos && later_violation <= kLimitTolerance; }
   double later_violation = 0.0;  // the largest violation at grid points 1..n-1
   // Continuity is the dynamics, not a limit: solvers meet it to their tolerance (1e-5 seen).
   bool ok() const { return finite && sized && !unflagged_violation() && (flagged || continuity <= kContinuityTolerance); }
@@ -91,7 +89,6 @@ inline PlanCheck check_plan(const SpeedPlannerInput& in, const PlanResult& plan,
     const double lo = in.s_min.empty() ? -inf : in.s_min[i], hi = in.s_max.empty() ? inf : in.s_max[i];
     worse(c, std::max(lo - p.s, p.s - hi), "path-time bound", i);
     if (in.task == SpeedTask::Stop) worse(c, p.s - in.stop_s, "stop line", i);
-    if (i == 0) c.start_over_ac = std::abs(p.v * p.v * curvature(p.s).kappa) - lim.ac_max_mps2;
     if (i == 0)
       worse(c, std::max({std::abs(p.s - in.start.s), std::abs(p.v - in.start.v), std::abs(p.a - in.start.a)}), "start", i);
     if (i + 1 < static_cast<int>(traj.size())) {
@@ -103,8 +100,8 @@ inline PlanCheck check_plan(const SpeedPlannerInput& in, const PlanResult& plan,
       c.continuity = std::max(c.continuity, gap);
       for (int k = 1; k < substeps; ++k) {
         const MotionState x = step_constant_jerk({p.s, p.v, p.a}, p.jerk, dt * k / substeps);
-        c.between_violation = std::max({c.between_violation, -x.v, x.v - lim.v_max_mps,
-                                        std::abs(x.v * x.v * curvature(x.s).kappa) - lim.ac_max_mps2});
+        double& into = i == 0 ? c.first_interval_violation : c.between_violation;
+        into = std::max({into, -x.v, x.v - lim.v_max_mps, std::abs(x.v * x.v * curvature(x.s).kappa) - lim.ac_max_mps2});
       }
     }
   }

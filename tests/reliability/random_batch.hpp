@@ -100,8 +100,8 @@ struct BatchTally {
   long between_over_tolerance = 0;  // unflagged plans whose constant-jerk motion breaks v or a_c between grid points
   double worst_unflagged = 0.0, worst_flagged = 0.0, worst_between = 0.0;
   std::string worst_unflagged_case, worst_between_case;
-  std::map<std::string, long> by_status, by_rung, unflagged_by_limit, under_reported_by_limit;
-  long continuity_over_1e6 = 0, unflagged_start_over_ac = 0;
+  std::map<std::string, long> by_status, by_rung, unflagged_by_limit, under_reported_by_limit, start_only_by_limit;
+  long continuity_over_1e6 = 0, unflagged_only_at_start = 0;
   std::vector<std::string> under_reported_examples;
   double worst_continuity = 0.0;
   std::vector<std::string> failures;  // every non-finite, wrong-size or unflagged-violation plan, described
@@ -135,7 +135,10 @@ struct BatchTally {
       ++between_over_tolerance;
       if (check.between_violation > worst_between) worst_between = check.between_violation, worst_between_case = what;
     }
-    if (!check.flagged && check.grid_violation > kLimitTolerance && check.only_start_over_ac()) ++unflagged_start_over_ac;
+    if (!check.flagged && check.grid_violation > kLimitTolerance && check.only_at_start()) {
+      ++unflagged_only_at_start;
+      ++start_only_by_limit[check.grid_worst_limit];
+    }
     if (check.continuity > 1e-6) ++continuity_over_1e6;
     worst_continuity = std::max(worst_continuity, check.continuity);
     if (!check.ok() && failures.size() < 20) failures.push_back(what + ": " + check.describe() + " [" + plan.message + "]");
@@ -148,7 +151,7 @@ struct BatchTally {
         << under_reported << " reporting less than they break after the start), " << unflagged_violations
         << " unflagged violations (worst " << worst_unflagged << "), " << non_finite << " non-finite, " << wrong_size
         << " wrong size, " << invalid << " refused; between grid points " << between_over_tolerance
-        << " unflagged plans over 1e-6 (worst " << worst_between << ")\n  status:";
+        << " unflagged plans over 1e-6 after the first interval (worst " << worst_between << ")\n  status:";
     for (const auto& [k, v] : by_status) out << ' ' << k << ' ' << v;
     out << "\n  rung:";
     for (const auto& [k, v] : by_rung) out << ' ' << k << ' ' << v;
@@ -156,7 +159,8 @@ struct BatchTally {
     for (const auto& [k, v] : unflagged_by_limit) out << ' ' << k << ' ' << v;
     out << "\n  flagged, under-reported, by limit:";
     for (const auto& [k, v] : under_reported_by_limit) out << ' ' << k << ' ' << v;
-    out << "\n  unflagged plans whose only violation is a_c at the start (v0^2 kappa(s0) > ac_max): " << unflagged_start_over_ac;
+    out << "\n  unflagged plans whose only violation is at the start point (given by the start state): " << unflagged_only_at_start;
+    for (const auto& [k, v] : start_only_by_limit) out << ' ' << k << ' ' << v;
     out << "\n  continuity: " << continuity_over_1e6 << " plans over 1e-6, worst " << worst_continuity;
     return out.str();
   }

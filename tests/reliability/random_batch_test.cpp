@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
+#include <sstream>
 
 #include "tests/reliability/random_batch.hpp"
 
@@ -61,6 +63,20 @@ void expect_clean(const BatchTally& tally) {
   EXPECT_EQ(tally.invalid, 0);
   EXPECT_GT(tally.plans, tally.cases);  // the replans ran too
   EXPECT_GT(tally.kept_limits, tally.plans / 2);
+}
+
+// INLANE_BATCH_SEEDS=6991,7331 [INLANE_BATCH_RUNG=ipopt]: those cases alone, for a look at
+// what the large run (tests/bench/random_batch_bench) reported.
+TEST(RandomBatch, SeedsFromTheEnvironment) {
+  const char* seeds = std::getenv("INLANE_BATCH_SEEDS");
+  if (seeds == nullptr) GTEST_SKIP() << "INLANE_BATCH_SEEDS not set";
+  const char* rung = std::getenv("INLANE_BATCH_RUNG");
+  const FirstRung first = rung != nullptr && std::string(rung) == "ipopt" ? FirstRung::Ipopt : FirstRung::Stagewise;
+  BatchTally tally;
+  std::stringstream in(seeds);
+  for (std::string seed; std::getline(in, seed, ',');) run_batch_case(std::stoull(seed), first, tally);
+  std::cout << tally.summary() << '\n';
+  for (const std::string& f : tally.failures) std::cout << "failure: " << f << '\n';
 }
 
 TEST(RandomBatch, ThousandCasesIpoptFirst) { expect_clean(run_batch(1, 500, FirstRung::Ipopt)); }
