@@ -1,8 +1,9 @@
 // libFuzzer target: Phase II (SpeedPlanner::validate_input, then plan) from arbitrary
 // limits, starts, tasks, weights and path-time bounds on four roads (straight, U-turn,
 // hairpin, S-bend). What validate_input refuses must come back InvalidInput with no
-// trajectory; everything else gets a full, finite trajectory, and an Optimal or Feasible
-// one keeps every limit at the grid points (tests/reliability/plan_checker.hpp).
+// trajectory; everything else gets a full, finite trajectory. An Optimal or Feasible one
+// that breaks a limit at the grid points (tests/reliability/plan_checker.hpp) is printed,
+// and aborts with INLANE_FUZZ_STRICT=1.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
