@@ -2,7 +2,9 @@
 # planning batch (1 000 cases; the >= 100 000-case run is tests/bench/random_batch_bench).
 add_executable(random_batch_test ${CMAKE_CURRENT_LIST_DIR}/random_batch_test.cpp)
 target_link_libraries(random_batch_test PRIVATE inlane_planner GTest::gtest_main)
-gtest_discover_tests(random_batch_test PROPERTIES LABELS "unit;reliability" DISCOVERY_TIMEOUT 60)
+# Label reliability only (a list does not pass through gtest_discover_tests): 1 000 plans
+# take a minute and a half, too slow for the sanitized unit run.
+gtest_discover_tests(random_batch_test PROPERTIES LABELS reliability DISCOVERY_TIMEOUT 120)
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME bad_inputs
