@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sim/control/predictor.hpp"
+#include "sim/io/number_text.hpp"
 
 namespace inlane::cli {
 namespace po = boost::program_options;
@@ -18,6 +19,8 @@ namespace {
 
 constexpr double kMaxPlanSteps = 20000.0;  // Phase II's own limit on the grid
 constexpr double kMinKnotSpacing_m = 0.5;
+constexpr double kMinDeviation_m = 1e-3;
+constexpr double kMaxDeviation_m = 1e3;
 
 bool finite_positive(double value) { return std::isfinite(value) && value > 0.0; }
 
@@ -52,7 +55,7 @@ std::string check_choices(const ControllerCli& cli) {
 
 std::string check_numbers(const inlane::ControllerOptions& run) {
   if (!finite_positive(run.horizon_s) || run.horizon_s > 60.0)
-    return "--horizon: expected seconds in (0, 60], got " + std::to_string(run.horizon_s);
+    return "--horizon: expected seconds in (0, 60], got " + sim::number_text(run.horizon_s);
   if (!finite_positive(run.planning.neighbour_radius_m)) return "--neighbour-radius: expected metres > 0";
   if (!finite_positive(run.depart_timeout_s)) return "--depart-timeout: expected seconds > 0";
   const double dt = run.planning.dt_s;
@@ -67,8 +70,13 @@ std::string check_numbers(const inlane::ControllerOptions& run) {
            std::to_string(run.planning.replan_iterations);
   if (!(std::isfinite(run.planning.replan_budget_ms) && run.planning.replan_budget_ms >= 0.0))
     return "--replan-budget: expected milliseconds >= 0 (0: no budget), got " +
-           std::to_string(run.planning.replan_budget_ms);
-  if (!finite_positive(run.guide_line.max_deviation_m)) return "--max-deviation: expected metres > 0";
+           sim::number_text(run.planning.replan_budget_ms);
+  // Phase I's discs: below a millimetre the smoother fails on every rung (1e-300: the run
+  // ended in "kkt ordering: half-bandwidth 136 exceeds 64"), above a kilometre they mean nothing.
+  const double deviation = run.guide_line.max_deviation_m;
+  if (!(deviation >= kMinDeviation_m && deviation <= kMaxDeviation_m))
+    return "--max-deviation: expected metres in [" + sim::number_text(kMinDeviation_m) + ", " +
+           sim::number_text(kMaxDeviation_m) + "], got " + sim::number_text(deviation);
   return {};
 }
 

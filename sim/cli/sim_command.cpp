@@ -13,6 +13,7 @@
 #include "sim/cli/commands.hpp"
 #include "sim/cli/controller_cli.hpp"
 #include "sim/control/closed_loop.hpp"
+#include "sim/io/number_text.hpp"
 #ifdef LIBTRACI
 #include "sim/gui/gui_view.hpp"
 #else
@@ -100,7 +101,7 @@ int sim_command(int argc, char** argv) {
   if (options.sumo.config_path.empty()) return usage_error("--config: a .sumocfg file is required");
   if (cli.run.out_dir.empty()) return usage_error("--out: an output folder is required");
   if (vm.count("end") && !(std::isfinite(end_s) && end_s >= 0.0))
-    return usage_error("--end: expected SUMO seconds >= 0, got " + std::to_string(end_s));
+    return usage_error("--end: expected SUMO seconds >= 0, got " + sim::number_text(end_s));
   std::string command_line = "inlane sim";
   for (int i = 1; i < argc; ++i) command_line += std::string(" ") + argv[i];
   if (const std::string error = check_controller_options(cli, command_line); !error.empty()) return usage_error(error);
@@ -136,7 +137,11 @@ int sim_command(int argc, char** argv) {
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   if (!summary.complete) {
-    std::cerr << "inlane sim: run incomplete: " << summary.reason << " (" << cli.run.out_dir << "/summary.json)\n";
+    // One line: SUMO's messages can span several (a route file's "In file ... At line ...").
+    std::string reason = summary.reason;
+    for (char& c : reason)
+      if (c == '\n' || c == '\r') c = ' ';
+    std::cerr << "inlane sim: run incomplete: " << reason << " (" << cli.run.out_dir << "/summary.json)\n";
     return kExitIncomplete;
   }
   return 0;
