@@ -39,7 +39,9 @@ std::string check_vehicles(const ControllerCli& cli) {
   for (const std::string& type : comma_list(cli.control_vtype))
     if (type.empty()) return "--control-vtype: expected vType ids separated by commas, got '" + cli.control_vtype + "'";
   if (!(cli.penetration >= 0.0 && cli.penetration <= 1.0))
-    return "--penetration: expected a share in [0, 1], got " + std::to_string(cli.penetration);
+    return "--penetration: expected a share in [0, 1], got " + sim::number_text(cli.penetration);
+  if (comma_list(cli.ego).empty() && cli.control_vtype.empty() && cli.penetration == 0.0)
+    return "--ego: expected a vehicle id (or --control-vtype, or --penetration > 0 for a fleet)";
   return {};
 }
 
