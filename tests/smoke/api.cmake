@@ -15,7 +15,7 @@ foreach(example drive_scenario drive_scenario_traci)
                    -DOUT=${CMAKE_BINARY_DIR}/smoke/api-${example} -DPYTHON=/usr/bin/python3
                    -DCHECK=${INLANE_API_CHECK} -DMIN_ROWS=200 -P ${CMAKE_CURRENT_LIST_DIR}/scripts/api_example_check.cmake)
   set_tests_properties(api_${example}_uturn PROPERTIES LABELS "smoke;api" TIMEOUT 300
-                       ENVIRONMENT SUMO_HOME=/usr/share/sumo)
+                       ENVIRONMENT SUMO_HOME=/usr/share/sumo SKIP_REGULAR_EXPRESSION "SKIP: localhost")
 endforeach()
 add_test(NAME api_install_package
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}

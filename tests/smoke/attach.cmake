@@ -15,5 +15,5 @@ foreach(entry uturn:0 town:30)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/attach_check.py $<TARGET_FILE:inlane>
                    ${PROJECT_SOURCE_DIR}/routes/${scenario}.sumocfg ${CMAKE_BINARY_DIR}/smoke/attach-${scenario} ${until})
   set_tests_properties(attach_${scenario}_same_as_embedded PROPERTIES LABELS "smoke;attach" TIMEOUT 300
-                       ENVIRONMENT SUMO_HOME=/usr/share/sumo PASS_REGULAR_EXPRESSION "same physics")
+                       ENVIRONMENT SUMO_HOME=/usr/share/sumo PASS_REGULAR_EXPRESSION "same physics" SKIP_REGULAR_EXPRESSION "SKIP: localhost")
 endforeach()

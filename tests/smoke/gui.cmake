@@ -12,7 +12,7 @@ foreach(entry uturn:40:8 town:20:15)
                    ${PROJECT_SOURCE_DIR}/routes/${scenario}.sumocfg ${CMAKE_BINARY_DIR}/smoke/gui-${scenario} ${end_s}
                    ${shot_at})
   set_tests_properties(gui_${scenario}_same_as_embedded PROPERTIES LABELS "smoke;gui" TIMEOUT 300
-                       ENVIRONMENT SUMO_HOME=/usr/share/sumo PASS_REGULAR_EXPRESSION "same physics")
+                       ENVIRONMENT SUMO_HOME=/usr/share/sumo PASS_REGULAR_EXPRESSION "same physics" SKIP_REGULAR_EXPRESSION "SKIP: localhost")
 endforeach()
 
 # --screenshot belongs to --gui: alone it is a usage error naming the option (exit 2).

@@ -3,6 +3,12 @@
 #   -DEXAMPLE=drive_scenario -DINLANE=inlane -DCONFIG=x.sumocfg -DEND=20 -DOUT=dir -DPYTHON=python3
 #   -DCHECK=same_physics.py -DMIN_ROWS=n
 file(REMOVE_RECURSE ${OUT})
+# libtraci's Simulation::start connects to "localhost" (a bare chroot has no /etc/hosts).
+execute_process(COMMAND getent hosts localhost RESULT_VARIABLE no_localhost OUTPUT_QUIET ERROR_QUIET)
+if(NOT no_localhost EQUAL 0 AND EXAMPLE MATCHES "traci")
+  message("SKIP: localhost does not resolve on this machine (libtraci connects to it)")
+  return()
+endif()
 execute_process(COMMAND ${EXAMPLE} ${CONFIG} ${END} ${OUT}/example RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT code EQUAL 0)
   message(FATAL_ERROR "the example exited ${code}: ${out}${err}")

@@ -23,7 +23,19 @@ def free_port():
         return s.getsockname()[1]
 
 
+def localhost_resolves():
+    """TraCI connects to "localhost"; a bare chroot without /etc/hosts cannot resolve it."""
+    try:
+        socket.getaddrinfo("localhost", 0)
+        return True
+    except OSError:
+        return False
+
+
 def main(argv):
+    if not localhost_resolves():
+        print("SKIP: localhost does not resolve on this machine (TraCI connects to it)")
+        sys.exit(0)
     inlane, config, out = argv[1], argv[2], argv[3]
     end = argv[argv.index("--end") + 1] if "--end" in argv else None
     port = free_port()
