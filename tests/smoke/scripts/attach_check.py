@@ -9,6 +9,8 @@ import socket
 import subprocess
 import sys
 
+from traci_host import skip_unless_localhost_resolves
+
 sys.path.append(os.path.join(os.environ.get("SUMO_HOME", "/usr/share/sumo"), "tools"))
 import traci  # noqa: E402  (Debian's sumo-tools)
 
@@ -23,19 +25,8 @@ def free_port():
         return s.getsockname()[1]
 
 
-def localhost_resolves():
-    """TraCI connects to "localhost"; a bare chroot without /etc/hosts cannot resolve it."""
-    try:
-        socket.getaddrinfo("localhost", 0)
-        return True
-    except OSError:
-        return False
-
-
 def main(argv):
-    if not localhost_resolves():
-        print("SKIP: localhost does not resolve on this machine (TraCI connects to it)")
-        sys.exit(0)
+    skip_unless_localhost_resolves()
     inlane, config, out = argv[1], argv[2], argv[3]
     end = argv[argv.index("--end") + 1] if "--end" in argv else None
     port = free_port()

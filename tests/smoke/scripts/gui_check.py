@@ -5,9 +5,10 @@ drive the same (same_physics.py), and the GUI run's screenshot must be a real im
 the view (not blank: many colours, the controlled vehicle's green among them)."""
 import os
 import shutil
-import socket
 import subprocess
 import sys
+
+from traci_host import skip_unless_localhost_resolves
 
 import matplotlib.image as mpimg
 import numpy as np
@@ -31,19 +32,8 @@ def check_screenshot(path):
     return f"screenshot {width}x{height}, {colours} colours, {green} vehicle pixels"
 
 
-def localhost_resolves():
-    """TraCI connects to "localhost"; a bare chroot without /etc/hosts cannot resolve it."""
-    try:
-        socket.getaddrinfo("localhost", 0)
-        return True
-    except OSError:
-        return False
-
-
 def main(argv):
-    if not localhost_resolves():
-        print("SKIP: localhost does not resolve on this machine (TraCI connects to it)")
-        sys.exit(0)
+    skip_unless_localhost_resolves()
     inlane, config, out, end, shot_at = argv[1:6]
     xvfb = shutil.which("xvfb-run")
     if xvfb is None:
