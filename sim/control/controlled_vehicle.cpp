@@ -145,9 +145,11 @@ void ControlledVehicle::drive(double t) {
   if (command.speed_mps) command.solve_ms += relations_ms;
   if (command.speed_mps) libsumo::Vehicle::setSpeed(options_.id, *command.speed_mps);
   last_command_ = command.speed_mps;
-  planned_path_ = path_ahead(guide_, command.plan_end_s);
+  plan_end_s_ = command.plan_end_s;
   record(t, world, relations, command, previous_command);
 }
+
+std::vector<double> ControlledVehicle::planned_path() const { return path_ahead(guide_, plan_end_s_); }
 
 void ControlledVehicle::record(double t, const WorldSnapshot& world, const NeighbourRelations& relations,
                                const ControlOutput& command, const std::optional<double>& previous_command) {

@@ -63,7 +63,8 @@ class ControlledVehicle {
   const std::optional<StepRow>& last_row() const { return last_row_; }
   const std::optional<double>& last_command() const { return last_command_; }
   // The guide line from the front to where the last plan ends, x0, y0, x1, y1, ...
-  const std::vector<double>& planned_path() const { return planned_path_; }
+  // (Sampled when asked, not every step: only the GUI draws it.)
+  std::vector<double> planned_path() const;
 
   RunSummary summary(const RunClock& clock) const;  // so far
   // The final summary, written to summary.json with stalls.csv (a failure to write
@@ -96,7 +97,7 @@ class ControlledVehicle {
   double dropped_total_ = 0.0;
   bool departed_ = false;
   bool done_ = false;
-  std::vector<double> planned_path_;
+  double plan_end_s_ = -1.0;  // guide-line s where the last plan ends (< 0: none)
   std::optional<double> last_command_;
   std::optional<StepRow> last_row_;
   double last_odometer_ = 0.0;
