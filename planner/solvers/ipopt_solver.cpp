@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <mutex>
 #include <optional>
 #include <regex>
 #include <sstream>
@@ -155,6 +156,13 @@ const char* status_name(Ipopt::ApplicationReturnStatus status) {
   return "Unknown_Status";
 }
 
+// Ipopt's only linear solver here, MUMPS, keeps global state (coin-or/Ipopt #298, #733):
+// solves from several threads (a fleet planning in parallel) take turns.
+std::mutex& ipopt_mutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
 Ipopt::SmartPtr<Ipopt::IpoptApplication> make_application(const IpoptSettings& settings) {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   auto options = app->Options();
@@ -174,6 +182,7 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> make_application(const IpoptSettings& s
 
 SolveResult solve_ipopt(const NlpProblem& problem, const IpoptSettings& settings,
                         const SolveResult* warm_start) {
+  const std::lock_guard<std::mutex> lock(ipopt_mutex());
   const auto started = std::chrono::steady_clock::now();
   const bool warm = warm_start != nullptr &&
                     static_cast<int>(warm_start->x.size()) == problem.num_variables();
@@ -222,6 +231,7 @@ DerivativeCheckReport ipopt_derivative_check(const NlpProblem& problem, double t
   settings.numeric_options = {{"derivative_test_tol", tolerance}};
   settings.integer_options = {{"file_print_level", 5}};
   {
+    const std::lock_guard<std::mutex> lock(ipopt_mutex());
     Ipopt::SmartPtr<TnlpAdapter> tnlp = new TnlpAdapter(problem, nullptr);
     auto app = make_application(settings);
     if (app->Initialize() == Ipopt::Solve_Succeeded) app->OptimizeTNLP(tnlp);

@@ -50,8 +50,8 @@ std::string check_choices(const ControllerCli& cli) {
     return "--controller: expected planner or sumo, got '" + cli.controller + "'";
   if (cli.preset != "comfort" && cli.preset != "sport")
     return "--preset: expected comfort or sport, got '" + cli.preset + "'";
-  if (cli.solver != "ipopt" && cli.solver != "stagewise")
-    return "--solver: expected ipopt or stagewise, got '" + cli.solver + "'";
+  if (cli.solver != "auto" && cli.solver != "ipopt" && cli.solver != "stagewise")
+    return "--solver: expected auto, ipopt or stagewise, got '" + cli.solver + "'";
   return {};
 }
 
@@ -67,6 +67,8 @@ std::string check_numbers(const inlane::ControllerOptions& run) {
   // Finer knots only slow Phase I down (0.01 m: 90 000 knots on uturn, no end in sight).
   if (!std::isfinite(run.guide_line.knot_spacing_m) || run.guide_line.knot_spacing_m < kMinKnotSpacing_m)
     return "--knot-spacing: expected metres >= 0.5";
+  if (run.threads < 0 || run.threads > 256)
+    return "--threads: expected a count in [0, 256] (0: one per core), got " + std::to_string(run.threads);
   if (run.planning.replan_iterations < 0)
     return "--replan-iterations: expected a count >= 0 (0: no limit), got " +
            std::to_string(run.planning.replan_iterations);
@@ -99,8 +101,13 @@ void add_controller_options(po::options_description& desc, ControllerCli& cli) {
       ("controller", po::value<std::string>(&cli.controller)->default_value("planner"),
        "planner (the two-phase planner commands the speed) or sumo (SUMO's own model)")
       ("preset", po::value<std::string>(&cli.preset)->default_value("comfort"), "planner weights: comfort or sport")
-      ("solver", po::value<std::string>(&cli.solver)->default_value("ipopt"),
-       "Phase II first rung: ipopt, or stagewise (the banded interior-point solver, Ipopt behind it)")
+      ("solver", po::value<std::string>(&cli.solver)->default_value("auto"),
+       "Phase II first rung: ipopt, or stagewise (the banded interior-point solver, Ipopt behind it); "
+       "auto: ipopt for one vehicle, stagewise for a fleet (thread-safe)")
+      ("threads", po::value<int>(&run.threads)->default_value(0),
+       "a fleet's plans of a step in this many threads (0: one per core); the results are the same for any")
+      ("shared-plans", po::value<bool>(&run.planning.shared_plans)->default_value(true),
+       "a fleet: predict a controlled neighbour by its own last plan (false: at constant speed like any other)")
       ("horizon", po::value<double>(&run.horizon_s)->default_value(8.0, "8"), "planning horizon, s")
       ("out", po::value<std::string>(&run.out_dir), "output folder (required; created)")
       ("prediction", po::value<std::string>(&cli.prediction)->default_value("constant-speed"),
@@ -148,7 +155,9 @@ std::string check_controller_options(ControllerCli& cli, const std::string& comm
   run.vehicles.seed = cli.seed;
   run.driver = cli.controller == "planner" ? inlane::Driver::Planner : inlane::Driver::Sumo;
   run.preset = cli.preset == "comfort" ? inlane::Preset::Comfort : inlane::Preset::Sport;
-  run.solver = cli.solver == "stagewise" ? inlane::Solver::Stagewise : inlane::Solver::Ipopt;
+  run.solver = cli.solver == "stagewise" ? inlane::Solver::Stagewise
+               : cli.solver == "ipopt"   ? inlane::Solver::Ipopt
+                                         : inlane::Solver::Auto;
   run.command_line = command_line;
   // Whatever the checks above let through, the API checks too (one line naming the field).
   if (std::string error = inlane::validate(run); !error.empty()) return error;

@@ -17,7 +17,7 @@ struct ControllerCli {
   unsigned seed = 42;
   std::string controller = "planner";
   std::string preset = "comfort";
-  std::string solver = "ipopt";
+  std::string solver = "auto";
   std::string prediction = "constant-speed";
 };
 

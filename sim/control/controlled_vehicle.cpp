@@ -47,7 +47,7 @@ ControlledVehicle::ControlledVehicle(ControlledVehicleOptions options, std::uniq
       start_time_s_(start_time_s),
       reader_(options_.id, options_.reader, lanes),
       guide_(options_.guide, phase_one_builder(options_.phase_one), lanes.lookup()),
-      assessor_(options_.relations, sumo_link_priority),
+      assessor_(options_.relations, lanes.link_priority_function()),
       metrics_(options_.limits.ac_max_mps2, step_s) {
   summary_.ego_id = options_.id;
   summary_.step_s = step_s;
@@ -74,10 +74,66 @@ void ControlledVehicle::end(bool complete, const std::string& reason) {
   summary_.reason = reason;
 }
 
-void ControlledVehicle::step(double t_s) {
-  if (done_) return;
+void ControlledVehicle::step(double t_s, const SharedPlans* plans) {
+  if (!sense(t_s)) return;
+  plan(plans);
+  act(t_s);
+}
+
+bool ControlledVehicle::sense(double t_s) {
+  pending_.reset();
+  shared_plan_.reset();
+  if (done_) return false;
   try {
-    drive(t_s);
+    if (!present(t_s)) return false;
+    pending_.emplace();
+    pending_->world = reader_.read();
+    return true;
+  } catch (const std::exception& e) {
+    pending_.reset();
+    end(false, e.what());
+    return false;
+  }
+}
+
+void ControlledVehicle::plan(const SharedPlans* plans) {
+  if (!pending_) return;
+  PendingStep& step = *pending_;
+  try {
+    step.rebuilt = update_guide_line(step.world.ego);
+    const auto relations_start = Clock::now();
+    step.relations = assessor_.assess(step.world, guide_, step.rebuilt, lanes_.lookup());
+    const double relations_ms = ms_since(relations_start);
+    RunArtifacts* artifacts = artifacts_ ? &*artifacts_ : nullptr;
+    ControlInput input{step.world, guide_, envelope_, step.rebuilt, summary_.step_s, artifacts, lanes_.lookup(),
+                       &step.relations, plans};
+    step.command = driver_->control(input);
+    // The relations are the first part of a planning step (the baseline does not plan).
+    if (step.command.speed_mps) step.command.solve_ms += relations_ms;
+  } catch (const std::exception& e) {
+    step.error = e.what();
+  }
+}
+
+void ControlledVehicle::act(double t) {
+  if (!pending_ || done_) return;
+  PendingStep step = std::move(*pending_);
+  pending_.reset();
+  try {
+    if (!step.error.empty()) throw std::runtime_error(step.error);
+    const WorldSnapshot& world = step.world;
+    const std::optional<double> previous_command = last_command_;
+    if (last_command_ && std::abs(world.ego.speed_mps - *last_command_) > kClipTolerance_mps)
+      ++summary_.sumo_clipped_steps;
+    neighbours_total_ += static_cast<double>(world.neighbours.size());
+    dropped_total_ += step.relations.dropped;
+    const ControlOutput& command = step.command;
+    if (command.speed_mps) libsumo::Vehicle::setSpeed(options_.id, *command.speed_mps);
+    last_command_ = command.speed_mps;
+    plan_end_s_ = command.plan_end_s;
+    if (command.speed_mps && !command.trajectory.empty() && guide_.ready())
+      shared_plan_ = share_plan(guide_.line(), command.trajectory, t, world.ego.length_m, world.ego.width_m);
+    record(t, world, step.relations, command, previous_command);
   } catch (const std::exception& e) {
     end(false, e.what());
   }
@@ -123,30 +179,6 @@ bool ControlledVehicle::update_guide_line(const EgoState& ego) {
   summary_.guide_line_builds = guide_.builds();
   summary_.guide_line_ms_max = guide_.max_build_ms();
   return true;
-}
-
-void ControlledVehicle::drive(double t) {
-  if (!present(t)) return;
-  const WorldSnapshot world = reader_.read();
-  const bool rebuilt = update_guide_line(world.ego);
-  const std::optional<double> previous_command = last_command_;
-  if (last_command_ && std::abs(world.ego.speed_mps - *last_command_) > kClipTolerance_mps)
-    ++summary_.sumo_clipped_steps;
-
-  const auto relations_start = Clock::now();
-  const NeighbourRelations relations = assessor_.assess(world, guide_, rebuilt, lanes_.lookup());
-  const double relations_ms = ms_since(relations_start);
-  neighbours_total_ += static_cast<double>(world.neighbours.size());
-  dropped_total_ += relations.dropped;
-  RunArtifacts* artifacts = artifacts_ ? &*artifacts_ : nullptr;
-  ControlInput input{world, guide_, envelope_, rebuilt, summary_.step_s, artifacts, lanes_.lookup(), &relations};
-  ControlOutput command = driver_->control(input);
-  // The relations are the first part of a planning step (the baseline does not plan).
-  if (command.speed_mps) command.solve_ms += relations_ms;
-  if (command.speed_mps) libsumo::Vehicle::setSpeed(options_.id, *command.speed_mps);
-  last_command_ = command.speed_mps;
-  plan_end_s_ = command.plan_end_s;
-  record(t, world, relations, command, previous_command);
 }
 
 std::vector<double> ControlledVehicle::planned_path() const { return path_ahead(guide_, plan_end_s_); }

@@ -11,6 +11,7 @@
 #include "sim/control/controller.hpp"
 #include "sim/control/guide_line_tracker.hpp"
 #include "sim/control/phase_one_builder.hpp"
+#include "sim/control/shared_plans.hpp"
 #include "sim/io/metrics.hpp"
 #include "sim/io/run_artifacts.hpp"
 #include "sim/io/run_summary.hpp"
@@ -50,7 +51,20 @@ class ControlledVehicle {
 
   // After a SUMO step that ended at t_s: presence, world, guide line, relations, the
   // driver's command to SUMO, the step's row. Never throws: trouble ends the vehicle.
-  void step(double t_s);
+  // The same as sense(), plan() and act() in turn.
+  void step(double t_s, const SharedPlans* plans = nullptr);
+  // The three parts of a step, for planning several vehicles in parallel threads:
+  // sense() and act() call libsumo (the main thread only); plan() does not (any thread,
+  // one per vehicle; `plans` and the lane cache are only read then).
+  // sense: presence and the world read; true when the vehicle is driving (then plan()
+  // and act() follow).
+  bool sense(double t_s);
+  // Guide line, relations and the driver's command (its trouble is kept for act()).
+  void plan(const SharedPlans* plans);
+  // The command to SUMO and the step's row.
+  void act(double t_s);
+  // The plan of the last act(), along the guide line (none: SUMO drives or no plan).
+  const std::optional<SharedPlan>& shared_plan() const { return shared_plan_; }
   // Ends it (no-op when already done).
   void end(bool complete, const std::string& reason);
 
@@ -72,13 +86,20 @@ class ControlledVehicle {
   RunSummary write_outputs(const RunClock& clock);
 
  private:
-  void drive(double t_s);
   // Presence after the step: false when it is not driving (waiting, or it ended now).
   bool present(double t_s);
   bool update_guide_line(const EgoState& ego);  // true when rebuilt (envelope too)
   void record(double t_s, const WorldSnapshot& world, const NeighbourRelations& relations,
               const ControlOutput& command, const std::optional<double>& previous_command);
   void write_summary_marker();
+  // What plan() hands to act().
+  struct PendingStep {
+    WorldSnapshot world;
+    NeighbourRelations relations;
+    ControlOutput command;
+    bool rebuilt = false;
+    std::string error;  // plan() failed: act() ends the vehicle with it
+  };
 
   ControlledVehicleOptions options_;
   std::unique_ptr<Controller> driver_;
@@ -98,6 +119,8 @@ class ControlledVehicle {
   bool departed_ = false;
   bool done_ = false;
   double plan_end_s_ = -1.0;  // guide-line s where the last plan ends (< 0: none)
+  std::optional<PendingStep> pending_;
+  std::optional<SharedPlan> shared_plan_;
   std::optional<double> last_command_;
   std::optional<StepRow> last_row_;
   double last_odometer_ = 0.0;

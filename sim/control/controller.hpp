@@ -2,9 +2,12 @@
 // A speed controller for the ego: either SUMO's own driver (no command) or the planner.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "planner/speed/speed_envelope.hpp"
+#include "planner/speed/plan_result.hpp"
 #include "sim/control/guide_line_tracker.hpp"
+#include "sim/control/shared_plans.hpp"
 #include "sim/sumo/world_snapshot.hpp"
 
 namespace inlane::sim {
@@ -23,6 +26,8 @@ struct ControlInput {
   // Each neighbour's relation to the ego's path (same order as world.neighbours); null:
   // not assessed (then every neighbour is predicted, by geometry alone).
   const NeighbourRelations* relations = nullptr;
+  // The plans of the other controlled vehicles, as of the last step (null: none shared).
+  const SharedPlans* plans = nullptr;
 };
 
 struct ControlOutput {
@@ -37,7 +42,9 @@ struct ControlOutput {
   std::string held_by = "none";
   double bound_ahead_m = -1.0;
   int predicted_neighbours = 0;  // neighbours that entered the path-time graph
+  int shared_plans_used = 0;     // of those, predicted by their own shared plan
   double plan_end_s = -1.0;      // guide-line s where the plan ends (< 0: no plan)
+  std::vector<TrajectoryPoint> trajectory;  // the plan (empty: none), shared with the fleet
 };
 
 class Controller {

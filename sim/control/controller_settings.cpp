@@ -51,6 +51,8 @@ std::string validate(const ControllerOptions& options) {
   std::ostringstream out;
   if (!finite_positive(options.horizon_s) || options.horizon_s > kMaxHorizon_s)
     out << "horizon_s: expected seconds in (0, " << kMaxHorizon_s << "], got " << options.horizon_s;
+  else if (options.threads < 0 || options.threads > 256)
+    out << "threads: expected a count in [0, 256] (0: one per core), got " << options.threads;
   else if (!finite_positive(options.depart_timeout_s))
     out << "depart_timeout_s: expected seconds > 0, got " << options.depart_timeout_s;
   else if (!std::isfinite(options.guide_line.knot_spacing_m) || options.guide_line.knot_spacing_m < kMinKnotSpacing_m)
@@ -101,9 +103,12 @@ ControllerSettings controller_settings(const inlane::ControllerOptions& options)
   planner.predictor.horizon_s = options.horizon_s;
   planner.replan_budget_ms = options.planning.replan_budget_ms;
   planner.replan_budget_iterations = options.planning.replan_iterations;
-  planner.use_stagewise = options.solver == inlane::Solver::Stagewise;
+  planner.use_stagewise = options.solver == inlane::Solver::Stagewise ||
+                          (options.solver == inlane::Solver::Auto && options.vehicles.fleet());
   planner.respect_right_of_way = options.planning.right_of_way;
   planner.use_lane_relations = options.planning.lane_relations;
+  planner.use_shared_plans = options.planning.shared_plans;
+  planner.share_plans = options.vehicles.fleet() && options.planning.shared_plans;
   out.plan = options.driver == inlane::Driver::Planner;
 
   ControlledVehicleOptions& vehicle = out.vehicle;

@@ -5,8 +5,10 @@
 #include <chrono>
 #include <set>
 #include <stdexcept>
+#include <thread>
 
 #include "sim/control/controller_settings.hpp"
+#include "sim/control/parallel_for.hpp"
 #include "sim/control/vehicle_selection.hpp"
 #include "sim/io/atomic_file.hpp"
 #include "sim/io/fleet_outputs.hpp"
@@ -76,6 +78,9 @@ class Controller::Impl {
     settings_ = sim::controller_settings(options);
     selection_ = options.vehicles;
     out_dir_ = options.out_dir;
+    threads_ = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    // Planning threads never call libsumo: every lane is read before the first step.
+    lanes_.preload();
     start_time_s_ = last_time_s_ = libsumo::Simulation::getTime();
     step_s_ = libsumo::Simulation::getDeltaT();
     for (const std::string& id : options.vehicles.ids) add_vehicle(id);
@@ -90,10 +95,20 @@ class Controller::Impl {
       for (auto& vehicle : vehicles_) vehicle->end(false, std::string("SUMO: ") + e.what());
       return;
     }
-    for (size_t i = 0; i < vehicles_.size(); ++i) {
-      vehicles_[i]->step(last_time_s_);
-      if (fleet_[i].vtype.empty() && vehicles_[i]->departed()) note_departure(i);
+    try {
+      lanes_.refresh_signals();
+    } catch (const std::exception& e) {
+      for (auto& vehicle : vehicles_) vehicle->end(false, std::string("SUMO: ") + e.what());
+      return;
     }
+    std::vector<sim::ControlledVehicle*> driving;
+    for (auto& vehicle : vehicles_)
+      if (vehicle->sense(last_time_s_)) driving.push_back(vehicle.get());
+    plan_all(driving);
+    for (sim::ControlledVehicle* vehicle : driving) vehicle->act(last_time_s_);
+    publish_plans();
+    for (size_t i = 0; i < vehicles_.size(); ++i)
+      if (fleet_[i].vtype.empty() && vehicles_[i]->departed()) note_departure(i);
   }
 
   // Listed ids: when each is done; vTypes or a share: when SUMO has no vehicle left to
@@ -147,6 +162,23 @@ class Controller::Impl {
   }
 
  private:
+  // Every plan of the step reads the plans of the step before (shared_plans_), so the
+  // order and the threads do not matter; ControlledVehicle::plan never throws.
+  void plan_all(const std::vector<sim::ControlledVehicle*>& driving) {
+    const sim::SharedPlans* plans = settings_.planner.share_plans ? &shared_plans_ : nullptr;
+    sim::parallel_for(static_cast<int>(driving.size()), threads_, [&](int i) { driving[i]->plan(plans); });
+  }
+
+  void publish_plans() {
+    if (!settings_.planner.share_plans) return;
+    for (const auto& vehicle : vehicles_) {
+      if (vehicle->shared_plan())
+        shared_plans_[vehicle->id()] = *vehicle->shared_plan();
+      else
+        shared_plans_.erase(vehicle->id());  // SUMO drives it, or it is done
+    }
+  }
+
   bool picks_up() const { return !selection_.vtypes.empty() || selection_.penetration > 0.0; }
 
   void add_vehicle(const std::string& id) {
@@ -223,6 +255,8 @@ class Controller::Impl {
   const Clock::time_point wall_start_ = Clock::now();
   sim::ControllerSettings settings_;
   sim::LaneCache lanes_;  // static lane data, shared by the vehicles
+  sim::SharedPlans shared_plans_;  // each controlled vehicle's plan of the last step
+  int threads_ = 1;
   std::vector<std::unique_ptr<sim::ControlledVehicle>> vehicles_;
   struct FleetInfo {
     std::string vtype;  // empty until it departed

@@ -81,7 +81,7 @@ void PlannerController::on_departure(const std::string& ego_id) {
   yellow_decel_mps2_ = libsumo::Vehicle::getDecel(ego_id);
 }
 
-std::vector<PredictedVehicle> PlannerController::predict_neighbours(const ControlInput& input) const {
+std::vector<PredictedVehicle> PlannerController::predict_neighbours(const ControlInput& input, int& shared_used) const {
   std::vector<PredictedVehicle> out;
   const auto& neighbours = input.world.neighbours;
   out.reserve(neighbours.size());
@@ -92,6 +92,7 @@ std::vector<PredictedVehicle> PlannerController::predict_neighbours(const Contro
     const bool by_lanes = options_.use_lane_relations && a != nullptr && a->lanes.relation != LaneRelation::GeometryOnly;
     out.push_back(by_lanes ? predict_on_chain(n, a->chain, input) : predict_by_geometry(n, input));
     PredictedVehicle& p = out.back();
+    if (options_.use_shared_plans && adopt_shared_plan(n, input, p)) ++shared_used;
     if (by_lanes) {
       p.block_from_s = a->block_from_s;
       p.block_to_s = a->block_to_s;
@@ -125,6 +126,19 @@ PredictedVehicle PlannerController::predict_by_geometry(const NeighbourState& n,
     // No lanes to predict along: it stays where it is (predict_along_path on no path).
     return predict_along_path(n, Polyline(), PathEnd::Holds, options_.predictor);
   }
+}
+
+bool PlannerController::adopt_shared_plan(const NeighbourState& n, const ControlInput& input,
+                                          PredictedVehicle& prediction) const {
+  if (input.plans == nullptr) return false;
+  const auto found = input.plans->find(n.id);
+  if (found == input.plans->end()) return false;
+  // Its plan already waits at its red lights and behind its own leaders.
+  auto poses = predict_from_shared_plan(found->second, n, input.world.time_s, options_.predictor.horizon_s,
+                                        options_.predictor.dt_s);
+  if (!poses) return false;  // SUMO drove it otherwise than planned: predicted as any other
+  prediction.poses = std::move(*poses);
+  return true;
 }
 
 void PlannerController::apply_start_weights(double speed_mps, double bound_ahead_m, SpeedWeights& weights) {
@@ -283,7 +297,8 @@ ControlOutput PlannerController::control(const ControlInput& input) {
   pt.ego_max_speed_mps = limits_.v_max_mps;
   pt.ego_max_accel_mps2 = limits_.a_max_mps2;
   pt.ego_max_decel_mps2 = -limits_.a_min_mps2;
-  const auto predictions = predict_neighbours(input);
+  int shared_used = 0;
+  const auto predictions = predict_neighbours(input, shared_used);
   const PathTimeGraph graph = build_path_time_graph(*projector_, EgoGeometry{ego.length_m, ego.width_m},
                                                     in.start.s, in.start.v, predictions, grid, pt);
   in.s_min = graph.s_min;
@@ -333,7 +348,9 @@ ControlOutput PlannerController::control(const ControlInput& input) {
   out.speed_mps = std::max(0.0, plan_at(plan.trajectory, input.step_s).v);
   out.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   out.predicted_neighbours = static_cast<int>(predictions.size());
+  out.shared_plans_used = shared_used;
   if (!plan.trajectory.empty()) out.plan_end_s = plan.trajectory.back().s;
+  if (options_.share_plans) out.trajectory = plan.trajectory;
 
   if (input.artifacts && input.world.time_s - last_snapshot_time_s_ >= options_.snapshot_period_s - 1e-9) {
     last_snapshot_time_s_ = input.world.time_s;

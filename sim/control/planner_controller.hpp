@@ -79,6 +79,11 @@ struct PlannerControllerOptions {
   // Never stand inside the next junction while the ego can still wait before it
   // (sim/control/keep_clear.hpp).
   KeepClearOptions keep_clear;
+  // A fleet: a controlled neighbour is predicted by the plan it made the step before
+  // (sim/control/shared_plans.hpp) where SUMO drove it as planned; false: at constant
+  // speed (or acceleration) along its lanes, like any other vehicle.
+  bool use_shared_plans = true;
+  bool share_plans = false;  // put the plan in ControlOutput::trajectory (fleets read it)
   double snapshot_period_s = 1.0;      // plans.csv / path_time.csv every this many seconds
   int speed_mode = kPlannerSpeedMode;
 };
@@ -91,9 +96,12 @@ class PlannerController final : public Controller {
   ControlOutput control(const ControlInput& input) override;
 
  private:
-  // Only neighbours whose lanes meet the ego's path (input.relations), each along its lanes.
-  std::vector<PredictedVehicle> predict_neighbours(const ControlInput& input) const;
+  // Only neighbours whose lanes meet the ego's path (input.relations), each along its
+  // lanes or by its shared plan (counted in shared_used).
+  std::vector<PredictedVehicle> predict_neighbours(const ControlInput& input, int& shared_used) const;
   PredictedVehicle predict_on_chain(const NeighbourState& n, const LaneChain& chain, const ControlInput& input) const;
+  // A controlled neighbour's own plan instead (input.plans), when it agrees with SUMO.
+  bool adopt_shared_plan(const NeighbourState& n, const ControlInput& input, PredictedVehicle& prediction) const;
   // Relation GeometryOnly (or none assessed): along its own lanes if it has any.
   PredictedVehicle predict_by_geometry(const NeighbourState& n, const ControlInput& input) const;
   // Stop task from signals and <stop>s: the guide-line s where the front must rest.

@@ -37,7 +37,10 @@ enum class Driver { Planner, Sumo };
 enum class Preset { Comfort, Sport };
 // Phase II's first solver: Ipopt (the reference) or the banded interior point
 // (thread-safe, no global state); the other rungs (SLSQP, braking) stay behind either.
-enum class Solver { Ipopt, Stagewise };
+// Phase II's first rung. Auto: Ipopt (the reference) for a single vehicle, the stagewise
+// interior point for a fleet (thread-safe: its vehicles plan in parallel; Ipopt's MUMPS
+// is not, and stays behind it as the next rung).
+enum class Solver { Auto, Ipopt, Stagewise };
 // How neighbours are predicted over the horizon, along their own lanes.
 enum class Prediction { ConstantSpeed, ConstantAcceleration };
 
@@ -75,6 +78,9 @@ struct PlanningOptions {
   bool lane_relations = true;         // predict only neighbours whose lanes meet the ego's
   Prediction prediction = Prediction::ConstantSpeed;
   double neighbour_radius_m = 150.0;  // SUMO context subscription around each vehicle
+  // A fleet: a controlled neighbour is predicted by the plan it made the step before
+  // (where SUMO drove it as planned); false: like any other vehicle (prediction above).
+  bool shared_plans = true;
 };
 
 // Phase I: the lanes ahead resampled to knots and smoothed into a C2 guide line.
@@ -87,12 +93,16 @@ struct ControllerOptions {
   VehicleSelection vehicles;
   Driver driver = Driver::Planner;
   Preset preset = Preset::Comfort;
-  Solver solver = Solver::Ipopt;
+  Solver solver = Solver::Auto;
   double horizon_s = 8.0;  // (0, 60]
   Limits limits;
   PlanningOptions planning;
   GuideLineOptions guide_line;
   double depart_timeout_s = 300.0;  // SUMO seconds a vehicle may take to depart
+  // The plans of a step are computed in this many threads (0: one per core; at most
+  // 256). libsumo is called from the caller's thread alone, and the results are the same
+  // for any number. Ipopt (MUMPS) is not thread-safe: its solves take turns (Solver).
+  int threads = 0;
   // Output folder (created): steps.csv (as it grows), summary.json, stalls.csv,
   // guide_line.csv, knots.csv, plans.csv, path_time.csv, as `inlane sim` writes them.
   // Empty: no files, results only in memory.

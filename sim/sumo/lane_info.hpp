@@ -11,6 +11,7 @@ namespace inlane::sim {
 struct LaneLink {
   std::string to_lane;   // the approached (normal) lane
   std::string via_lane;  // the internal junction lane in between, empty if none
+  bool has_priority = false;  // SUMO's link priority (a major link: no need to yield)
 };
 
 struct LaneInfo {
