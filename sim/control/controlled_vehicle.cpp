@@ -128,6 +128,8 @@ void ControlledVehicle::act(double t) {
     neighbours_total_ += static_cast<double>(world.neighbours.size());
     dropped_total_ += step.relations.dropped;
     const ControlOutput& command = step.command;
+    summary_.predictions += command.predicted_neighbours;
+    summary_.shared_plan_predictions += command.shared_plans_used;
     if (command.speed_mps) libsumo::Vehicle::setSpeed(options_.id, *command.speed_mps);
     last_command_ = command.speed_mps;
     plan_end_s_ = command.plan_end_s;

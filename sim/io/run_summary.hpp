@@ -32,6 +32,10 @@ struct RunSummary {
   int stalls = 0;
   double neighbours_per_step = 0.0;          // mean over driving steps, in the radius
   double neighbours_dropped_per_step = 0.0;  // of those, relation None (never predicted)
+  // A fleet: neighbour predictions over the run, and those made from a controlled
+  // neighbour's own shared plan (shared_plans.hpp).
+  long predictions = 0;
+  long shared_plan_predictions = 0;
 };
 
 }  // namespace inlane::sim

@@ -69,6 +69,8 @@ nlohmann::json to_json(const RunSummary& s) {
   j["stalls"] = s.stalls;
   j["neighbours_per_step"] = finite(s.neighbours_per_step);
   j["neighbours_dropped_per_step"] = finite(s.neighbours_dropped_per_step);
+  j["predictions"] = s.predictions;
+  j["shared_plan_predictions"] = s.shared_plan_predictions;
   return j;
 }
 

@@ -18,3 +18,11 @@ add_test(NAME sim_seed_reaches_sumo
          COMMAND ${CMAKE_COMMAND} -E env SUMO_HOME=/usr/share/sumo
                  sh -c "$<TARGET_FILE:inlane> sim --config ${PROJECT_SOURCE_DIR}/routes/town.sumocfg --seed 7 --end 15 --out ${CMAKE_BINARY_DIR}/smoke/seed-own -- --no-warnings true >/dev/null && $<TARGET_FILE:inlane> sim --config ${PROJECT_SOURCE_DIR}/routes/town.sumocfg --end 15 --out ${CMAKE_BINARY_DIR}/smoke/seed-sumo -- --seed 7 --no-warnings true >/dev/null && /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/same_physics.py ${CMAKE_BINARY_DIR}/smoke/seed-own ${CMAKE_BINARY_DIR}/smoke/seed-sumo")
 set_tests_properties(sim_seed_reaches_sumo PROPERTIES LABELS "smoke;cli" TIMEOUT 300 PASS_REGULAR_EXPRESSION "same physics")
+
+# Parallel planning (--threads): the same fleet run on 1 and 3 threads drives the same,
+# vehicle by vehicle, row by row (tests/smoke/scripts/same_fleet.py); and controlled
+# neighbours were predicted by their shared plans (summary.json shared_plan_predictions).
+add_test(NAME fleet_threads_same
+         COMMAND ${CMAKE_COMMAND} -E env SUMO_HOME=/usr/share/sumo
+                 sh -c "for n in 1 3; do $<TARGET_FILE:inlane> sim --config ${PROJECT_SOURCE_DIR}/routes/scurve-traffic.sumocfg --ego '' --penetration 0.3 --end 25 --threads $n --out ${CMAKE_BINARY_DIR}/smoke/fleet-threads-$n -- --seed 42 --no-warnings true >/dev/null || exit 1; done && /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/same_fleet.py ${CMAKE_BINARY_DIR}/smoke/fleet-threads-1 ${CMAKE_BINARY_DIR}/smoke/fleet-threads-3 --min-vehicles 5 && /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/check_fleet.py ${CMAKE_BINARY_DIR}/smoke/fleet-threads-3 5 --skip-ac --shared-plans")
+set_tests_properties(fleet_threads_same PROPERTIES LABELS "smoke;fleet" TIMEOUT 600 PASS_REGULAR_EXPRESSION "fleet ok")

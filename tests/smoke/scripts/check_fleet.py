@@ -1,17 +1,18 @@
 #!/usr/bin/env python3
-"""check_fleet.py OUT MIN_VEHICLES [--skip-ac]: a fleet run's files (README "Fleets"): vehicles.csv with
+"""check_fleet.py OUT MIN_VEHICLES [--skip-ac] [--shared-plans]: a fleet run's files (README "Fleets"): vehicles.csv with
 one row per controlled vehicle, each vehicle's own folder with its steps.csv and
 summary.json, and the fleet's summary.json agreeing with them; every vehicle under the
 lateral limit on the guide line and on the lanes (+0.05), no collision, no stall.
 --skip-ac leaves the lateral limit out: vehicles SUMO inserts at full speed in a bend
-(scenario prefill, departSpeed max at random positions) start over it, whoever drives."""
+(scenario prefill, departSpeed max at random positions) start over it, whoever drives.
+--shared-plans: some controlled vehicle predicted a controlled neighbour by its plan."""
 import csv
 import json
 import os
 import sys
 
 
-def main(out, min_vehicles, check_ac):
+def main(out, min_vehicles, check_ac, check_shared):
     with open(os.path.join(out, "vehicles.csv")) as f:
         rows = list(csv.DictReader(f))
     summary = json.load(open(os.path.join(out, "summary.json")))
@@ -21,11 +22,13 @@ def main(out, min_vehicles, check_ac):
     if summary["vehicles"] != len(rows):
         problems.append(f"summary.json says {summary['vehicles']} vehicles, vehicles.csv has {len(rows)}")
     limit = summary["ac_limit_mps2"] + 0.05
+    shared = 0
     for row in rows:
         folder = os.path.join(out, "vehicles", row["id"])
         with open(os.path.join(folder, "steps.csv")) as f:
             steps = sum(1 for _ in f) - 1
         own = json.load(open(os.path.join(folder, "summary.json")))
+        shared += own.get("shared_plan_predictions", 0)
         if own["ego"] != row["id"]:
             problems.append(f"{folder}/summary.json is about {own['ego']}")
         if steps < 10:
@@ -37,11 +40,14 @@ def main(out, min_vehicles, check_ac):
             problems.append(f"{row['id']}: {row['collisions']} collision steps")
         if float(row["stalled"]) > 0.0:
             problems.append(f"{row['id']}: stalled {row['stalled']} s")
+    if check_shared and shared == 0:
+        problems.append("no controlled neighbour was predicted by its shared plan")
     if problems:
         sys.exit("; ".join(problems))
     print(f"fleet ok: {len(rows)} vehicles, {summary['vehicles_complete']} complete, "
-          f"max |a_c| {summary['max_abs_ac']:.2f} / {summary['max_abs_ac_lane']:.2f}")
+          f"max |a_c| {summary['max_abs_ac']:.2f} / {summary['max_abs_ac_lane']:.2f}, "
+          f"{shared} predictions from shared plans")
 
 
 if __name__ == "__main__":
-    main(sys.argv[1], int(sys.argv[2]), "--skip-ac" not in sys.argv[3:])
+    main(sys.argv[1], int(sys.argv[2]), "--skip-ac" not in sys.argv[3:], "--shared-plans" in sys.argv[3:])
