@@ -76,6 +76,12 @@ struct SpeedPlannerSettings {
   IpoptSettings ipopt_warm = default_ipopt_warm();
   WarmStartTolerance warm_start_tolerance;
   SlsqpSettings slsqp = default_slsqp();
+  // SLSQP on the softened problem of an infeasible start (even braking breaks a limit)
+  // that the solvers before it failed: off, braking follows. On a car SUMO inserted at 34 m/s into a bend (a10kw prefill)
+  // it spent 3.8 G instructions (1.5-6 s, 89 % of that step, in a few iterations of its
+  // dense least-squares subproblem: an evaluation cap does not bound it) and failed too;
+  // a fleet plans many such cars at once.
+  bool slsqp_on_softened = false;
   SpeedEnvelopeOptions envelope;
   // The centripetal rows use ac_max minus this, so that the constant-jerk motion also
   // stays under ac_max between grid points.

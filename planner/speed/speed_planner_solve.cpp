@@ -108,8 +108,10 @@ class SpeedPlanner::Solve {
       }
     }
     if (start_admits_plan_ && !soft_deadline_braking_ && !solved_) {
-      if (settings_.use_slsqp) run_slsqp();
-      else notes_ << "slsqp disabled; ";
+      if (!settings_.use_slsqp) notes_ << "slsqp disabled; ";
+      else if (start_infeasible_ && !settings_.slsqp_on_softened)
+        notes_ << "slsqp not tried on the softened problem of an infeasible start; ";
+      else run_slsqp();
     }
     if (!solved_) fall_back_to_braking();
     return done();
@@ -142,6 +144,7 @@ class SpeedPlanner::Solve {
     SpeedProblemDefinition check = def_;
     check.soft = false;
     def_.soft = max_violation(SpeedProblem(std::move(check)), states_of(brake_)) > 1e-7;
+    start_infeasible_ = def_.soft;
     real_limits_.emplace(real_limits_problem(def_));  // the attempts below change only def_.soft
     budgeted_ = warm_ != nullptr && (timed() || settings_.replan_budget_iterations > 0);
   }
@@ -355,6 +358,7 @@ class SpeedPlanner::Solve {
   bool solved_ = false;
   // A softened replan out of time whose candidates break the limits more than braking.
   bool soft_deadline_braking_ = false;
+  bool start_infeasible_ = false;  // even braking breaks a limit: softened from the start
   std::ostringstream notes_;
   PlanResult result_;
 };
