@@ -7,12 +7,17 @@
 #include <cmath>
 #include <filesystem>
 
+#include "sim/control/insertion_check.hpp"
 #include "sim/io/summary_json.hpp"
 
 namespace inlane::sim {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Braking may exceed a_c,max by this much and the car counts as settled (the planner's
+// own margin is 0.1 m/s^2).
+constexpr double kSettledTolerance_mps2 = 0.05;
 
 // A command and the speed SUMO then drove differ by more than this: SUMO clipped it.
 constexpr double kClipTolerance_mps = 0.05;
@@ -205,6 +210,7 @@ void ControlledVehicle::record(double t, const WorldSnapshot& world, const Neigh
   row.rung = command.rung;
   row.solve_ms = command.solve_ms;
   last_row_ = metrics_.add(row);
+  note_settling(*last_row_, MotionState{guide_.ego_s(), world.ego.speed_mps, world.ego.accel_mps2});
   if (command.speed_mps) {
     metrics_.add_solver_ms(command.solver_ms);
     metrics_.add_status(command.status);
@@ -218,6 +224,25 @@ void ControlledVehicle::record(double t, const WorldSnapshot& world, const Neigh
   const bool stalled =
       world.ego.speed_mps < kStallSpeedMps && stand_reason(world, relations, guide_.ego_s(), sumo_held).empty();
   stall_log_.add(stalled, t, summary_.step_s, row.s, row.x, row.y, command.held_by, command.bound_ahead_m);
+}
+
+void ControlledVehicle::note_settling(const StepRow& row, const MotionState& state) {
+  // Settled once even braking hard keeps the limit ahead and the car is within it now
+  // (a car SUMO inserted within reach of the limit is settled from its first step).
+  if (!settled_) {
+    const double limit = options_.limits.ac_max_mps2;
+    const bool within = std::abs(row.ac) <= limit && std::abs(row.ac_lane) <= limit;
+    const double horizon_s = summary_.horizon_s > 0.0 ? summary_.horizon_s : 8.0;
+    settled_ = within && guide_.ready() &&
+               lateral_excess_when_braking(state, options_.limits, guide_.planning_curvature(), horizon_s,
+                                           summary_.step_s) <= kSettledTolerance_mps2;
+    if (!settled_) {
+      summary_.inserted_over_limit_s += summary_.step_s;
+      return;
+    }
+  }
+  summary_.max_abs_ac_settled = std::max(summary_.max_abs_ac_settled, std::abs(row.ac));
+  summary_.max_abs_ac_lane_settled = std::max(summary_.max_abs_ac_lane_settled, std::abs(row.ac_lane));
 }
 
 RunSummary ControlledVehicle::summary(const RunClock& clock) const {

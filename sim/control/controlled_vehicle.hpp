@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "planner/speed/braking_profile.hpp"
 #include "planner/speed/speed_envelope.hpp"
 #include "sim/control/controller.hpp"
 #include "sim/control/guide_line_tracker.hpp"
@@ -92,6 +93,8 @@ class ControlledVehicle {
   void record(double t_s, const WorldSnapshot& world, const NeighbourRelations& relations,
               const ControlOutput& command, const std::optional<double>& previous_command);
   void write_summary_marker();
+  // The settled maxima and time inserted over the limit (RunSummary).
+  void note_settling(const StepRow& row, const MotionState& state);
   // What plan() hands to act().
   struct PendingStep {
     WorldSnapshot world;
@@ -124,6 +127,7 @@ class ControlledVehicle {
   std::optional<double> last_command_;
   std::optional<StepRow> last_row_;
   double last_odometer_ = 0.0;
+  bool settled_ = false;  // the lateral limit can be kept (RunSummary::inserted_over_limit_s)
 };
 
 }  // namespace inlane::sim

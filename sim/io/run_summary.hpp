@@ -36,6 +36,14 @@ struct RunSummary {
   // neighbour's own shared plan (shared_plans.hpp).
   long predictions = 0;
   long shared_plan_predictions = 0;
+  // SUMO may insert a vehicle faster than a bend ahead allows (departSpeed="max" in a
+  // curve, or too close before one): even braking at once breaks the lateral limit
+  // (insertion_check.hpp). From its first step within the limit from which braking keeps
+  // it, it is "settled": the maxima from then on, and how long it took to get there (0
+  // when it was inserted where the limit can be kept).
+  double inserted_over_limit_s = 0.0;
+  double max_abs_ac_settled = 0.0;
+  double max_abs_ac_lane_settled = 0.0;
 };
 
 }  // namespace inlane::sim

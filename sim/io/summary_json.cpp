@@ -71,6 +71,9 @@ nlohmann::json to_json(const RunSummary& s) {
   j["neighbours_dropped_per_step"] = finite(s.neighbours_dropped_per_step);
   j["predictions"] = s.predictions;
   j["shared_plan_predictions"] = s.shared_plan_predictions;
+  j["inserted_over_limit_s"] = finite(s.inserted_over_limit_s);
+  j["max_abs_ac_settled"] = finite(s.max_abs_ac_settled);
+  j["max_abs_ac_lane_settled"] = finite(s.max_abs_ac_lane_settled);
   return j;
 }
 

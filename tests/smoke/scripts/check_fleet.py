@@ -3,8 +3,9 @@
 one row per controlled vehicle, each vehicle's own folder with its steps.csv and
 summary.json, and the fleet's summary.json agreeing with them; every vehicle under the
 lateral limit on the guide line and on the lanes (+0.05), no collision, no stall.
---skip-ac leaves the lateral limit out: vehicles SUMO inserts at full speed in a bend
-(scenario prefill, departSpeed max at random positions) start over it, whoever drives.
+--skip-ac judges the lateral limit only once a vehicle is within it (the settled maxima):
+vehicles SUMO inserts at full speed in a bend (scenario prefill, departSpeed max at random
+positions) start over it, whoever drives.
 --shared-plans: some controlled vehicle predicted a controlled neighbour by its plan."""
 import csv
 import json
@@ -33,8 +34,9 @@ def main(out, min_vehicles, check_ac, check_shared):
             problems.append(f"{folder}/summary.json is about {own['ego']}")
         if steps < 10:
             problems.append(f"{row['id']}: {steps} steps")
-        for key in ("max_abs_ac", "max_abs_ac_lane"):
-            if check_ac and float(row[key]) > limit:
+        keys = ("max_abs_ac", "max_abs_ac_lane") if check_ac else ()
+        for key in keys + ("max_abs_ac_settled", "max_abs_ac_lane_settled"):
+            if float(row[key]) > limit:
                 problems.append(f"{row['id']}: {key} {row[key]} > {limit}")
         if int(row["collisions"]) != 0:
             problems.append(f"{row['id']}: {row['collisions']} collision steps")
@@ -46,7 +48,8 @@ def main(out, min_vehicles, check_ac, check_shared):
         sys.exit("; ".join(problems))
     print(f"fleet ok: {len(rows)} vehicles, {summary['vehicles_complete']} complete, "
           f"max |a_c| {summary['max_abs_ac']:.2f} / {summary['max_abs_ac_lane']:.2f}, "
-          f"{shared} predictions from shared plans")
+          f"{shared} predictions from shared plans, {summary['inserted_over_limit']} inserted over the limit, "
+          f"settled max |a_c| {summary['max_abs_ac_settled']:.2f} / {summary['max_abs_ac_lane_settled']:.2f}")
 
 
 if __name__ == "__main__":
