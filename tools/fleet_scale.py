@@ -3,7 +3,9 @@
 README "Fleets"): vehicles controlled, how many drove at once (mean and most, from the
 vehicles' steps.csv), real-time factor, per-vehicle planning p99 (median and worst over
 vehicles), collisions, stalled seconds, vehicles SUMO inserted over the lateral limit and
-the worst |a_c| once settled (guide line / lanes)."""
+the worst |a_c| once settled (guide line / lanes); and what shared plans change (run it
+with and without --shared-plans): the smallest and the median per-vehicle min gap, mean
+RMS jerk, vehicles that arrived (throughput) and their mean travel time."""
 import collections
 import csv
 import json
@@ -23,6 +25,9 @@ def describe(run):
                 if row["rung"] != "sumo":
                     at_once[row["t"]] += 1
     p99 = [float(v["solve_ms_p99"]) for v in vehicles if v["solve_ms_p99"]]
+    gaps = [float(v["min_gap"]) for v in vehicles if v["min_gap"]]
+    arrived = [v for v in vehicles if "arrived" in v["reason"]]
+    jerk = statistics.mean(float(v["rms_jerk"]) for v in vehicles) if vehicles else float("nan")
     steps = sum(at_once.values())
     return (f"{run}: {len(vehicles)} vehicles, at once mean {steps / max(1, len(at_once)):.1f} "
             f"max {max(at_once.values(), default=0)}, sim {summary['sim_time_s']:.0f} s, "
@@ -30,7 +35,10 @@ def describe(run):
             f"{statistics.median(p99) if p99 else float('nan'):.1f} worst {max(p99, default=float('nan')):.1f} ms, "
             f"collisions {summary['collisions']}, stalled {summary['stalled_s']:.1f} s, "
             f"inserted over the limit {summary.get('inserted_over_limit', '?')}, settled max |a_c| "
-            f"{summary.get('max_abs_ac_settled', float('nan')):.2f} / {summary.get('max_abs_ac_lane_settled', float('nan')):.2f}")
+            f"{summary.get('max_abs_ac_settled', float('nan')):.2f} / {summary.get('max_abs_ac_lane_settled', float('nan')):.2f}; "
+            f"min gap {min(gaps, default=float('nan')):.2f} m (median {statistics.median(gaps) if gaps else float('nan'):.2f}), "
+            f"mean RMS jerk {jerk:.2f} m/s^3, arrived {len(arrived)} (mean travel time "
+            f"{statistics.mean(float(v['travel_time']) for v in arrived) if arrived else float('nan'):.1f} s)")
 
 
 if __name__ == "__main__":
