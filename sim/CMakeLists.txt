@@ -4,7 +4,7 @@ file(GLOB SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/control/*.cp
   ${CMAKE_CURRENT_SOURCE_DIR}/sweep/*.cpp)
 add_library(inlane_sim STATIC ${SIM_SOURCES})
 target_include_directories(inlane_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(inlane_sim PUBLIC inlane_planner SUMO::libsumocpp nlohmann_json::nlohmann_json)
+target_link_libraries(inlane_sim PUBLIC inlane_planner SUMO::libsumocpp nlohmann_json::nlohmann_json EXPAT::EXPAT)
 # The checkout's paths mean nothing to an installed copy: build tree only.
 target_compile_definitions(inlane_sim PUBLIC $<BUILD_INTERFACE:INLANE_VERSION="${PROJECT_VERSION}">
   $<BUILD_INTERFACE:INLANE_SOURCE_DIR="${PROJECT_SOURCE_DIR}">)
@@ -35,7 +35,7 @@ target_compile_definitions(inlane_sim_traci PUBLIC $<BUILD_INTERFACE:LIBTRACI=1>
   $<BUILD_INTERFACE:INLANE_VERSION="${PROJECT_VERSION}">)
 target_compile_options(inlane_sim_traci PUBLIC
   $<BUILD_INTERFACE:-include ${CMAKE_CURRENT_SOURCE_DIR}/sumo/traci_namespace.hpp>)
-target_link_libraries(inlane_sim_traci PUBLIC inlane_planner SUMO::libtracicpp nlohmann_json::nlohmann_json)
+target_link_libraries(inlane_sim_traci PUBLIC inlane_planner SUMO::libtracicpp nlohmann_json::nlohmann_json EXPAT::EXPAT)
 
 # The public API for a user's own libtraci loop: inlane::inlane_traci (the same header).
 add_library(inlane_api_traci INTERFACE)

@@ -38,9 +38,12 @@ std::string check_vehicles(const ControllerCli& cli) {
     if (id.empty()) return "--ego: expected vehicle ids separated by commas, got '" + cli.ego + "'";
   for (const std::string& type : comma_list(cli.control_vtype))
     if (type.empty()) return "--control-vtype: expected vType ids separated by commas, got '" + cli.control_vtype + "'";
-  if (!(cli.penetration >= 0.0 && cli.penetration <= 1.0))
+  const bool share_given = !std::isnan(cli.penetration);
+  if (share_given && !(cli.penetration >= 0.0 && cli.penetration <= 1.0))
     return "--penetration: expected a share in [0, 1], got " + sim::number_text(cli.penetration);
-  if (comma_list(cli.ego).empty() && cli.control_vtype.empty() && cli.penetration == 0.0)
+  // --ego '' --penetration 0 (given): nobody controlled, the traffic alone (a study's baseline).
+  const bool traffic_alone = share_given && cli.run.observe_traffic;
+  if (comma_list(cli.ego).empty() && cli.control_vtype.empty() && !(cli.penetration > 0.0) && !traffic_alone)
     return "--ego: expected a vehicle id (or --control-vtype, or --penetration > 0 for a fleet)";
   return {};
 }
@@ -93,8 +96,12 @@ void add_controller_options(po::options_description& desc, ControllerCli& cli) {
        "id of the vehicle to drive, or several, comma-separated (a fleet)")
       ("control-vtype", po::value<std::string>(&cli.control_vtype),
        "also drive every vehicle of these vTypes (comma-separated) from the step it departs (a fleet)")
-      ("penetration", po::value<double>(&cli.penetration)->default_value(0.0, "0"),
-       "also drive this share (0-1) of the departing vehicles, drawn from --seed and each id (a fleet)")
+      ("penetration", po::value<double>(&cli.penetration)->default_value(ControllerCli::kPenetrationNotGiven, "0"),
+       "also drive this share (0-1) of the departing vehicles, drawn from --seed and each id (a fleet); "
+       "--ego '' --penetration 0: none, the traffic alone (with --traffic)")
+      ("traffic", po::value<bool>(&run.observe_traffic)->default_value(true),
+       "fleets: every vehicle's comfort metrics (DIR/traffic.csv), SUMO's tripinfo.xml with "
+       "emissions, and the traffic level in DIR/summary.json (false: the controlled vehicles only)")
       ("seed", po::value<unsigned>(&cli.seed)->default_value(42),
        "seed of the --penetration draw; inlane sim also gives it to SUMO unless SUMO's "
        "arguments after -- set --seed")
@@ -151,7 +158,7 @@ std::string check_controller_options(ControllerCli& cli, const std::string& comm
   // --ego '' lists none (a fleet of vTypes or a share alone).
   run.vehicles.ids = comma_list(cli.ego);
   run.vehicles.vtypes = comma_list(cli.control_vtype);
-  run.vehicles.penetration = cli.penetration;
+  run.vehicles.penetration = std::isnan(cli.penetration) ? 0.0 : cli.penetration;
   run.vehicles.seed = cli.seed;
   run.driver = cli.controller == "planner" ? inlane::Driver::Planner : inlane::Driver::Sumo;
   run.preset = cli.preset == "comfort" ? inlane::Preset::Comfort : inlane::Preset::Sport;

@@ -3,6 +3,7 @@
 // planner's settings and the output folder, parsed into inlane::ControllerOptions.
 #include <boost/program_options.hpp>
 
+#include <limits>
 #include <string>
 
 #include "sim/inlane/controller.hpp"
@@ -13,7 +14,8 @@ struct ControllerCli {
   inlane::ControllerOptions run;
   std::string ego = "ego";       // comma-separated ids
   std::string control_vtype;     // comma-separated vType ids
-  double penetration = 0.0;
+  double penetration = kPenetrationNotGiven;  // NaN until --penetration is given
+  static constexpr double kPenetrationNotGiven = std::numeric_limits<double>::quiet_NaN();
   unsigned seed = 42;
   std::string controller = "planner";
   std::string preset = "comfort";

@@ -10,6 +10,7 @@
 #include "sim/control/controller_settings.hpp"
 #include "sim/io/steps_csv.hpp"
 #include "sim/io/summary_json.hpp"
+#include "sim/io/traffic_level.hpp"
 
 namespace inlane::sim {
 namespace {
@@ -105,9 +106,19 @@ inlane::RunSummary run_closed_loop(const ClosedLoopOptions& options) {
     // SUMO must not stop before our end time; the user's own --end (later) still wins.
     if (options.end_s >= 0.0)
       sumo_options.sumo_args.insert(sumo_options.sumo_args.begin(), {"--end", csv_number(options.end_s + 1.0)});
+    const bool traffic = options.controller.observe_traffic && options.controller.vehicles.fleet() &&
+                         !options.controller.out_dir.empty();
+    if (traffic) sumo_options.traffic_outputs_dir = options.controller.out_dir;
     SumoSession session(sumo_options);
     inlane::Controller controller(options.controller);
-    return drive(options, session, controller);
+    inlane::RunSummary summary = drive(options, session, controller);
+    if (!traffic) return summary;
+    session.close();  // SUMO writes tripinfo.xml when it closes
+    if (const std::string error = add_trip_outputs(options.controller.out_dir); !error.empty()) {
+      summary.complete = false;
+      summary.reason = error;
+    }
+    return summary;
   } catch (const std::exception& e) {  // SUMO did not start, or the output folder is unusable
     return failed_run_summary(options.controller, e.what());
   }

@@ -18,14 +18,15 @@ SpeedLimits speed_limits(const Limits& l) {
   return SpeedLimits{l.v_max_mps, l.a_min_mps2, l.a_max_mps2, l.jerk_min_mps3, l.jerk_max_mps3, l.ac_max_mps2};
 }
 
-std::string validate_vehicles(const VehicleSelection& vehicles) {
+// observe_traffic: no vehicle selected is a run of the traffic alone (P = 0, the baseline).
+std::string validate_vehicles(const VehicleSelection& vehicles, bool observe_traffic) {
   for (const std::string& id : vehicles.ids)
     if (id.empty()) return "vehicles.ids: expected vehicle ids, got an empty one";
   for (const std::string& type : vehicles.vtypes)
     if (type.empty()) return "vehicles.vtypes: expected vType ids, got an empty one";
   if (!(vehicles.penetration >= 0.0 && vehicles.penetration <= 1.0))
     return "vehicles.penetration: expected a share in [0, 1], got " + std::to_string(vehicles.penetration);
-  if (vehicles.ids.empty() && vehicles.vtypes.empty() && vehicles.penetration == 0.0)
+  if (vehicles.ids.empty() && vehicles.vtypes.empty() && vehicles.penetration == 0.0 && !observe_traffic)
     return "vehicles.ids: expected at least one id (or vtypes, or a penetration > 0), got none";
   return {};
 }
@@ -47,7 +48,7 @@ std::string validate_planning(const PlanningOptions& p, double horizon_s) {
 }  // namespace
 
 std::string validate(const ControllerOptions& options) {
-  if (std::string error = validate_vehicles(options.vehicles); !error.empty()) return error;
+  if (std::string error = validate_vehicles(options.vehicles, options.observe_traffic); !error.empty()) return error;
   std::ostringstream out;
   if (!finite_positive(options.horizon_s) || options.horizon_s > kMaxHorizon_s)
     out << "horizon_s: expected seconds in (0, " << kMaxHorizon_s << "], got " << options.horizon_s;

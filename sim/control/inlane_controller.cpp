@@ -13,6 +13,7 @@
 #include "sim/io/atomic_file.hpp"
 #include "sim/io/fleet_outputs.hpp"
 #include "sim/io/summary_json.hpp"
+#include "sim/sumo/traffic_observer.hpp"
 
 namespace inlane {
 namespace {
@@ -84,6 +85,8 @@ class Controller::Impl {
     start_time_s_ = last_time_s_ = libsumo::Simulation::getTime();
     step_s_ = libsumo::Simulation::getDeltaT();
     for (const std::string& id : options.vehicles.ids) add_vehicle(id);
+    if (options.observe_traffic && selection_.fleet() && !out_dir_.empty())
+      traffic_ = std::make_unique<sim::TrafficObserver>(settings_.labels.ac_limit_mps2, step_s_);
   }
 
   void step() {
@@ -109,6 +112,7 @@ class Controller::Impl {
     publish_plans();
     for (size_t i = 0; i < vehicles_.size(); ++i)
       if (fleet_[i].vtype.empty() && vehicles_[i]->departed()) note_departure(i);
+    if (traffic_) traffic_->step(last_time_s_, controlled_);
   }
 
   // Listed ids: when each is done; vTypes or a share: when SUMO has no vehicle left to
@@ -116,7 +120,7 @@ class Controller::Impl {
   bool finished() const {
     for (const auto& vehicle : vehicles_)
       if (!vehicle->done()) return false;
-    if (!picks_up()) return true;
+    if (!picks_up() && !(traffic_ && vehicles_.empty())) return true;
     try {
       return libsumo::Simulation::getMinExpectedNumber() == 0;
     } catch (const std::exception&) {
@@ -156,6 +160,7 @@ class Controller::Impl {
     const sim::RunClock run_clock = clock();
     for (auto& vehicle : vehicles_) parts.push_back(vehicle->write_outputs(run_clock));
     if (selection_.fleet() && !out_dir_.empty()) write_fleet_outputs(parts, run_clock);
+    if (traffic_) traffic_->write(out_dir_);
     final_ = combine(parts);
     finished_ = true;
     return final_;
@@ -264,6 +269,7 @@ class Controller::Impl {
   };
   std::vector<FleetInfo> fleet_;     // one per vehicles_
   std::set<std::string> controlled_;  // ids in vehicles_
+  std::unique_ptr<sim::TrafficObserver> traffic_;  // every vehicle's metrics (observe_traffic)
   inlane::VehicleSelection selection_;
   std::string out_dir_;
   double step_s_ = 0.1;

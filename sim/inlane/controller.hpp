@@ -107,6 +107,11 @@ struct ControllerOptions {
   // guide_line.csv, knots.csv, plans.csv, path_time.csv, as `inlane sim` writes them.
   // Empty: no files, results only in memory.
   std::string out_dir;
+  // A fleet with an out_dir: every vehicle's comfort metrics, controlled or not, in
+  // out_dir/traffic.csv (sim/sumo/traffic_observer.hpp); no vehicle selected is then
+  // allowed (the traffic alone, P = 0), and a run with none lasts until SUMO has no
+  // vehicle left or the end time.
+  bool observe_traffic = false;
   // Recorded in summary.json only: the scenario and how the run was started.
   std::string config_path;
   std::string command_line;

@@ -124,6 +124,9 @@ std::vector<std::string> sumo_command_line(const SumoSessionOptions& options) {
     cmd.insert(cmd.end(), {"--seed", std::to_string(options.default_seed)});
   if (!config_sets(text, "no-step-log") && !args_contain(user, "--no-step-log"))
     cmd.insert(cmd.end(), {"--no-step-log", "true"});
+  if (!options.traffic_outputs_dir.empty())
+    cmd.insert(cmd.end(), {"--tripinfo-output", options.traffic_outputs_dir + "/tripinfo.xml",
+                           "--tripinfo-output.write-unfinished", "true", "--device.emissions.probability", "1"});
   cmd.insert(cmd.end(), user.begin(), user.end());
   return cmd;
 }

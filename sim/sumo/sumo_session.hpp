@@ -18,12 +18,17 @@ struct SumoSessionOptions {
   std::vector<std::string> sumo_args;  // passed to SUMO unchanged (after `--` on the CLI)
   int default_seed = 42;               // used only when neither the config nor sumo_args set one
   double default_step_length_s = 0.1;  // likewise for --step-length
+  // Non-empty: SUMO's traffic-level outputs go there: DIR/tripinfo.xml with the
+  // unfinished trips and every vehicle's emissions device (sim/io/traffic_level.hpp).
+  std::string traffic_outputs_dir;
   // The program: libsumo ignores it; libtraci starts it ("sumo-gui" for inlane sim --gui).
   std::string binary = "sumo";
 };
 
 // The full SUMO command line: -c CONFIG, our defaults for what the user left unset
-// (--step-length 0.1, --step-method.ballistic true, --seed 42), then the user's args.
+// (--step-length 0.1, --step-method.ballistic true, --seed 42), the traffic outputs
+// (--tripinfo-output DIR/tripinfo.xml --tripinfo-output.write-unfinished true
+// --device.emissions.probability 1) when asked, then the user's args (which win).
 // Throws std::invalid_argument naming the file when the config cannot be read.
 std::vector<std::string> sumo_command_line(const SumoSessionOptions& options);
 
