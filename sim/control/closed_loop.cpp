@@ -114,10 +114,9 @@ inlane::RunSummary run_closed_loop(const ClosedLoopOptions& options) {
     inlane::RunSummary summary = drive(options, session, controller);
     if (!traffic) return summary;
     session.close();  // SUMO writes tripinfo.xml when it closes
-    if (const std::string error = add_trip_outputs(options.controller.out_dir); !error.empty()) {
-      summary.complete = false;
-      summary.reason = error;
-    }
+    const TrafficRunStatus status = add_trip_outputs(options.controller.out_dir);  // summary.json says it all now
+    summary.complete = status.complete;
+    summary.reason = status.reason;
     return summary;
   } catch (const std::exception& e) {  // SUMO did not start, or the output folder is unusable
     return failed_run_summary(options.controller, e.what());

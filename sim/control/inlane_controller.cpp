@@ -160,7 +160,7 @@ class Controller::Impl {
     const sim::RunClock run_clock = clock();
     for (auto& vehicle : vehicles_) parts.push_back(vehicle->write_outputs(run_clock));
     if (selection_.fleet() && !out_dir_.empty()) write_fleet_outputs(parts, run_clock);
-    if (traffic_) traffic_->write(out_dir_);
+    if (traffic_) traffic_->write(out_dir_, complete_driving, reason);
     final_ = combine(parts);
     finished_ = true;
     return final_;

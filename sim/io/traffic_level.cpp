@@ -113,9 +113,13 @@ nlohmann::json traffic_comfort_json(const std::vector<TrafficVehicleRow>& rows, 
 }
 
 void write_traffic_outputs(const std::string& dir, const std::vector<TrafficVehicleRow>& rows,
-                           const TrafficCounts& counts, double ac_limit_mps2) {
+                           const TrafficCounts& counts, double ac_limit_mps2, bool complete, const std::string& reason) {
   write_file_atomically(dir + "/traffic.csv", traffic_csv(rows));
   nlohmann::json summary = read_json(dir + "/summary.json");
+  if (summary.value("vehicles", 0) == 0) {  // the traffic alone: its own end decides
+    summary["complete"] = complete;
+    summary["reason"] = complete ? "no vehicle controlled: the traffic alone (" + reason + ")" : reason;
+  }
   summary["traffic"] = traffic_comfort_json(rows, counts, ac_limit_mps2);
   write_file_atomically(dir + "/summary.json", summary.dump(2) + "\n");
 }
@@ -158,7 +162,7 @@ std::string with_time_loss(const std::string& text, const std::vector<TripInfo>&
   return out.str();
 }
 
-std::string add_trip_outputs(const std::string& dir) {
+TrafficRunStatus add_trip_outputs(const std::string& dir) {
   try {
     const std::vector<TripInfo> trips = read_tripinfo(dir + "/tripinfo.xml");
     const std::string vehicles_path = dir + "/vehicles.csv";
@@ -176,7 +180,8 @@ std::string add_trip_outputs(const std::string& dir) {
     summary["traffic"]["trips"] = trips_json(trips, controlled, sim_time_s);
     write_file_atomically(vehicles_path, with_time_loss(vehicles_text, trips));
     write_file_atomically(dir + "/summary.json", summary.dump(2) + "\n");
-    return {};
+    const auto reason = summary.find("reason");
+    return {summary.value("complete", false), reason != summary.end() && reason->is_string() ? reason->get<std::string>() : ""};
   } catch (const std::exception& e) {
     const std::string reason = std::string("traffic level: ") + e.what();
     try {  // the run's summary must not pass for complete without its traffic level
@@ -187,7 +192,7 @@ std::string add_trip_outputs(const std::string& dir) {
     } catch (const std::exception&) {
       // no readable summary.json: the run's own reason stands
     }
-    return reason;
+    return {false, reason};
   }
 }
 

@@ -26,9 +26,12 @@ struct TrafficCounts {
 nlohmann::json traffic_comfort_json(const std::vector<TrafficVehicleRow>& rows, const TrafficCounts& counts,
                                     double ac_limit_mps2);
 // Writes DIR/traffic.csv and puts traffic_comfort_json into DIR/summary.json["traffic"]
-// (a summary.json the fleet outputs wrote just before). Throws std::runtime_error.
+// (a summary.json the fleet outputs wrote just before). With no controlled vehicle (the
+// traffic alone) the run is complete when it ended so (`complete`, `reason`: how the
+// run ended). Throws std::runtime_error.
 void write_traffic_outputs(const std::string& dir, const std::vector<TrafficVehicleRow>& rows,
-                           const TrafficCounts& counts, double ac_limit_mps2);
+                           const TrafficCounts& counts, double ac_limit_mps2, bool complete = true,
+                           const std::string& reason = "");
 
 // {"controlled": {...}, "sumo_driven": {...}, "all": {...}, "throughput": {...}}:
 // mean / p50 / p95 of duration, time loss and waiting time over every trip SUMO wrote
@@ -40,8 +43,12 @@ nlohmann::json trips_json(const std::vector<TripInfo>& trips, const std::set<std
 std::string with_time_loss(const std::string& vehicles_csv_text, const std::vector<TripInfo>& trips);
 
 // After SUMO closed: reads DIR/tripinfo.xml, adds trips_json to DIR/summary.json's
-// "traffic" and time_loss to DIR/vehicles.csv. Returns an error (one line) or "";
-// on an error summary.json is marked incomplete with it.
-std::string add_trip_outputs(const std::string& dir);
+// "traffic" and time_loss to DIR/vehicles.csv. Returns the run's status as summary.json
+// then says it; on an error summary.json is marked incomplete with it.
+struct TrafficRunStatus {
+  bool complete = false;
+  std::string reason;  // one line
+};
+TrafficRunStatus add_trip_outputs(const std::string& dir);
 
 }  // namespace inlane::sim

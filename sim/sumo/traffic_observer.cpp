@@ -29,8 +29,9 @@ struct OnLane {
 TrafficObserver::TrafficObserver(double ac_limit_mps2, double step_s)
     : ac_limit_mps2_(ac_limit_mps2), table_(ac_limit_mps2, step_s) {}
 
-void TrafficObserver::write(const std::string& dir) const {
-  write_traffic_outputs(dir, table_.rows(), {collisions(), controlled_collisions(), emission_classes_}, ac_limit_mps2_);
+void TrafficObserver::write(const std::string& dir, bool complete, const std::string& reason) const {
+  write_traffic_outputs(dir, table_.rows(), {collisions(), controlled_collisions(), emission_classes_}, ac_limit_mps2_,
+                        complete, reason);
 }
 
 const TrafficObserver::LaneShape& TrafficObserver::lane(const std::string& lane_id) {

@@ -30,8 +30,9 @@ class TrafficObserver {
   int collisions() const { return static_cast<int>(collision_pairs_.size()); }
   // Those with a controlled vehicle on either side.
   int controlled_collisions() const;
-  // DIR/traffic.csv and DIR/summary.json's "traffic" (sim/io/traffic_level.hpp).
-  void write(const std::string& dir) const;
+  // DIR/traffic.csv and DIR/summary.json's "traffic" (sim/io/traffic_level.hpp);
+  // complete / reason: how the run ended (what a run with no controlled vehicle reports).
+  void write(const std::string& dir, bool complete, const std::string& reason) const;
   // vType -> SUMO's emission class of it (the HBEFA class tripinfo's emissions use).
   const std::map<std::string, std::string>& emission_classes() const { return emission_classes_; }
 

@@ -9,8 +9,15 @@ add_test(NAME fleet_listed_ids
 set_tests_properties(fleet_listed_ids PROPERTIES LABELS "smoke;fleet" TIMEOUT 300 PASS_REGULAR_EXPRESSION "fleet ok")
 add_test(NAME fleet_penetration_scurve
          COMMAND ${CMAKE_COMMAND} -E env SUMO_HOME=/usr/share/sumo
-                 sh -c "$<TARGET_FILE:inlane> sim --config ${PROJECT_SOURCE_DIR}/routes/scurve-traffic.sumocfg --ego '' --penetration 0.1 --end 30 --out ${CMAKE_BINARY_DIR}/smoke/fleet-share -- --seed 42 --no-warnings true >/dev/null && /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/check_fleet.py ${CMAKE_BINARY_DIR}/smoke/fleet-share 3 --skip-ac")
+                 sh -c "$<TARGET_FILE:inlane> sim --config ${PROJECT_SOURCE_DIR}/routes/scurve-traffic.sumocfg --ego '' --penetration 0.1 --end 30 --out ${CMAKE_BINARY_DIR}/smoke/fleet-share -- --seed 42 --no-warnings true >/dev/null && /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/check_traffic.py ${CMAKE_BINARY_DIR}/smoke/fleet-share 30 && /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/check_fleet.py ${CMAKE_BINARY_DIR}/smoke/fleet-share 3 --skip-ac")
 set_tests_properties(fleet_penetration_scurve PROPERTIES LABELS "smoke;fleet" TIMEOUT 300 PASS_REGULAR_EXPRESSION "fleet ok")
+# The share's run also checks its traffic level (check_traffic.py, before check_fleet.py so
+# that its failure leaves no "fleet ok"): traffic.csv agreeing with vehicles.csv, both
+# groups in summary.json. And a study's baseline: nobody controlled, the traffic alone.
+add_test(NAME fleet_traffic_alone
+         COMMAND ${CMAKE_COMMAND} -E env SUMO_HOME=/usr/share/sumo
+                 sh -c "$<TARGET_FILE:inlane> sim --config ${PROJECT_SOURCE_DIR}/routes/scurve-traffic.sumocfg --ego '' --penetration 0 --end 20 --out ${CMAKE_BINARY_DIR}/smoke/fleet-alone -- --seed 42 --no-warnings true >/dev/null && /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/check_traffic.py ${CMAKE_BINARY_DIR}/smoke/fleet-alone 20 --alone")
+set_tests_properties(fleet_traffic_alone PROPERTIES LABELS "smoke;fleet" TIMEOUT 300 PASS_REGULAR_EXPRESSION "traffic ok")
 
 # `inlane sim --seed N` (the penetration draw's seed) is SUMO's seed too unless SUMO's
 # own arguments set one: the same run as `-- --seed N` (town: random traffic).
