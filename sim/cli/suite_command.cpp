@@ -11,6 +11,8 @@
 #include "sim/io/atomic_file.hpp"
 #include "sim/cli/commands.hpp"
 #include "sim/cli/option_lists.hpp"
+#include "sim/io/number_text.hpp"
+#include "sim/suite/penetration_study.hpp"
 #include "sim/suite/suite.hpp"
 #include "sim/suite/suite_report.hpp"
 
@@ -24,7 +26,7 @@ namespace po = boost::program_options;
 
 int suite_command(int argc, char** argv) {
   std::string scenarios, presets = "comfort,sport", out, routes_dir = std::string(INLANE_SOURCE_DIR) + "/routes";
-  std::string planner_options;
+  std::string planner_options, penetrations;
   sim::SuiteOptions options;
   options.jobs = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   po::options_description desc(
@@ -49,7 +51,12 @@ int suite_command(int argc, char** argv) {
        "extra `inlane sim` options for every planner run, space-separated, e.g. "
        "--planner-options=\"--replan-budget 20 --replan-iterations 0\" (not checked here: "
        "a bad one fails every planner run, its sim.log says why)")
-      ("no-plots", "skip tools/report.py");
+      ("penetration", po::value(&penetrations),
+       "the penetration study instead: shares of planner-driven vehicles, comma-separated "
+       "(e.g. 0,0.1,0.25,0.5,1), each scenario once per share with the first preset; writes "
+       "DIR/<scenario>/p-<P>/, DIR/penetration.csv, DIR/report.md, DIR/plots/<scenario>_penetration.png")
+      ("resume", "keep the runs whose summary.json is already complete (a long study continued)")
+      ("no-plots", "skip tools/report.py (tools/penetration_report.py for a study)");
   po::variables_map vm;
   try {
     po::store(po::parse_command_line(argc, argv, desc), vm);
@@ -74,6 +81,21 @@ int suite_command(int argc, char** argv) {
     std::cerr << "inlane suite: --jobs: expected a number of runs at once >= 1, got " << options.jobs << '\n';
     return 2;
   }
+  for (const std::string& share : split_list(penetrations)) {
+    std::size_t used = 0;
+    double value = -1.0;
+    try {
+      value = std::stod(share, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != share.size() || !(value >= 0.0 && value <= 1.0)) {
+      std::cerr << "inlane suite: --penetration: expected shares in [0, 1] separated by commas, got '" << share << "'\n";
+      return 2;
+    }
+    options.penetrations.push_back(value);
+  }
+  options.resume = vm.count("resume") > 0;
   options.scenarios = split_list(scenarios);
   options.presets = split_list(presets);
   {
@@ -83,7 +105,8 @@ int suite_command(int argc, char** argv) {
   options.out_dir = fs::absolute(out);
   options.routes_dir = fs::absolute(routes_dir);
   options.inlane_exe = fs::read_symlink("/proc/self/exe");
-  const fs::path script = fs::path(INLANE_SOURCE_DIR) / "tools" / "report.py";
+  const bool study = !options.penetrations.empty();
+  const fs::path script = fs::path(INLANE_SOURCE_DIR) / "tools" / (study ? "penetration_report.py" : "report.py");
   if (!vm.count("no-plots") && fs::exists(script)) options.report_script = script;
   try {
     sim::validate_suite_options(options);
@@ -105,22 +128,29 @@ int suite_command(int argc, char** argv) {
     std::cerr << "inlane suite: " << e.what() << '\n';
     return 2;
   }
-  std::vector<sim::SuiteRow> rows;
-  for (const auto& run : runs) rows.push_back(sim::read_suite_row(run, options.out_dir));
-
   std::string command = "inlane";
   for (int i = 0; i < argc; ++i) command += std::string(" ") + argv[i];
   auto context = sim::describe_environment(INLANE_SOURCE_DIR, command);
   context.jobs = runs.empty() ? options.jobs : runs.front().jobs;
-  sim::write_file_atomically(options.out_dir / "summary.csv", sim::summary_csv(rows));
-  sim::write_file_atomically(options.out_dir / "report.md", sim::report_markdown(rows, context));
+  int failed = 0;
+  if (study) {
+    std::vector<sim::PenetrationRow> rows;
+    for (const auto& run : runs) rows.push_back(sim::read_penetration_row(run, options.out_dir));
+    for (const auto& row : rows) failed += row.complete ? 0 : 1;
+    sim::write_file_atomically(options.out_dir / "penetration.csv", sim::penetration_csv(rows));
+    sim::write_file_atomically(options.out_dir / "report.md", sim::penetration_markdown(rows, context));
+  } else {
+    std::vector<sim::SuiteRow> rows;
+    for (const auto& run : runs) rows.push_back(sim::read_suite_row(run, options.out_dir));
+    for (const auto& row : rows) failed += row.complete ? 0 : 1;
+    sim::write_file_atomically(options.out_dir / "summary.csv", sim::summary_csv(rows));
+    sim::write_file_atomically(options.out_dir / "report.md", sim::report_markdown(rows, context));
+  }
 
   if (!options.report_script.empty())
     for (const auto& log : sim::draw_report_plots(options, runs))
       std::cerr << "inlane suite: plotting failed, see " << log.string() << '\n';
 
-  int failed = 0;
-  for (const auto& row : rows) failed += row.complete ? 0 : 1;
   std::cerr << "inlane suite: " << runs.size() - failed << " of " << runs.size() << " runs complete; report: "
             << (options.out_dir / "report.md").string() << '\n';
   return failed == 0 ? 0 : 3;

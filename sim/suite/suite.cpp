@@ -6,8 +6,14 @@
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <sstream>
 #include <stdexcept>
 
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+
+#include "sim/suite/penetration_study.hpp"
 #include "sim/suite/process_pool.hpp"
 #include "sim/suite/suite_progress.hpp"
 
@@ -17,6 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::vector<SuiteRun> plan_runs(const SuiteOptions& options, const std::vector<std::string>& scenarios) {
+  if (!options.penetrations.empty()) return plan_penetration_runs(options, scenarios);
   std::vector<SuiteRun> runs;
   for (const auto& scenario : scenarios) {
     auto add = [&](const std::string& controller, const std::string& preset) {
@@ -38,10 +45,30 @@ std::vector<std::string> sim_arguments(const SuiteOptions& options, const SuiteR
                                    "--config", (options.routes_dir / (run.scenario + ".sumocfg")).string(),
                                    "--controller", run.controller, "--out", run.dir.string()};
   if (!run.preset.empty()) args.insert(args.end(), {"--preset", run.preset});
+  if (run.penetration >= 0.0) {
+    std::ostringstream share;
+    share << run.penetration;
+    args.insert(args.end(), {"--ego", "", "--penetration", share.str()});
+  }
   if (options.end_s > 0) args.insert(args.end(), {"--end", std::to_string(options.end_s)});
   if (run.controller == "planner") args.insert(args.end(), options.planner_args.begin(), options.planner_args.end());
   args.insert(args.end(), {"--", "--seed", std::to_string(options.seed)});
   return args;
+}
+
+// --resume: a run whose summary.json says complete is kept (its wall time from it).
+bool already_complete(const SuiteRun& run, double& wall_s) {
+  std::ifstream in(run.dir / "summary.json");
+  if (!in) return false;
+  try {
+    const nlohmann::json summary = nlohmann::json::parse(in);
+    if (!summary.value("complete", false)) return false;
+    if (run.penetration >= 0.0 && !summary.contains("traffic")) return false;
+    wall_s = summary.value("wall_s", 0.0);
+    return true;
+  } catch (const nlohmann::json::exception&) {
+    return false;
+  }
 }
 
 // The last non-empty line a failed run printed: usually its one-line reason.
@@ -83,6 +110,8 @@ void validate_suite_options(const SuiteOptions& options) {
   if (!(options.end_s >= 0 && std::isfinite(options.end_s))) throw std::invalid_argument("--end: expected seconds >= 0");
   if (!(options.run_timeout_s > 0)) throw std::invalid_argument("--run-timeout: expected seconds > 0");
   if (options.jobs < 1) throw std::invalid_argument("--jobs: expected a number of runs at once >= 1");
+  for (const double share : options.penetrations)
+    if (!(share >= 0.0 && share <= 1.0)) throw std::invalid_argument("--penetration: expected shares in [0, 1]");
 }
 
 std::vector<SuiteRun> run_suite(const SuiteOptions& options) {
@@ -91,17 +120,27 @@ std::vector<SuiteRun> run_suite(const SuiteOptions& options) {
   if (scenarios.empty()) throw std::invalid_argument("--routes-dir: no .sumocfg in " + options.routes_dir.string());
   auto runs = plan_runs(options, scenarios);
   std::vector<ProcessJob> jobs;
-  for (auto& run : runs) {
+  std::vector<std::size_t> job_run;  // jobs[k] runs runs[job_run[k]]
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    auto& run = runs[i];
+    if (options.resume && already_complete(run, run.wall_s)) {
+      run.resumed = true;
+      run.exit_code = 0;
+      std::cerr << "suite: keeping " << run.scenario << " " << run.label() << " (complete, --resume)\n";
+      continue;
+    }
     fs::create_directories(run.dir);
     jobs.push_back({sim_arguments(options, run), run.dir / "sim.log", options.run_timeout_s});
+    job_run.push_back(i);
   }
-  const int parallel = static_cast<int>(std::min<std::size_t>(options.jobs, std::max<std::size_t>(runs.size(), 1)));
-  SuiteProgress progress(std::cerr, isatty(STDERR_FILENO) != 0, runs.size(), parallel);
-  auto label = [&](std::size_t i) { return runs[i].scenario + " " + runs[i].label(); };
+  const int parallel = static_cast<int>(std::min<std::size_t>(options.jobs, std::max<std::size_t>(jobs.size(), 1)));
+  for (auto& run : runs) run.jobs = parallel;
+  SuiteProgress progress(std::cerr, isatty(STDERR_FILENO) != 0, jobs.size(), parallel);
+  auto label = [&](std::size_t k) { return runs[job_run[k]].scenario + " " + runs[job_run[k]].label(); };
   run_processes(
-      jobs, parallel, [&](std::size_t i) { progress.started(label(i)); },
-      [&](std::size_t i, const ProcessOutcome& outcome) {
-        auto& run = runs[i];
+      jobs, parallel, [&](std::size_t k) { progress.started(label(k)); },
+      [&](std::size_t k, const ProcessOutcome& outcome) {
+        auto& run = runs[job_run[k]];
         run.exit_code = outcome.exit_code;
         run.timed_out = outcome.timed_out;
         run.wall_s = outcome.wall_s;
@@ -110,7 +149,7 @@ std::vector<SuiteRun> run_suite(const SuiteOptions& options) {
           run.failure = "killed after " + std::to_string(static_cast<int>(options.run_timeout_s)) + " s";
         else if (run.exit_code != 0)
           run.failure = "exit " + std::to_string(run.exit_code) + ": " + last_line(run.dir / "sim.log");
-        progress.finished(label(i), run.wall_s, run.failure);
+        progress.finished(label(k), run.wall_s, run.failure);
       });
   progress.close();
   return runs;

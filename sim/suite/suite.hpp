@@ -20,20 +20,33 @@ struct SuiteOptions {
   int jobs = 1;                        // runs at once (they share the cores: timings with it)
   // Extra `inlane sim` options for every planner run (e.g. --replan-budget 20).
   std::vector<std::string> planner_args;
+  // Non-empty: the penetration study instead (sim/suite/penetration_study.hpp): each
+  // scenario once per share, a fleet of planner-driven vehicles (the first preset).
+  std::vector<double> penetrations;
+  // Keep the runs whose summary.json is already complete (a long study continued).
+  bool resume = false;
 };
+
+// "0.25" -> "p-0.25": a penetration run's folder.
+std::string penetration_label(double share);
 
 // One run of the suite, as planned and as it ended.
 struct SuiteRun {
   std::string scenario;
   std::string controller;  // planner | sumo
   std::string preset;      // empty for sumo
-  std::string label() const { return preset.empty() ? controller : controller + "-" + preset; }
+  double penetration = -1.0;  // the share of a penetration study's run; < 0: not one
+  std::string label() const {
+    if (penetration >= 0.0) return penetration_label(penetration);
+    return preset.empty() ? controller : controller + "-" + preset;
+  }
   std::filesystem::path dir;
   int exit_code = -1;
   bool timed_out = false;
   double wall_s = 0.0;
   int jobs = 1;            // runs the suite had going at once (its timings depend on it)
   std::string failure;     // empty when the run completed
+  bool resumed = false;    // kept from an earlier suite (--resume), not run again
 };
 
 // Scenario names found in routes_dir (every *.sumocfg, sorted).
