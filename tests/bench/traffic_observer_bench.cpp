@@ -45,6 +45,24 @@ void BM_TrafficObserverStep(benchmark::State& state) {
       benchmark::Counter(vehicles, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   session.close();
 }
+// SUMO's own step at the same point, for scale.
+void BM_SumoStepAlone(benchmark::State& state) {
+  using namespace inlane::sim;
+  const fs::path config = fs::path(INLANE_SOURCE_DIR) / "routes" / "a10kw.sumocfg";
+  if (!fs::exists(fs::path(INLANE_SOURCE_DIR) / "routes" / "generated" / "a10kw.traffic.rou.xml")) {
+    state.SkipWithError("no a10kw scenario (cmake --build build makes routes/generated/)");
+    return;
+  }
+  SumoSessionOptions options;
+  options.config_path = config.string();
+  options.sumo_args = {"--seed", "42", "--no-warnings", "true", "--end", "3600"};
+  SumoSession session(options);
+  while (session.time_s() < static_cast<double>(state.range(0))) session.step();
+  for (auto _ : state) session.step();
+  session.close();
+}
+BENCHMARK(BM_SumoStepAlone)->Arg(200)->Unit(benchmark::kMillisecond)->Iterations(300)->UseRealTime();
+
 // Warm-up 200 s: ~1200 vehicles have entered a10kw, several hundred drive at once.
 BENCHMARK(BM_TrafficObserverStep)->Arg(200)->Unit(benchmark::kMillisecond)->Iterations(300)->UseRealTime();
 
