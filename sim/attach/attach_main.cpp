@@ -68,6 +68,9 @@ int main(int argc, char** argv) {
     std::cout << desc << '\n';
     return 0;
   }
+  // Over TraCI every vehicle's read is a round trip, and the SUMO we attach to writes no
+  // tripinfo for us: the traffic level is inlane sim's unless asked for.
+  if (vm["traffic"].defaulted()) cli.run.observe_traffic = false;
   if (!vm.count("port") || options.port <= 0 || options.port > 65535)
     return usage_error("--port: expected SUMO's --remote-port, 1 to 65535");
   if (vm.count("end") && !(std::isfinite(options.end_s) && options.end_s >= 0.0))
