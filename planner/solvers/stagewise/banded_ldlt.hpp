@@ -1,8 +1,10 @@
 #pragma once
 // LDL^T of a symmetric banded matrix without pivoting (for quasi-definite KKT systems,
 // which have such a factorisation in any order). Storage is the lower band, row by row:
-// entry (i, j), i - b <= j <= i, at i * (b + 1) + (j - i + b). Cost O(N b^2); all storage
-// is allocated at construction.
+// entry (i, j), i - b <= j <= i, at i * (b + 1) + (j - i + b). Within the band only the
+// envelope is touched: row i from its first nonzero column first(i) on (the factor has
+// the matrix's envelope, so the zeros before first(i) stay zeros). Cost O(sum of the
+// squared row widths) <= O(N b^2); all storage is allocated at construction.
 #include <vector>
 
 namespace inlane {
@@ -16,7 +18,11 @@ struct Inertia {
 
 class BandedLdlt {
  public:
+  // The whole band: first(i) = max(0, i - b).
   BandedLdlt(int size, int half_bandwidth);
+  // first_column: per row, its first column that may be nonzero (i - b <= first(i) <= i);
+  // add() must keep to it.
+  BandedLdlt(int size, int half_bandwidth, std::vector<int> first_column);
 
   int size() const { return n_; }
   int half_bandwidth() const { return b_; }
@@ -36,6 +42,7 @@ class BandedLdlt {
   int index(int i, int j) const { return i >= j ? i * (b_ + 1) + (j - i + b_) : j * (b_ + 1) + (i - j + b_); }
 
   int n_, b_;
+  std::vector<int> first_;    // first column of each row's envelope
   std::vector<double> a_;     // assembled matrix (lower band)
   std::vector<double> l_;     // unit lower factor (lower band; diagonal unused)
   std::vector<double> d_;     // pivots

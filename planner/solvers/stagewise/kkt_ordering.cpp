@@ -35,9 +35,16 @@ std::vector<char> leading_rows(const NlpProblem& problem, const std::vector<int>
   return leading;
 }
 
-int bandwidth(const NlpProblem& problem, const KktOrdering& order, const std::vector<char>& fixed) {
+// The half-bandwidth, and each row's first column (order.first_column) on the way.
+int bandwidth(const NlpProblem& problem, KktOrdering& order, const std::vector<char>& fixed) {
   int b = 0;
-  const auto widen = [&b](int p, int q) { b = std::max(b, std::abs(p - q)); };
+  std::vector<int>& first = order.first_column;
+  first.resize(order.size);
+  for (int p = 0; p < order.size; ++p) first[p] = p;
+  const auto widen = [&b, &first](int p, int q) {
+    b = std::max(b, std::abs(p - q));
+    first[std::max(p, q)] = std::min(first[std::max(p, q)], std::min(p, q));
+  };
   const SparsityPattern& hes = problem.hessian_pattern();
   for (int k = 0; k < hes.nonzeros(); ++k)
     if (!fixed[hes.rows[k]] && !fixed[hes.cols[k]])

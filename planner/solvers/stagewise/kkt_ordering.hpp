@@ -15,6 +15,9 @@ struct KktOrdering {
   std::vector<int> row_position;       // per constraint row; -1 for rows left out
   int size = 0;
   int half_bandwidth = 0;
+  // Per position, the first column of its row's nonzeros in the lower triangle (the
+  // matrix's envelope, which its LDL^T factor keeps: banded_ldlt.hpp).
+  std::vector<int> first_column;
 };
 
 // variable_stage: one stage index (>= 0) per variable; fixed: per variable, whether its

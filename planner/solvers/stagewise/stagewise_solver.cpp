@@ -58,7 +58,7 @@ StagewiseWork::StagewiseWork(const NlpProblem& problem, const std::vector<int>& 
   std::vector<char> in_kkt(m, 0);
   for (int r = 0; r < m; ++r) in_kkt[r] = is_eq[r] || ineq_of[r] >= 0;
   order = order_kkt(nlp, variable_stage, fixed, in_kkt, set.max_half_bandwidth);
-  kkt = BandedLdlt(order.size, order.half_bandwidth);
+  kkt = BandedLdlt(order.size, order.half_bandwidth, order.first_column);
   it.resize(n, ni, m), d.resize(n, ni, m), d_saved.resize(n, ni, m);
   watchdog.start.resize(n, ni, m), watchdog.direction.resize(n, ni, m), best.resize(n, ni, m);
   c_resid.assign(m, 0.0);
