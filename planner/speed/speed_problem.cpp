@@ -26,6 +26,7 @@ SpeedProblem::SpeedProblem(SpeedProblemDefinition definition) : def_(std::move(d
   const auto sized = [n](const std::vector<double>& v) { return v.empty() || static_cast<int>(v.size()) == n; };
   if (!sized(def_.s_min) || !sized(def_.s_max)) throw std::invalid_argument("speed problem: s_min/s_max need num_points entries");
   layout_.n = n;
+  curvature_ = std::make_unique<GridCurvature>(def_.curvature, n);
 
   std::vector<int> free_points;
   for (int i = 1; i < n; ++i) free_points.push_back(i);
@@ -41,7 +42,7 @@ SpeedProblem::SpeedProblem(SpeedProblemDefinition definition) : def_(std::move(d
   sets_.push_back(std::make_unique<JerkRateConstraints>(layout_, def_.dt_s, def_.limits.jerk_min_mps3, def_.limits.jerk_max_mps3));
   sets_.push_back(std::make_unique<ProgressConstraints>(layout_));
   const double ac_bound = std::max(0.0, def_.limits.ac_max_mps2 - def_.ac_margin_mps2);
-  sets_.push_back(std::make_unique<CentripetalConstraints>(layout_, def_.curvature, ac_bound, free_points,
+  sets_.push_back(std::make_unique<CentripetalConstraints>(layout_, *curvature_, ac_bound, free_points,
                                                            take_slacks(static_cast<int>(free_points.size()))));
   if (def_.limit_envelope)
     sets_.push_back(std::make_unique<EnvelopeConstraints>("speed_limit", layout_, *def_.limit_envelope, free_points,
@@ -73,7 +74,7 @@ SpeedProblem::SpeedProblem(SpeedProblemDefinition definition) : def_(std::move(d
   const SpeedWeights& w = def_.weights;
   if (w.accel > 0.0) costs_.push_back(std::make_unique<AccelerationCost>(layout_, w.accel));
   if (w.jerk > 0.0) costs_.push_back(std::make_unique<JerkCost>(layout_, w.jerk, def_.dt_s));
-  if (w.centripetal > 0.0) costs_.push_back(std::make_unique<CentripetalCost>(layout_, def_.curvature, w.centripetal));
+  if (w.centripetal > 0.0) costs_.push_back(std::make_unique<CentripetalCost>(layout_, *curvature_, w.centripetal));
   if (w.ref_speed > 0.0) costs_.push_back(std::make_unique<ReferenceSpeedCost>(layout_, w.ref_speed, def_.v_ref_mps));
   costs_.push_back(std::make_unique<TerminalCost>(layout_, def_.terminal));
   if (slack_count() > 0) costs_.push_back(std::make_unique<SlackPenalty>(slack_begin(), slack_count(), def_.slack_weight));

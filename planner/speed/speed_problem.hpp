@@ -13,6 +13,7 @@
 #include "planner/solvers/nlp.hpp"
 #include "planner/speed/plan_result.hpp"
 #include "planner/speed/speed_envelope.hpp"
+#include "planner/speed/speed_grid_curvature.hpp"
 #include "planner/speed/speed_limits.hpp"
 #include "planner/speed/speed_presets.hpp"
 #include "planner/speed/speed_problem_costs.hpp"
@@ -87,6 +88,7 @@ class SpeedProblem : public NlpProblem {
  private:
   SpeedProblemDefinition def_;
   SpeedLayout layout_;
+  std::unique_ptr<GridCurvature> curvature_;  // before the pieces that refer to it
   int num_variables_ = 0;
   int num_constraints_ = 0;
   std::vector<std::unique_ptr<SpeedConstraintSet>> sets_;

@@ -4,10 +4,10 @@
 
 namespace inlane {
 
-CentripetalConstraints::CentripetalConstraints(SpeedLayout layout, CurvatureFunction curvature,
+CentripetalConstraints::CentripetalConstraints(SpeedLayout layout, const GridCurvature& curvature,
                                                double ac_max_mps2, std::vector<int> points,
                                                int slack_begin)
-    : layout_(layout), curvature_(std::move(curvature)), ac_max_(ac_max_mps2), points_(std::move(points)) {
+    : layout_(layout), curvature_(curvature), ac_max_(ac_max_mps2), points_(std::move(points)) {
   build_rows(slack_begin);
 }
 
@@ -19,7 +19,7 @@ void CentripetalConstraints::logical_bounds(int, double& lower, double& upper) c
 double CentripetalConstraints::logical_value(const double* x, int k) const {
   const int i = points_[k];
   const double v = x[layout_.v(i)];
-  return v * v * curvature_(x[layout_.s(i)]).kappa;
+  return v * v * curvature_.at(i, x[layout_.s(i)]).kappa;
 }
 
 void CentripetalConstraints::logical_columns(int k, std::vector<int>& cols) const {
@@ -30,7 +30,7 @@ void CentripetalConstraints::logical_columns(int k, std::vector<int>& cols) cons
 void CentripetalConstraints::logical_gradient(const double* x, int k, double* values) const {
   const int i = points_[k];
   const double v = x[layout_.v(i)];
-  const CurvatureJet c = curvature_(x[layout_.s(i)]);
+  const CurvatureJet c = curvature_.at(i, x[layout_.s(i)]);
   values[0] = v * v * c.dkappa;   // d/ds
   values[1] = 2.0 * v * c.kappa;  // d/dv
 }
@@ -45,7 +45,7 @@ void CentripetalConstraints::logical_hessian_structure(int k, Triplets& out) con
 void CentripetalConstraints::logical_hessian_values(const double* x, int k, double weight, double* values) const {
   const int i = points_[k];
   const double v = x[layout_.v(i)];
-  const CurvatureJet c = curvature_(x[layout_.s(i)]);
+  const CurvatureJet c = curvature_.at(i, x[layout_.s(i)]);
   values[0] = weight * v * v * c.d2kappa;
   values[1] = weight * 2.0 * v * c.dkappa;
   values[2] = weight * 2.0 * c.kappa;

@@ -4,7 +4,7 @@
 // differentiable in s (exact first and second derivatives through kappa', kappa'').
 #include <vector>
 
-#include "planner/speed/speed_envelope.hpp"
+#include "planner/speed/speed_grid_curvature.hpp"
 #include "planner/speed/speed_problem_soft_rows.hpp"
 
 namespace inlane {
@@ -12,7 +12,8 @@ namespace inlane {
 class CentripetalConstraints : public SoftenableConstraintSet {
  public:
   // points: grid indices constrained (the fixed initial point is left out by callers).
-  CentripetalConstraints(SpeedLayout layout, CurvatureFunction curvature, double ac_max_mps2,
+  // curvature: the problem's, outliving this set.
+  CentripetalConstraints(SpeedLayout layout, const GridCurvature& curvature, double ac_max_mps2,
                          std::vector<int> points, int slack_begin = -1);
   const char* name() const override { return "centripetal"; }
 
@@ -27,7 +28,7 @@ class CentripetalConstraints : public SoftenableConstraintSet {
 
  private:
   SpeedLayout layout_;
-  CurvatureFunction curvature_;
+  const GridCurvature& curvature_;
   double ac_max_;
   std::vector<int> points_;
 };

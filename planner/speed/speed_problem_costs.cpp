@@ -55,7 +55,7 @@ double CentripetalCost::value(const double* x) const {
   double sum = 0.0;
   for (int i = 0; i < layout_.n; ++i) {
     const double v = x[layout_.v(i)];
-    const double ac = v * v * curvature_(x[layout_.s(i)]).kappa;
+    const double ac = v * v * curvature_.at(i, x[layout_.s(i)]).kappa;
     sum += ac * ac;
   }
   return w_ * sum;
@@ -65,7 +65,7 @@ double CentripetalCost::value(const double* x) const {
 void CentripetalCost::add_gradient(const double* x, double* g) const {
   for (int i = 0; i < layout_.n; ++i) {
     const double v = x[layout_.v(i)];
-    const CurvatureJet c = curvature_(x[layout_.s(i)]);
+    const CurvatureJet c = curvature_.at(i, x[layout_.s(i)]);
     const double v2 = v * v;
     g[layout_.s(i)] += w_ * 2.0 * v2 * v2 * c.kappa * c.dkappa;
     g[layout_.v(i)] += w_ * 4.0 * v2 * v * c.kappa * c.kappa;
@@ -84,7 +84,7 @@ void CentripetalCost::hessian_values(const double* x, double sigma, double* valu
   const double w = w_ * sigma;
   for (int i = 0; i < layout_.n; ++i) {
     const double v = x[layout_.v(i)];
-    const CurvatureJet c = curvature_(x[layout_.s(i)]);
+    const CurvatureJet c = curvature_.at(i, x[layout_.s(i)]);
     const double v2 = v * v;
     values[3 * i] = w * 2.0 * v2 * v2 * (c.dkappa * c.dkappa + c.kappa * c.d2kappa);
     values[3 * i + 1] = w * 8.0 * v2 * v * c.kappa * c.dkappa;

@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "planner/speed/speed_envelope.hpp"
+#include "planner/speed/speed_grid_curvature.hpp"
 #include "planner/speed/speed_problem_piece.hpp"
 
 namespace inlane {
@@ -41,8 +42,9 @@ class JerkCost : public SpeedCostTerm {
 // w * sum_i (v_i^2 kappa(s_i))^2
 class CentripetalCost : public SpeedCostTerm {
  public:
-  CentripetalCost(SpeedLayout layout, CurvatureFunction curvature, double weight)
-      : layout_(layout), curvature_(std::move(curvature)), w_(weight) {}
+  // curvature: the problem's, outliving this term.
+  CentripetalCost(SpeedLayout layout, const GridCurvature& curvature, double weight)
+      : layout_(layout), curvature_(curvature), w_(weight) {}
   const char* name() const override { return "centripetal"; }
   double value(const double* x) const override;
   void add_gradient(const double* x, double* gradient) const override;
@@ -51,7 +53,7 @@ class CentripetalCost : public SpeedCostTerm {
 
  private:
   SpeedLayout layout_;
-  CurvatureFunction curvature_;
+  const GridCurvature& curvature_;
   double w_;
 };
 

@@ -157,17 +157,19 @@ TEST(SpeedProblemTest, EveryPieceAloneMatchesFiniteDifferences) {
   for (int i = 0; i < kPoints; ++i) hi[i] = 5.0 + i;
   lo[3] = 1.0;
 
+  const GridCurvature wavy_at_points(wavy, kPoints);  // the pieces' curvature, as SpeedProblem's
   std::vector<std::pair<const char*, std::unique_ptr<SpeedConstraintSet>>> sets;
   sets.emplace_back("continuity", std::make_unique<ContinuityConstraints>(L, kDt));
   sets.emplace_back("jerk", std::make_unique<JerkRateConstraints>(L, kDt, -4.0, 4.0));
   sets.emplace_back("progress", std::make_unique<ProgressConstraints>(L));
-  sets.emplace_back("centripetal hard", std::make_unique<CentripetalConstraints>(L, wavy, 2.0, pts));
-  sets.emplace_back("centripetal soft", std::make_unique<CentripetalConstraints>(L, wavy, 2.0, pts, slack0));
+  sets.emplace_back("centripetal hard", std::make_unique<CentripetalConstraints>(L, wavy_at_points, 2.0, pts));
+  sets.emplace_back("centripetal soft", std::make_unique<CentripetalConstraints>(L, wavy_at_points, 2.0, pts, slack0));
   // The envelope of the guide line's and the lanes' curvature (what the loop plans with).
   const auto lanes = std::make_shared<const CurvatureEnvelope>(
       wavy, 200.0, std::vector<CurvatureSpan>{{5.0, 6.5, 0.3}, {6.5, 9.0, -0.1}, {12.0, 20.0, 0.15}});
+  const GridCurvature lanes_at_points(curvature_function(lanes), kPoints);
   sets.emplace_back("centripetal lane envelope",
-                    std::make_unique<CentripetalConstraints>(L, curvature_function(lanes), 2.0, pts, slack0));
+                    std::make_unique<CentripetalConstraints>(L, lanes_at_points, 2.0, pts, slack0));
   sets.emplace_back("envelope soft", std::make_unique<EnvelopeConstraints>("env", L, env, pts, slack0, 0.01));
   sets.emplace_back("path-time soft", std::make_unique<PathTimeConstraints>(L, pts, lo, hi, slack0));
   sets.emplace_back("stop line soft", std::make_unique<StopLineConstraint>(L, 14.0, 2.0, slack0));
@@ -180,7 +182,7 @@ TEST(SpeedProblemTest, EveryPieceAloneMatchesFiniteDifferences) {
   std::vector<std::pair<const char*, std::unique_ptr<SpeedCostTerm>>> costs;
   costs.emplace_back("accel", std::make_unique<AccelerationCost>(L, 1.3));
   costs.emplace_back("jerk", std::make_unique<JerkCost>(L, 0.7, kDt));
-  costs.emplace_back("centripetal", std::make_unique<CentripetalCost>(L, wavy, 0.9));
+  costs.emplace_back("centripetal", std::make_unique<CentripetalCost>(L, wavy_at_points, 0.9));
   costs.emplace_back("ref speed", std::make_unique<ReferenceSpeedCost>(L, 0.4, 9.0));
   costs.emplace_back("terminal", std::make_unique<TerminalCost>(L, target));
   costs.emplace_back("slack", std::make_unique<SlackPenalty>(slack0, slacks, 50.0));
