@@ -143,7 +143,8 @@ class SpeedPlanner::Solve {
     // infeasible and the problem is solved softened (least violation).
     SpeedProblemDefinition check = def_;
     check.soft = false;
-    def_.soft = max_violation(SpeedProblem(std::move(check)), states_of(brake_)) > 1e-7;
+    hard_.emplace(std::move(check));
+    def_.soft = max_violation(*hard_, states_of(brake_)) > 1e-7;
     start_infeasible_ = def_.soft;
     real_limits_.emplace(real_limits_problem(def_));  // the attempts below change only def_.soft
     budgeted_ = warm_ != nullptr && (timed() || settings_.replan_budget_iterations > 0);
@@ -166,7 +167,7 @@ class SpeedPlanner::Solve {
   // for an infeasible start), warm from the previous solve as Ipopt would be. When it
   // fails or runs out of budget, Ipopt takes over with what is left.
   void run_stagewise() {
-    SpeedProblem problem(def_);
+    const SpeedProblem& problem = current_problem();
     std::optional<SolveResult> warm_start;
     const double steps = elapsed_s_ / in_.dt_s;
     if (warm_ && start_on_previous_plan_ && std::abs(steps - std::round(steps)) < 1e-6)
@@ -200,7 +201,7 @@ class SpeedPlanner::Solve {
   }
 
   Attempt ipopt_attempt(int attempt) {
-    SpeedProblem problem(def_);
+    const SpeedProblem& problem = current_problem();
     std::optional<SolveResult> warm_start;
     // Multipliers move by whole grid steps only: half a step off they would mislead.
     const double steps = elapsed_s_ / in_.dt_s;
@@ -284,7 +285,7 @@ class SpeedPlanner::Solve {
   }
 
   void run_slsqp() {
-    SpeedProblem problem(def_);
+    const SpeedProblem& problem = current_problem();
     SpeedCondensedProblem condensed(problem);
     SlsqpSettings slsqp = settings_.slsqp;
     if (budgeted_ && timed()) slsqp.max_time_s = std::min(slsqp.max_time_s, budget_left_s());
@@ -301,7 +302,7 @@ class SpeedPlanner::Solve {
     result_.status = PlanStatus::Fallback;
     result_.trajectory = brake_;
     result_.iterations = 0;
-    SpeedProblem problem(def_);
+    const SpeedProblem& problem = current_problem();
     const std::vector<double> x = point_of(problem, brake_);
     result_.objective = problem.objective_without_slack(x.data());
     result_.max_violation = violation_of_limits(brake_);
@@ -333,6 +334,15 @@ class SpeedPlanner::Solve {
     return std::move(result_);
   }
 
+  // The problem as def_ stands (hard or softened), built once per call: a SpeedProblem's
+  // set-up was a sixth of a warm stagewise replan, and the hard one is built anyway to
+  // judge the braking profile.
+  const SpeedProblem& current_problem() {
+    std::optional<SpeedProblem>& problem = def_.soft ? soft_ : hard_;
+    if (!problem) problem.emplace(def_);
+    return *problem;
+  }
+
   double violation_of_limits(const std::vector<TrajectoryPoint>& trajectory) const {
     return max_violation(*real_limits_, states_of(trajectory));
   }
@@ -352,6 +362,7 @@ class SpeedPlanner::Solve {
   const int n_;
   const std::vector<TrajectoryPoint> brake_;
   std::optional<SpeedProblem> real_limits_;
+  std::optional<SpeedProblem> hard_, soft_;  // current_problem()
   bool start_on_previous_plan_ = false;
   bool start_admits_plan_ = true;
   bool budgeted_ = false;
