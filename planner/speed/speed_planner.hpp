@@ -24,6 +24,7 @@
 #include "planner/speed/speed_limits.hpp"
 #include "planner/speed/speed_presets.hpp"
 #include "planner/speed/speed_problem.hpp"
+#include "planner/speed/speed_stagewise.hpp"
 
 namespace inlane {
 
@@ -175,6 +176,7 @@ class SpeedPlanner {
   std::vector<int> last_ipopt_block_begin_, last_ipopt_block_rows_;
   bool last_soft_ = false;
   std::optional<SpeedProblemDefinition> last_definition_;
+  StagewiseSlot stagewise_;  // the stagewise solver, reused from replan to replan
 };
 
 }  // namespace inlane

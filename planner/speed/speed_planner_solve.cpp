@@ -178,7 +178,7 @@ class SpeedPlanner::Solve {
     if (budgeted_ && settings_.replan_budget_iterations > 0)
       sw.max_iterations =
           std::min(sw.max_iterations, kStagewiseIterationsPerIpoptIteration * settings_.replan_budget_iterations);
-    const SolveResult r = solve_stagewise(problem, sw, warm_start ? &*warm_start : nullptr);
+    const SolveResult r = solve_stagewise(problem, sw, warm_start ? &*warm_start : nullptr, &planner_.stagewise_);
     result_.solve_ms += r.solve_ms;
     if (r.success && r.max_violation <= kFeasibleTolerance) {
       finish(problem, r.x, Rung::Stagewise, r.iterations);

@@ -25,10 +25,17 @@ bool out_of_budget(const SolveResult& r) {
 
 }  // namespace
 
+StagewiseSolver& StagewiseSlot::for_problem(const SpeedProblem& problem, const StagewiseSettings& settings) {
+  if (!solver_ || !solver_->reuse(problem, settings))
+    solver_ = std::make_unique<StagewiseSolver>(problem, speed_variable_stages(problem), settings);
+  return *solver_;
+}
+
 SolveResult solve_stagewise(const SpeedProblem& problem, const StagewiseSettings& settings,
-                            const SolveResult* warm_start) {
-  StagewiseSolver solver(problem, speed_variable_stages(problem), settings);
-  SolveResult r = solver.solve(warm_start);
+                            const SolveResult* warm_start, StagewiseSlot* slot) {
+  StagewiseSlot local;
+  if (!slot) slot = &local;
+  SolveResult r = slot->for_problem(problem, settings).solve(warm_start);
   if (!warm_start || r.success || out_of_budget(r)) return r;
   // A warm start whose line search failed (hard replans from a shifted plan far from
   // feasible: osm-town sport, 20 of 4500 replans) gets one cold start from the same
@@ -41,8 +48,7 @@ SolveResult solve_stagewise(const SpeedProblem& problem, const StagewiseSettings
   cold.max_iterations = settings.max_iterations - r.iterations;
   if (settings.max_wall_ms > 0.0) cold.max_wall_ms = settings.max_wall_ms - r.solve_ms;
   if (cold.max_iterations <= 0 || (settings.max_wall_ms > 0.0 && cold.max_wall_ms <= 0.0)) return r;
-  StagewiseSolver retry(problem, speed_variable_stages(problem), cold);
-  SolveResult second = retry.solve();
+  SolveResult second = slot->for_problem(problem, cold).solve();
   second.iterations += r.iterations;
   second.solve_ms += r.solve_ms;
   return second;

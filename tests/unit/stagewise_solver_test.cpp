@@ -251,6 +251,40 @@ TEST(StagewiseSolver, IterationsAllocateNothing) {
   }
 }
 
+// A solver reused for the next problem of the same structure (as SpeedPlanner keeps one
+// from replan to replan) gives bitwise what a new solver gives; another structure is
+// refused and leaves the solver as it was.
+TEST(StagewiseSolver, ReusedSolverGivesBitwiseTheFreshResults) {
+  int reused = 0, refused = 0;
+  for (std::uint64_t seed : {3u, 34u, 101u, 102u, 103u}) {
+    const auto c = random_case(seed);
+    const SpeedProblem first(c.definition);
+    StagewiseSolver kept(first, speed_variable_stages(first));
+    const SolveResult before = kept.solve();
+    for (double v_ref_factor : {0.9, 1.1}) {
+      SpeedProblemDefinition def = c.definition;
+      def.v_ref_mps *= v_ref_factor;  // another objective, the same structure
+      def.start.v = std::max(0.0, def.start.v - 0.2);
+      const SpeedProblem next(def);
+      ASSERT_TRUE(kept.reuse(next, StagewiseSettings{})) << c.describe;
+      ++reused;
+      const SolveResult again = kept.solve();
+      const SolveResult fresh = StagewiseSolver(next, speed_variable_stages(next)).solve();
+      EXPECT_EQ(again.status, fresh.status) << c.describe;
+      EXPECT_EQ(again.iterations, fresh.iterations) << c.describe;
+      EXPECT_TRUE(again.x == fresh.x) << c.describe;  // bitwise
+      EXPECT_TRUE(again.lambda == fresh.lambda) << c.describe;
+    }
+    SpeedProblemDefinition other = c.definition;
+    other.soft = !other.soft;  // slack columns come or go
+    if (!kept.reuse(SpeedProblem(other), StagewiseSettings{})) ++refused;
+    ASSERT_TRUE(kept.reuse(first, StagewiseSettings{}));
+    EXPECT_TRUE(kept.solve().x == before.x) << c.describe;
+  }
+  EXPECT_EQ(reused, 10);
+  EXPECT_EQ(refused, 5);
+}
+
 // Different problems in parallel threads give bitwise the same answers as one by one.
 TEST(StagewiseSolver, ThreadsGiveBitwiseTheSerialResults) {
   constexpr int kProblems = 8;

@@ -35,7 +35,7 @@ Verdict judge(const StagewiseWork& w, const Point& p, double theta_t, double phi
 void evaluate_trial(StagewiseWork& w, double alpha, double& theta_t, double& phi_t) {
   for (int j = 0; j < w.n; ++j) w.xt[j] = w.it.x[j] + alpha * w.d.x[j];
   for (int i = 0; i < w.ni; ++i) w.st[i] = w.it.s[i] + alpha * w.d.s[i];
-  w.nlp.constraints(w.xt.data(), w.gt.data());
+  w.nlp->constraints(w.xt.data(), w.gt.data());
   // Ipopt's "magic step" for slacks: a one-sided row's slack moves to the row's value
   // when that is further from the bound (less infeasibility and a lower barrier, x
   // unchanged). Without it the slacks of inactive nonlinear rows (v^2 - E(s) at -30)
@@ -105,7 +105,7 @@ double watchdog_step(StagewiseWork& w, double alpha_max, double tau) {
   w.it = wd.start;
   w.d = wd.direction;
   w.mu = wd.mu;
-  w.nlp.constraints(w.it.x.data(), w.g.data());
+  w.nlp->constraints(w.it.x.data(), w.g.data());
   return backtrack(w, ref, wd.alpha_max, tau, false);
 }
 

@@ -37,8 +37,8 @@ void StagewiseWork::initialise(const SolveResult* warm) {
   const bool warm_duals = warm_x && static_cast<int>(warm->lambda.size()) == m &&
                           static_cast<int>(warm->z_lower.size()) == n && static_cast<int>(warm->z_upper.size()) == n;
   if (warm_x) std::copy(warm->x.begin(), warm->x.end(), it.x.begin());
-  else nlp.initial_point(it.x.data());
-  nlp.objective_gradient(it.x.data(), grad.data());
+  else nlp->initial_point(it.x.data());
+  nlp->objective_gradient(it.x.data(), grad.data());
   double grad_max = 0.0;
   for (int j = 0; j < n; ++j)
     if (!fixed[j]) grad_max = std::max(grad_max, std::abs(grad[j]));
@@ -47,7 +47,7 @@ void StagewiseWork::initialise(const SolveResult* warm) {
   const double push = set.bound_push;
   for (int j = 0; j < n; ++j)
     it.x[j] = fixed[j] ? xl[j] : pushed(it.x[j], has_xl[j], xl[j], has_xu[j], xu[j], push);
-  nlp.constraints(it.x.data(), g.data());
+  nlp->constraints(it.x.data(), g.data());
   for (int i = 0; i < ni; ++i) it.s[i] = pushed(g[ineq_row[i]], has_sl[i], sl[i], has_su[i], su[i], push);
   // Multipliers live in the scaled problem.
   for (int r = 0; r < m; ++r) it.y[r] = warm_duals ? obj_scale * warm->lambda[r] : 0.0;
@@ -70,7 +70,7 @@ void StagewiseWork::initialise(const SolveResult* warm) {
   filter.clear();
   watchdog.active = false;
   watchdog.shortened = watchdog.trials = 0;
-  nlp.constraints(it.x.data(), g.data());
+  nlp->constraints(it.x.data(), g.data());
   const double theta0 = infeasibility(g.data(), it.s.data());
   theta_max = 1e4 * std::max(1.0, theta0);
   theta_min = 1e-4 * std::max(1.0, theta0);
@@ -81,7 +81,7 @@ void StagewiseWork::initialise(const SolveResult* warm) {
 
 // Ipopt's scaled optimality error at the barrier parameter `barrier` (0: the NLP's).
 double StagewiseWork::kkt_error(double barrier) {
-  const SparsityPattern& jp = nlp.jacobian_pattern();
+  const SparsityPattern& jp = nlp->jacobian_pattern();
   double dual = 0.0, primal = 0.0, compl_err = 0.0, sum_y = 0.0, sum_z = 0.0;
   int count_z = 0;
   std::vector<double>& gl_x = grad_lagrangian;  // grad f + J^T y
@@ -114,23 +114,56 @@ double StagewiseWork::kkt_error(double barrier) {
 // The barrier function f - mu sum log(slacks) (scaled f); at the iterate from the
 // objective evaluate() computed (the line searches need it once per iteration).
 double StagewiseWork::barrier(const double* x, const double* s) const {
-  return obj_scale * nlp.objective(x) - mu * log_slacks(x, s);
+  return obj_scale * nlp->objective(x) - mu * log_slacks(x, s);
 }
 
 double StagewiseWork::barrier_at_iterate() const { return f - mu * log_slacks(it.x.data(), it.s.data()); }
 
+namespace {
+
+// sum log(t) over the terms given to add(), as the log of their running product: one
+// log per ~10 terms instead of one per term (a log was a tenth of a warm replan). The
+// product and the terms multiplied into it stay within [1e-150, 1e150], so it never
+// under- or overflows; other terms (also zero, negative, NaN: log's -inf or NaN, as
+// one log each would give) go to log alone.
+class LogSum {
+ public:
+  void add(double t) {
+    if (!(t >= kLow && t <= kHigh)) {
+      sum_ += std::log(t);
+      return;
+    }
+    product_ *= t;
+    if (!(product_ >= kLow && product_ <= kHigh)) flush();
+  }
+  double value() {
+    flush();
+    return sum_;
+  }
+
+ private:
+  void flush() {
+    sum_ += std::log(product_);
+    product_ = 1.0;
+  }
+  static constexpr double kLow = 1e-150, kHigh = 1e150;
+  double product_ = 1.0, sum_ = 0.0;
+};
+
+}  // namespace
+
 double StagewiseWork::log_slacks(const double* x, const double* s) const {
-  double logs = 0.0;
+  LogSum logs;
   for (int j = 0; j < n; ++j) {
     if (fixed[j]) continue;
-    if (has_xl[j]) logs += std::log(x[j] - xl[j]);
-    if (has_xu[j]) logs += std::log(xu[j] - x[j]);
+    if (has_xl[j]) logs.add(x[j] - xl[j]);
+    if (has_xu[j]) logs.add(xu[j] - x[j]);
   }
   for (int i = 0; i < ni; ++i) {
-    if (has_sl[i]) logs += std::log(s[i] - sl[i]);
-    if (has_su[i]) logs += std::log(su[i] - s[i]);
+    if (has_sl[i]) logs.add(s[i] - sl[i]);
+    if (has_su[i]) logs.add(su[i] - s[i]);
   }
-  return logs;
+  return logs.value();
 }
 
 // |c|_1 + |g_d - s|_1.

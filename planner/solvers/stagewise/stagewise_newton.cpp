@@ -30,12 +30,12 @@ constexpr double kSlackFromDual = 1.0;
 }  // namespace
 
 void StagewiseWork::evaluate() {
-  f = obj_scale * nlp.objective(it.x.data());
-  nlp.objective_gradient(it.x.data(), grad.data());
+  f = obj_scale * nlp->objective(it.x.data());
+  nlp->objective_gradient(it.x.data(), grad.data());
   for (double& gj : grad) gj *= obj_scale;
-  nlp.constraints(it.x.data(), g.data());
-  nlp.jacobian_values(it.x.data(), jac.data());
-  nlp.hessian_values(it.x.data(), obj_scale, it.y.data(), hes.data());
+  nlp->constraints(it.x.data(), g.data());
+  nlp->jacobian_values(it.x.data(), jac.data());
+  nlp->hessian_values(it.x.data(), obj_scale, it.y.data(), hes.data());
 }
 
 // The barrier terms Sx on the primal diagonal; every row with its Jacobian and
@@ -45,7 +45,7 @@ static void assemble(StagewiseWork& w, double delta_w) {
   BandedLdlt& K = w.kkt;
   const std::vector<int>& vp = w.order.variable_position;
   K.set_zero();
-  const SparsityPattern& hp = w.nlp.hessian_pattern();
+  const SparsityPattern& hp = w.nlp->hessian_pattern();
   for (int k = 0; k < hp.nonzeros(); ++k)
     if (!w.fixed[hp.rows[k]] && !w.fixed[hp.cols[k]]) K.add(vp[hp.rows[k]], vp[hp.cols[k]], w.hes[k]);
   for (int j = 0; j < w.n; ++j) {
@@ -58,7 +58,7 @@ static void assemble(StagewiseWork& w, double delta_w) {
     if (w.has_xu[j]) sx += w.it.zu[j] / (w.xu[j] - w.it.x[j]);
     K.add(vp[j], vp[j], sx);
   }
-  const SparsityPattern& jp = w.nlp.jacobian_pattern();
+  const SparsityPattern& jp = w.nlp->jacobian_pattern();
   for (int k = 0; k < jp.nonzeros(); ++k) {
     const int rp = w.order.row_position[jp.rows[k]];
     if (rp >= 0 && !w.fixed[jp.cols[k]]) K.add(rp, vp[jp.cols[k]], w.jac[k]);
@@ -120,7 +120,7 @@ constexpr double kMaxInitialMultiplier = 1e3;
 
 void StagewiseWork::least_squares_multipliers() {
   const std::vector<int>& vp = order.variable_position;
-  const SparsityPattern& jp = nlp.jacobian_pattern();
+  const SparsityPattern& jp = nlp->jacobian_pattern();
   kkt.set_zero();
   std::fill(rhs.begin(), rhs.end(), 0.0);
   for (int j = 0; j < n; ++j) {
@@ -147,7 +147,7 @@ void StagewiseWork::least_squares_multipliers() {
 // row's right-hand side e = (g - s) + r_s / Ss (its slack step eliminated).
 static void reduced_rhs(StagewiseWork& w) {
   const std::vector<int>& vp = w.order.variable_position;
-  const SparsityPattern& jp = w.nlp.jacobian_pattern();
+  const SparsityPattern& jp = w.nlp->jacobian_pattern();
   std::fill(w.rhs.begin(), w.rhs.end(), 0.0);
   for (int j = 0; j < w.n; ++j) {
     if (w.fixed[j]) continue;
@@ -199,7 +199,7 @@ void StagewiseWork::direction() {
   reduced_rhs(*this);
   solve_refined(*this);
   const std::vector<int>& vp = order.variable_position;
-  const SparsityPattern& jp = nlp.jacobian_pattern();
+  const SparsityPattern& jp = nlp->jacobian_pattern();
   for (int j = 0; j < n; ++j) d.x[j] = fixed[j] ? 0.0 : sol[vp[j]];
   for (int r = 0; r < m; ++r) d.y[r] = order.row_position[r] >= 0 ? sol[order.row_position[r]] : 0.0;
   for (int i = 0; i < ni; ++i) {

@@ -24,13 +24,38 @@ bool finite_side(double v) { return std::abs(v) < kNlpInfinity * 0.99999; }
 
 }  // namespace
 
-StagewiseWork::StagewiseWork(const NlpProblem& problem, const std::vector<int>& variable_stage,
-                            const StagewiseSettings& settings)
-    : nlp(problem), set(settings), n(problem.num_variables()), m(problem.num_constraints()),
-      kkt(1, 0) {
+namespace {
+
+// The pattern of a problem's Jacobian and Hessian in one vector, to tell whether
+// another problem has the same (StagewiseSolver::reuse).
+std::vector<int> pattern_key(const NlpProblem& problem) {
+  std::vector<int> key{problem.num_variables(), problem.num_constraints()};
+  for (const SparsityPattern* p : {&problem.jacobian_pattern(), &problem.hessian_pattern()}) {
+    key.push_back(p->nonzeros());
+    key.insert(key.end(), p->rows.begin(), p->rows.end());
+    key.insert(key.end(), p->cols.begin(), p->cols.end());
+  }
+  return key;
+}
+
+// Which variables the bounds fix, which rows are equalities and which are in the
+// system: what the ordering depends on besides the patterns.
+std::vector<char> bound_structure(const std::vector<double>& xl, const std::vector<double>& xu,
+                                  const std::vector<double>& gl, const std::vector<double>& gu) {
+  std::vector<char> key;
+  key.reserve(xl.size() + gl.size());
+  for (size_t j = 0; j < xl.size(); ++j) key.push_back(xl[j] == xu[j]);
+  for (size_t r = 0; r < gl.size(); ++r)
+    key.push_back(gl[r] == gu[r] ? 1 : !finite_side(gl[r]) && !finite_side(gu[r]) ? 2 : 0);
+  return key;
+}
+
+}  // namespace
+
+void StagewiseWork::read_bounds() {
   xl.resize(n), xu.resize(n), gl.resize(m), gu.resize(m);
-  nlp.variable_bounds(xl.data(), xu.data());
-  nlp.constraint_bounds(gl.data(), gu.data());
+  nlp->variable_bounds(xl.data(), xu.data());
+  nlp->constraint_bounds(gl.data(), gu.data());
   fixed.assign(n, 0), has_xl.assign(n, 0), has_xu.assign(n, 0);
   for (int j = 0; j < n; ++j) {
     fixed[j] = xl[j] == xu[j];
@@ -38,6 +63,8 @@ StagewiseWork::StagewiseWork(const NlpProblem& problem, const std::vector<int>& 
     has_xu[j] = !fixed[j] && finite_side(xu[j]);
   }
   is_eq.assign(m, 0), ineq_of.assign(m, -1);
+  n_rows = ni = 0;
+  ineq_row.clear(), sl.clear(), su.clear(), has_sl.clear(), has_su.clear();
   for (int r = 0; r < m; ++r) {
     is_eq[r] = gl[r] == gu[r];
     if (!is_eq[r] && !finite_side(gl[r]) && !finite_side(gu[r])) continue;  // a free row is left out
@@ -48,7 +75,16 @@ StagewiseWork::StagewiseWork(const NlpProblem& problem, const std::vector<int>& 
     sl.push_back(gl[r]), su.push_back(gu[r]);
     has_sl.push_back(finite_side(gl[r])), has_su.push_back(finite_side(gu[r]));
   }
-  const SparsityPattern& jp = nlp.jacobian_pattern();
+}
+
+StagewiseWork::StagewiseWork(const NlpProblem& problem, const std::vector<int>& variable_stage,
+                            const StagewiseSettings& settings)
+    : nlp(&problem), set(settings), n(problem.num_variables()), m(problem.num_constraints()),
+      kkt(1, 0) {
+  read_bounds();
+  pattern = pattern_key(problem);
+  bounds_key = bound_structure(xl, xu, gl, gu);
+  const SparsityPattern& jp = nlp->jacobian_pattern();
   row_begin.assign(m + 1, 0);
   for (int k = 0; k < jp.nonzeros(); ++k) ++row_begin[jp.rows[k] + 1];
   for (int r = 0; r < m; ++r) row_begin[r + 1] += row_begin[r];
@@ -57,7 +93,7 @@ StagewiseWork::StagewiseWork(const NlpProblem& problem, const std::vector<int>& 
   for (int k = 0; k < jp.nonzeros(); ++k) row_entry[cursor[jp.rows[k]]++] = k;
   std::vector<char> in_kkt(m, 0);
   for (int r = 0; r < m; ++r) in_kkt[r] = is_eq[r] || ineq_of[r] >= 0;
-  order = order_kkt(nlp, variable_stage, fixed, in_kkt, set.max_half_bandwidth);
+  order = order_kkt(*nlp, variable_stage, fixed, in_kkt, set.max_half_bandwidth);
   kkt = BandedLdlt(order.size, order.half_bandwidth, order.first_column);
   it.resize(n, ni, m), d.resize(n, ni, m), d_saved.resize(n, ni, m);
   watchdog.start.resize(n, ni, m), watchdog.direction.resize(n, ni, m), best.resize(n, ni, m);
@@ -65,7 +101,7 @@ StagewiseWork::StagewiseWork(const NlpProblem& problem, const std::vector<int>& 
   filter.reserve(kFilterCapacity);
   xt.assign(n, 0.0), st.assign(ni, 0.0), gt.assign(m, 0.0);
   grad.assign(n, 0.0), g.assign(m, 0.0), jac.assign(jp.nonzeros(), 0.0);
-  hes.assign(nlp.hessian_pattern().nonzeros(), 0.0), grad_lagrangian.assign(n, 0.0);
+  hes.assign(nlp->hessian_pattern().nonzeros(), 0.0), grad_lagrangian.assign(n, 0.0);
   rhs.assign(order.size, 0.0), sol.assign(order.size, 0.0), res.assign(order.size, 0.0);
   for (auto* v : {&sigma_s, &r_s}) v->assign(ni, 0.0);
 }
@@ -77,6 +113,21 @@ StagewiseSolver::StagewiseSolver(const NlpProblem& problem, const std::vector<in
 StagewiseSolver::~StagewiseSolver() = default;
 
 const KktOrdering& StagewiseSolver::ordering() const { return w_->order; }
+
+bool StagewiseSolver::reuse(const NlpProblem& problem, const StagewiseSettings& settings) {
+  StagewiseWork& w = *w_;
+  if (problem.num_variables() != w.n || problem.num_constraints() != w.m) return false;
+  // (always compared: a new problem may sit where the last one was)
+  if (pattern_key(problem) != w.pattern) return false;
+  std::vector<double> xl(w.n), xu(w.n), gl(w.m), gu(w.m);
+  problem.variable_bounds(xl.data(), xu.data());
+  problem.constraint_bounds(gl.data(), gu.data());
+  if (bound_structure(xl, xu, gl, gu) != w.bounds_key) return false;
+  w.nlp = &problem;
+  w.set = settings;
+  w.read_bounds();
+  return true;
+}
 
 size_t StagewiseSolver::workspace_bytes() const {
   const StagewiseWork& w = *w_;
@@ -104,7 +155,7 @@ double max_residual(const StagewiseWork& w) {
 double trial(StagewiseWork& w, double alpha) {
   for (int j = 0; j < w.n; ++j) w.xt[j] = w.it.x[j] + alpha * w.d.x[j];
   for (int i = 0; i < w.ni; ++i) w.st[i] = w.it.s[i] + alpha * w.d.s[i];
-  w.nlp.constraints(w.xt.data(), w.gt.data());
+  w.nlp->constraints(w.xt.data(), w.gt.data());
   return w.merit(w.xt.data(), w.st.data(), w.gt.data());
 }
 
@@ -228,8 +279,8 @@ void fill_result(const StagewiseWork& w, SolveResult& result) {
   result.z_upper = w.it.zu;
   for (auto* v : {&result.lambda, &result.z_lower, &result.z_upper})
     for (double& value : *v) value /= w.obj_scale;
-  result.objective = w.nlp.objective(w.it.x.data());
-  result.max_violation = max_violation(w.nlp, result.x);
+  result.objective = w.nlp->objective(w.it.x.data());
+  result.max_violation = max_violation(*w.nlp, result.x);
 }
 
 }  // namespace

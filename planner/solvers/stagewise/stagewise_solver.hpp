@@ -69,6 +69,13 @@ class StagewiseSolver {
   // have the problem's sizes). Never throws for solver trouble: success=false, status.
   SolveResult solve(const SolveResult* warm_start = nullptr);
 
+  // Points the solver at another problem of the same structure (sizes, Jacobian and
+  // Hessian patterns, the same variables fixed by their bounds, the same equality and
+  // free rows) with these settings, keeping the ordering and the storage (a tenth of a
+  // warm replan to build); its stages are taken to be the old ones. False (and the
+  // solver unchanged) when the structure differs: build a new solver then.
+  bool reuse(const NlpProblem& problem, const StagewiseSettings& settings);
+
   const KktOrdering& ordering() const;
   // Heap bytes held by the workspace (constant after construction).
   size_t workspace_bytes() const;

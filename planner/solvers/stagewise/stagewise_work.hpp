@@ -21,7 +21,7 @@ struct StagewiseWork {
   StagewiseWork(const NlpProblem& problem, const std::vector<int>& variable_stage, const StagewiseSettings& settings);
 
   // Problem data.
-  const NlpProblem& nlp;
+  const NlpProblem* nlp;  // the problem being solved (StagewiseSolver::reuse may change it)
   StagewiseSettings set;
   int n = 0, m = 0, ni = 0, n_rows = 0;  // n_rows: rows in the KKT system
   std::vector<double> xl, xu, gl, gu;
@@ -32,6 +32,10 @@ struct StagewiseWork {
   std::vector<int> row_begin, row_entry;  // Jacobian entries by row (CSR over the pattern)
   KktOrdering order;
   BandedLdlt kkt;
+  // What the ordering was made for (StagewiseSolver::reuse): the patterns, and which
+  // variables are fixed and which rows are equalities or left out.
+  std::vector<int> pattern;
+  std::vector<char> bounds_key;
 
   // Iterate, direction, trial point, evaluations at the iterate.
   PrimalDual it, d, d_saved;
@@ -72,6 +76,7 @@ struct StagewiseWork {
   int best_iteration = 0;
   int factorizations = 0;  // in the current solve (with the inertia corrections)
 
+  void read_bounds();  // xl .. has_su from nlp (stagewise_solver.cpp)
   // stagewise_newton.cpp
   void evaluate();                        // f, grad, g, jac, hess at it.x with it.y
   bool factor_with_inertia_correction();  // false: regularisation failed
