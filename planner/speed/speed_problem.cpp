@@ -79,11 +79,15 @@ SpeedProblem::SpeedProblem(SpeedProblemDefinition definition) : def_(std::move(d
   costs_.push_back(std::make_unique<TerminalCost>(layout_, def_.terminal));
   if (slack_count() > 0) costs_.push_back(std::make_unique<SlackPenalty>(slack_begin(), slack_count(), def_.slack_weight));
 
-  // Jacobian: the sets' blocks stacked.
+  // Jacobian: the sets' blocks stacked. (Capacity reserved up front throughout: the
+  // vectors' regrowth was a quarter of this constructor, which runs twice per replan.)
+  jacobian_.rows.reserve(8 * num_variables_), jacobian_.cols.reserve(8 * num_variables_);
+  Triplets t;
+  t.rows.reserve(8 * num_variables_), t.cols.reserve(8 * num_variables_);
   for (const auto& set : sets_) {
     set_rows_.push_back(num_constraints_);
     set_jac_offsets_.push_back(jacobian_.nonzeros());
-    Triplets t;
+    t.rows.clear(), t.cols.clear();
     set->jacobian_structure(t);
     for (size_t k = 0; k < t.rows.size(); ++k) {
       jacobian_.rows.push_back(t.rows[k] + num_constraints_);
@@ -95,6 +99,7 @@ SpeedProblem::SpeedProblem(SpeedProblemDefinition definition) : def_(std::move(d
   // Hessian: every piece's entries merged into unique lower-triangle slots, numbered in
   // order of first occurrence (sorted, not a std::map: this runs for every plan).
   Triplets all;
+  all.rows.reserve(8 * num_variables_), all.cols.reserve(8 * num_variables_);
   for (const auto& cost : costs_) {
     cost_hess_offsets_.push_back(static_cast<int>(all.rows.size()));
     cost->hessian_structure(all);
@@ -124,6 +129,7 @@ SpeedProblem::SpeedProblem(SpeedProblemDefinition definition) : def_(std::move(d
         }
     }
   hessian_slot_.resize(entries);
+  hessian_.rows.reserve(entries), hessian_.cols.reserve(entries);
   for (int e = 0; e < entries; ++e) {
     int& slot = slot_of_first[first_of[e]];
     if (slot < 0) {

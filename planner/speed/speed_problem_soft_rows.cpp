@@ -13,6 +13,8 @@ void SoftenableConstraintSet::build_rows(int slack_begin) {
   hessian_per_logical_.clear();
   std::vector<int> cols;
   Triplets hess;
+  rows_.reserve(2 * logical_count());
+  columns_per_logical_.reserve(logical_count()), hessian_per_logical_.reserve(logical_count());
   for (int k = 0; k < logical_count(); ++k) {
     double lo = 0.0, hi = 0.0;
     logical_bounds(k, lo, hi);

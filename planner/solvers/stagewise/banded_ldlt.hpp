@@ -29,6 +29,9 @@ class BandedLdlt {
   void set_zero();
   // Adds to entry (i, j) of the matrix; either triangle may be named.
   void add(int i, int j, double value) { a_[index(i, j)] += value; }
+  // The storage slot of entry (i, j), for callers that add to the same entries often.
+  int slot(int i, int j) const { return index(i, j); }
+  void add_at_slot(int slot, double value) { a_[slot] += value; }
   double at(int i, int j) const { return a_[index(i, j)]; }
 
   // Factors the assembled matrix (kept: the factor goes into separate storage).

@@ -45,9 +45,8 @@ static void assemble(StagewiseWork& w, double delta_w) {
   BandedLdlt& K = w.kkt;
   const std::vector<int>& vp = w.order.variable_position;
   K.set_zero();
-  const SparsityPattern& hp = w.nlp->hessian_pattern();
-  for (int k = 0; k < hp.nonzeros(); ++k)
-    if (!w.fixed[hp.rows[k]] && !w.fixed[hp.cols[k]]) K.add(vp[hp.rows[k]], vp[hp.cols[k]], w.hes[k]);
+  for (size_t k = 0; k < w.hes_slot.size(); ++k)
+    if (w.hes_slot[k] >= 0) K.add_at_slot(w.hes_slot[k], w.hes[k]);
   for (int j = 0; j < w.n; ++j) {
     if (w.fixed[j]) {
       K.add(vp[j], vp[j], 1.0);
@@ -58,11 +57,8 @@ static void assemble(StagewiseWork& w, double delta_w) {
     if (w.has_xu[j]) sx += w.it.zu[j] / (w.xu[j] - w.it.x[j]);
     K.add(vp[j], vp[j], sx);
   }
-  const SparsityPattern& jp = w.nlp->jacobian_pattern();
-  for (int k = 0; k < jp.nonzeros(); ++k) {
-    const int rp = w.order.row_position[jp.rows[k]];
-    if (rp >= 0 && !w.fixed[jp.cols[k]]) K.add(rp, vp[jp.cols[k]], w.jac[k]);
-  }
+  for (size_t k = 0; k < w.jac_slot.size(); ++k)
+    if (w.jac_slot[k] >= 0) K.add_at_slot(w.jac_slot[k], w.jac[k]);
   for (int r = 0; r < w.m; ++r) {
     const int rp = w.order.row_position[r];
     if (rp < 0) continue;

@@ -95,6 +95,14 @@ StagewiseWork::StagewiseWork(const NlpProblem& problem, const std::vector<int>& 
   for (int r = 0; r < m; ++r) in_kkt[r] = is_eq[r] || ineq_of[r] >= 0;
   order = order_kkt(*nlp, variable_stage, fixed, in_kkt, set.max_half_bandwidth);
   kkt = BandedLdlt(order.size, order.half_bandwidth, order.first_column);
+  const SparsityPattern& hp = nlp->hessian_pattern();
+  hes_slot.assign(hp.nonzeros(), -1), jac_slot.assign(jp.nonzeros(), -1);
+  for (int k = 0; k < hp.nonzeros(); ++k)
+    if (!fixed[hp.rows[k]] && !fixed[hp.cols[k]])
+      hes_slot[k] = kkt.slot(order.variable_position[hp.rows[k]], order.variable_position[hp.cols[k]]);
+  for (int k = 0; k < jp.nonzeros(); ++k)
+    if (order.row_position[jp.rows[k]] >= 0 && !fixed[jp.cols[k]])
+      jac_slot[k] = kkt.slot(order.row_position[jp.rows[k]], order.variable_position[jp.cols[k]]);
   it.resize(n, ni, m), d.resize(n, ni, m), d_saved.resize(n, ni, m);
   watchdog.start.resize(n, ni, m), watchdog.direction.resize(n, ni, m), best.resize(n, ni, m);
   c_resid.assign(m, 0.0);

@@ -36,6 +36,9 @@ struct StagewiseWork {
   // variables are fixed and which rows are equalities or left out.
   std::vector<int> pattern;
   std::vector<char> bounds_key;
+  // The KKT storage slot of each Hessian and Jacobian entry (-1: not assembled: a fixed
+  // variable's, a free row's), so that assembling is a scatter.
+  std::vector<int> hes_slot, jac_slot;
 
   // Iterate, direction, trial point, evaluations at the iterate.
   PrimalDual it, d, d_saved;
