@@ -26,6 +26,7 @@ SpeedProblem::SpeedProblem(SpeedProblemDefinition definition) : def_(std::move(d
   const auto sized = [n](const std::vector<double>& v) { return v.empty() || static_cast<int>(v.size()) == n; };
   if (!sized(def_.s_min) || !sized(def_.s_max)) throw std::invalid_argument("speed problem: s_min/s_max need num_points entries");
   layout_.n = n;
+  curvature_ = std::make_unique<GridCurvature>(def_.curvature, n);
 
   std::vector<int> free_points;
   for (int i = 1; i < n; ++i) free_points.push_back(i);
@@ -41,7 +42,7 @@ SpeedProblem::SpeedProblem(SpeedProblemDefinition definition) : def_(std::move(d
   sets_.push_back(std::make_unique<JerkRateConstraints>(layout_, def_.dt_s, def_.limits.jerk_min_mps3, def_.limits.jerk_max_mps3));
   sets_.push_back(std::make_unique<ProgressConstraints>(layout_));
   const double ac_bound = std::max(0.0, def_.limits.ac_max_mps2 - def_.ac_margin_mps2);
-  sets_.push_back(std::make_unique<CentripetalConstraints>(layout_, def_.curvature, ac_bound, free_points,
+  sets_.push_back(std::make_unique<CentripetalConstraints>(layout_, *curvature_, ac_bound, free_points,
                                                            take_slacks(static_cast<int>(free_points.size()))));
   if (def_.limit_envelope)
     sets_.push_back(std::make_unique<EnvelopeConstraints>("speed_limit", layout_, *def_.limit_envelope, free_points,
@@ -73,16 +74,20 @@ SpeedProblem::SpeedProblem(SpeedProblemDefinition definition) : def_(std::move(d
   const SpeedWeights& w = def_.weights;
   if (w.accel > 0.0) costs_.push_back(std::make_unique<AccelerationCost>(layout_, w.accel));
   if (w.jerk > 0.0) costs_.push_back(std::make_unique<JerkCost>(layout_, w.jerk, def_.dt_s));
-  if (w.centripetal > 0.0) costs_.push_back(std::make_unique<CentripetalCost>(layout_, def_.curvature, w.centripetal));
+  if (w.centripetal > 0.0) costs_.push_back(std::make_unique<CentripetalCost>(layout_, *curvature_, w.centripetal));
   if (w.ref_speed > 0.0) costs_.push_back(std::make_unique<ReferenceSpeedCost>(layout_, w.ref_speed, def_.v_ref_mps));
   costs_.push_back(std::make_unique<TerminalCost>(layout_, def_.terminal));
   if (slack_count() > 0) costs_.push_back(std::make_unique<SlackPenalty>(slack_begin(), slack_count(), def_.slack_weight));
 
-  // Jacobian: the sets' blocks stacked.
+  // Jacobian: the sets' blocks stacked. (Capacity reserved up front throughout: the
+  // vectors' regrowth was a quarter of this constructor, which runs twice per replan.)
+  jacobian_.rows.reserve(8 * num_variables_), jacobian_.cols.reserve(8 * num_variables_);
+  Triplets t;
+  t.rows.reserve(8 * num_variables_), t.cols.reserve(8 * num_variables_);
   for (const auto& set : sets_) {
     set_rows_.push_back(num_constraints_);
     set_jac_offsets_.push_back(jacobian_.nonzeros());
-    Triplets t;
+    t.rows.clear(), t.cols.clear();
     set->jacobian_structure(t);
     for (size_t k = 0; k < t.rows.size(); ++k) {
       jacobian_.rows.push_back(t.rows[k] + num_constraints_);
@@ -94,6 +99,7 @@ SpeedProblem::SpeedProblem(SpeedProblemDefinition definition) : def_(std::move(d
   // Hessian: every piece's entries merged into unique lower-triangle slots, numbered in
   // order of first occurrence (sorted, not a std::map: this runs for every plan).
   Triplets all;
+  all.rows.reserve(8 * num_variables_), all.cols.reserve(8 * num_variables_);
   for (const auto& cost : costs_) {
     cost_hess_offsets_.push_back(static_cast<int>(all.rows.size()));
     cost->hessian_structure(all);
@@ -123,6 +129,7 @@ SpeedProblem::SpeedProblem(SpeedProblemDefinition definition) : def_(std::move(d
         }
     }
   hessian_slot_.resize(entries);
+  hessian_.rows.reserve(entries), hessian_.cols.reserve(entries);
   for (int e = 0; e < entries; ++e) {
     int& slot = slot_of_first[first_of[e]];
     if (slot < 0) {
