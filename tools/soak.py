@@ -1,0 +1,286 @@
+#!/usr/bin/env python3
+"""Soak run (issue 15 section 5): a fleet of planner-driven vehicles on a real-world
+net for a long stretch of simulated time, with what an unattended run must not do
+measured: crashes, NaN in the outputs, collisions of planner-driven vehicles, memory
+growth and planning-time drift.
+
+    tools/soak.py --out runs/soak                      # one hour on osm-town (README)
+    tools/soak.py --duration 120 --out runs/soak-short # the 2-minute smoke version
+
+It writes OUT/traffic.rou.xml (randomTrips, seeded: the scenario's own traffic ends at
+900 s, so a soak generates its own for the whole duration, one car a second as the
+scenario), runs `inlane sim --ego '' --penetration P` (a share P of the departing cars,
+so that planner-driven vehicles keep departing all along), samples the process's RSS
+(/proc/PID/status VmRSS) every few wall seconds together with the simulated time it
+has reached (the newest steps.csv row), and writes OUT/report.json and OUT/report.md:
+the exit code, steps and files with NaN or inf, collisions (SUMO's collision output)
+with a planner-driven vehicle in them, RSS per simulated minute and its growth over the
+last 30 minutes (a least-squares line through those samples, end against start), and
+the planning time p50/p99 (steps.csv solve_ms of planner-commanded steps) in the first
+and last 10 minutes. Exit 0 when every check passes, 1 when one fails, 2 on bad usage.
+"""
+import argparse
+import csv
+import glob
+import json
+import math
+import os
+import subprocess
+import sys
+import time
+import xml.etree.ElementTree as ET
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+SUMO_HOME = os.environ.get("SUMO_HOME", "/usr/share/sumo")
+
+SCENARIOS = {
+    # config, net, route files kept from the config (the ego's file and the prefill)
+    "osm-town": ("routes/osm-town.sumocfg", "nets/sumo-tools/osm-town.net.xml",
+                 ["routes/osm-town.rou.xml", "routes/generated/osm-town.prefill.rou.xml"], 1.0),
+}
+
+
+def generate_traffic(net, out_file, duration, period, seed):
+    scratch = out_file + ".d"
+    os.makedirs(scratch, exist_ok=True)
+    cmd = [sys.executable, os.path.join(SUMO_HOME, "tools", "randomTrips.py"), "--net-file", net,
+           "--route-file", out_file, "--output-trip-file", os.path.join(scratch, "trips.xml"),
+           "--seed", str(seed), "--begin", "1", "--end", str(duration), "--period", str(period),
+           "--min-distance", "300", "--prefix", "soak", "--vehicle-class", "passenger",
+           "--trip-attributes", 'departLane="best" departSpeed="max"']
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, cwd=scratch)
+
+
+def rss_kb(pid):
+    try:
+        with open(f"/proc/{pid}/status") as f:
+            for line in f:
+                if line.startswith("VmRSS:"):
+                    return int(line.split()[1])
+    except OSError:
+        return None
+    return None
+
+
+def last_sim_time(run_dir):
+    """The largest t in the last rows of the newest steps.csv files (the fleet's
+    vehicles write as they go)."""
+    files = glob.glob(os.path.join(run_dir, "vehicles", "*", "steps.csv"))
+    files += glob.glob(os.path.join(run_dir, "steps.csv"))
+    best = None
+    files.sort(key=lambda p: os.path.getmtime(p) if os.path.exists(p) else 0, reverse=True)
+    for path in files[:3]:
+        try:
+            with open(path, "rb") as f:
+                f.seek(0, os.SEEK_END)
+                size = f.tell()
+                f.seek(max(0, size - 400))
+                lines = f.read().decode("utf-8", "replace").splitlines()
+            for line in reversed(lines):
+                field = line.split(",")[0]
+                try:
+                    t = float(field)
+                    best = t if best is None else max(best, t)
+                    break
+                except ValueError:
+                    continue
+        except OSError:
+            continue
+    return best
+
+
+def percentile(values, q):
+    if not values:
+        return None
+    v = sorted(values)
+    k = (len(v) - 1) * q
+    lo, hi = math.floor(k), math.ceil(k)
+    return v[lo] + (v[hi] - v[lo]) * (k - lo)
+
+
+def fit_growth_percent(points):
+    """Least-squares line through (t, rss); its growth from the first to the last t, %."""
+    if len(points) < 2:
+        return None
+    n = len(points)
+    mt = sum(t for t, _ in points) / n
+    mr = sum(r for _, r in points) / n
+    stt = sum((t - mt) ** 2 for t, _ in points)
+    if stt == 0:
+        return None
+    slope = sum((t - mt) * (r - mr) for t, r in points) / stt
+    t0, t1 = points[0][0], points[-1][0]
+    start = mr + slope * (t0 - mt)
+    return 100.0 * slope * (t1 - t0) / start, slope
+
+
+def scan_outputs(run_dir, duration):
+    """NaN/inf cells and planning times of every vehicle's steps.csv."""
+    bad_cells, files, rows = [], 0, 0
+    first, last = [], []
+    window = min(600.0, duration / 3.0)
+    for path in sorted(glob.glob(os.path.join(run_dir, "vehicles", "*", "steps.csv"))):
+        files += 1
+        with open(path, newline="") as f:
+            reader = csv.DictReader(f)
+            for row in reader:
+                rows += 1
+                for key, value in row.items():
+                    if value is None or key in ("rung",):
+                        continue
+                    low = value.strip().lower()
+                    # inf is steps.csv's "none" in gap, ttc and v_envelope (step_row.hpp)
+                    infinite_ok = key in ("gap", "ttc", "v_envelope") and low == "inf"
+                    if "nan" in low or ("inf" in low and not infinite_ok):
+                        bad_cells.append(f"{path}: t={row.get('t')} {key}={value}")
+                if row.get("rung", "sumo") == "sumo" or not row.get("solve_ms"):
+                    continue
+                try:
+                    t, ms = float(row["t"]), float(row["solve_ms"])
+                except ValueError:
+                    continue
+                if t < window:
+                    first.append(ms)
+                elif t >= duration - window:
+                    last.append(ms)
+    return bad_cells, files, rows, first, last, window
+
+
+def controlled_ids(run_dir):
+    return {os.path.basename(p) for p in glob.glob(os.path.join(run_dir, "vehicles", "*"))}
+
+
+def collisions_with(path, ids):
+    if not os.path.exists(path):
+        return None, []
+    found = []
+    total = 0
+    try:
+        root = ET.parse(path).getroot()
+    except ET.ParseError as e:
+        return None, [f"collision output unreadable: {e}"]
+    for c in root.iter("collision"):
+        total += 1
+        pair = (c.get("collider"), c.get("victim"))
+        if pair[0] in ids or pair[1] in ids:
+            found.append(f"t={c.get('time')} {pair[0]} -> {pair[1]} ({c.get('type')})")
+    return total, found
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--scenario", default="osm-town", choices=sorted(SCENARIOS))
+    p.add_argument("--duration", type=float, default=3600.0, help="simulated seconds")
+    p.add_argument("--penetration", type=float, default=0.02)
+    p.add_argument("--seed", type=int, default=42)
+    p.add_argument("--inlane", default=os.path.join(ROOT, "build", "sim", "inlane"))
+    p.add_argument("--sample-s", type=float, default=5.0, help="wall seconds between RSS samples")
+    p.add_argument("--out", required=True)
+    args = p.parse_args()
+    if not (args.duration >= 60 and math.isfinite(args.duration)):
+        print("soak.py: --duration: expected at least 60 s", file=sys.stderr)
+        return 2
+    if not (0 < args.penetration <= 1):
+        print("soak.py: --penetration: expected a share in (0, 1]", file=sys.stderr)
+        return 2
+    if not os.access(args.inlane, os.X_OK):
+        print(f"soak.py: --inlane: '{args.inlane}' is not an executable (build first)", file=sys.stderr)
+        return 2
+
+    out = os.path.abspath(args.out)
+    os.makedirs(out, exist_ok=True)
+    config, net, kept_routes, period = SCENARIOS[args.scenario]
+    traffic = os.path.join(out, "traffic.rou.xml")
+    generate_traffic(os.path.join(ROOT, net), traffic, args.duration, period, args.seed)
+    routes = ",".join([os.path.join(ROOT, r) for r in kept_routes] + [traffic])
+    run_dir = os.path.join(out, "run")
+    collisions_xml = os.path.join(out, "collisions.xml")
+    cmd = [args.inlane, "sim", "--config", os.path.join(ROOT, config), "--ego", "", "--penetration",
+           str(args.penetration), "--seed", str(args.seed), "--end", str(args.duration), "--out", run_dir,
+           "--", "--route-files", routes, "--collision-output", collisions_xml]
+    started = time.time()
+    with open(os.path.join(out, "inlane.log"), "w") as log:
+        proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT)
+        samples = []  # (wall s, sim t, rss kB)
+        while proc.poll() is None:
+            rss = rss_kb(proc.pid)
+            sim_t = last_sim_time(run_dir)
+            if rss is not None and sim_t is not None:
+                samples.append((time.time() - started, sim_t, rss))
+            time.sleep(args.sample_s)
+        rc = proc.returncode
+    wall = time.time() - started
+    with open(os.path.join(out, "rss.csv"), "w") as f:
+        f.write("wall_s,sim_t,rss_kb\n")
+        for w, t, r in samples:
+            f.write(f"{w:.1f},{t:.1f},{r}\n")
+
+    # RSS at each simulated minute: the first sample at or after it.
+    per_minute = []
+    for minute in range(int(args.duration // 60) + 1):
+        later = [(t, r) for _, t, r in samples if t >= minute * 60.0]
+        if later:
+            per_minute.append((minute * 60.0, later[0][1]))
+    tail = [(t, r) for t, r in per_minute if t >= args.duration - 1800.0]
+    growth = fit_growth_percent(tail)
+    bad_cells, files, rows, first, last, window = scan_outputs(run_dir, args.duration)
+    ids = controlled_ids(run_dir)
+    total_collisions, ours = collisions_with(collisions_xml, ids)
+    summary = {}
+    try:
+        with open(os.path.join(run_dir, "summary.json")) as f:
+            summary = json.load(f)
+    except (OSError, ValueError) as e:
+        summary = {"error": str(e)}
+
+    p99_first, p99_last = percentile(first, 0.99), percentile(last, 0.99)
+    report = {
+        "command": " ".join(f"'{c}'" if (not c or " " in c) else c for c in cmd),
+        "scenario": args.scenario, "duration_s": args.duration, "penetration": args.penetration,
+        "seed": args.seed, "wall_s": round(wall, 1), "exit_code": rc,
+        "crashed": rc < 0 or rc >= 128, "run_complete": summary.get("complete"),
+        "reason": summary.get("reason"),
+        "controlled_vehicles": len(ids), "steps_rows": rows, "steps_files": files,
+        "nan_or_inf_cells": len(bad_cells), "nan_examples": bad_cells[:5],
+        "collisions_total": total_collisions, "collisions_planner_driven": len(ours),
+        "collision_examples": ours[:5],
+        "rss_kb_per_minute": per_minute,
+        "rss_growth_last_30min_percent": None if growth is None else round(growth[0], 3),
+        "rss_kb_first": per_minute[0][1] if per_minute else None,
+        "rss_kb_last": per_minute[-1][1] if per_minute else None,
+        "window_s": window,
+        "plan_steps_first": len(first), "plan_steps_last": len(last),
+        "plan_ms_p50_first": percentile(first, 0.5), "plan_ms_p50_last": percentile(last, 0.5),
+        "plan_ms_p99_first": p99_first, "plan_ms_p99_last": p99_last,
+        "machine": os.uname().nodename + f", {os.cpu_count()} cores, load {os.getloadavg()[0]:.1f} at the end",
+    }
+    checks = {
+        "no crash": not report["crashed"] and rc in (0, 1),
+        "run complete": summary.get("complete") is True,
+        "no NaN/inf": not bad_cells,
+        "no collision of a planner-driven vehicle": total_collisions is not None and not ours,
+        "RSS growth over the last 30 min < 1 %": growth is not None and growth[0] < 1.0,
+    }
+    report["checks"] = checks
+    with open(os.path.join(out, "report.json"), "w") as f:
+        json.dump(report, f, indent=1)
+    with open(os.path.join(out, "report.md"), "w") as f:
+        f.write(f"# Soak: {args.scenario}, {args.duration:.0f} s simulated, penetration {args.penetration}\n\n")
+        f.write(f"    {report['command']}\n\n")
+        for key in ("wall_s", "exit_code", "run_complete", "reason", "controlled_vehicles", "steps_rows",
+                    "nan_or_inf_cells", "collisions_total", "collisions_planner_driven", "rss_kb_first",
+                    "rss_kb_last", "rss_growth_last_30min_percent", "plan_ms_p50_first", "plan_ms_p50_last",
+                    "plan_ms_p99_first", "plan_ms_p99_last", "machine"):
+            f.write(f"- {key}: {report[key]}\n")
+        f.write("\n")
+        for name, ok in checks.items():
+            f.write(f"- [{'x' if ok else ' '}] {name}\n")
+    print(json.dumps({k: report[k] for k in ("exit_code", "run_complete", "controlled_vehicles", "nan_or_inf_cells",
+                                             "collisions_planner_driven", "rss_growth_last_30min_percent",
+                                             "plan_ms_p99_first", "plan_ms_p99_last", "wall_s")}))
+    return 0 if all(checks.values()) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
