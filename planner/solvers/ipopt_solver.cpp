@@ -4,6 +4,8 @@
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 
+#include "planner/solvers/fault_injection.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -177,6 +179,11 @@ SolveResult solve_ipopt(const NlpProblem& problem, const IpoptSettings& settings
   const auto started = std::chrono::steady_clock::now();
   const bool warm = warm_start != nullptr &&
                     static_cast<int>(warm_start->x.size()) == problem.num_variables();
+  // Test-only (INLANE_FAULT, fault_injection.hpp): a failure instead of a solve.
+  if (fault::enabled())
+    if (auto injected = fault::injected_ipopt(problem, warm ? warm_start : nullptr, settings.max_iterations,
+                                              settings.max_wall_ms))
+      return *injected;
   std::optional<std::chrono::steady_clock::time_point> deadline;
   if (settings.max_wall_ms > 0.0)
     deadline = started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(

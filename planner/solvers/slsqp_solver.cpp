@@ -2,6 +2,8 @@
 
 #include <nlopt.hpp>
 
+#include "planner/solvers/fault_injection.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -113,6 +115,9 @@ const char* result_name(nlopt::result r) {
 }  // namespace
 
 SolveResult solve_slsqp(const NlpProblem& problem, const SlsqpSettings& settings) {
+  // Test-only (INLANE_FAULT, fault_injection.hpp): a failure instead of a solve.
+  if (fault::enabled())
+    if (auto injected = fault::injected_slsqp(problem)) return *injected;
   const auto started = std::chrono::steady_clock::now();
   const int n = problem.num_variables();
   SolveResult result;

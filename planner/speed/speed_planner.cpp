@@ -315,6 +315,16 @@ PlanResult SpeedPlanner::replan(const SpeedPlannerInput& input, double elapsed_s
 }
 
 void SpeedPlanner::remember_ipopt(const SpeedProblem& problem, const SolveResult& solved) {
+  // Without multipliers of this problem's sizes (a solve that stopped before Ipopt's
+  // finalize_solution reports the start point alone) there is nothing to shift: the
+  // next replan starts from the states only (INLANE_FAULT=ipopt_budget found the
+  // shift reading past an empty lambda).
+  if (static_cast<int>(solved.lambda.size()) != problem.num_constraints() ||
+      static_cast<int>(solved.z_lower.size()) != problem.num_variables() ||
+      static_cast<int>(solved.z_upper.size()) != problem.num_variables()) {
+    last_ipopt_.reset();
+    return;
+  }
   last_ipopt_ = solved;
   last_ipopt_n_ = problem.definition().num_points;
   const BlockShape blocks = constraint_blocks(problem);

@@ -80,6 +80,16 @@ bool stopped_early(const SolveResult& r) {
          r.status == "Maximum_Iterations_Exceeded";
 }
 
+// A solver that reports success with a non-finite point (or objective) has not solved
+// anything: its answer is treated as a failure (INLANE_FAULT=ipopt_nan found a NaN
+// "optimal" plan commanding 0 m/s).
+bool solved(const SolveResult& r) {
+  if (!r.success || !std::isfinite(r.objective)) return false;
+  for (double v : r.x)
+    if (!std::isfinite(v)) return false;
+  return !r.x.empty();
+}
+
 double elapsed_ms(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
 }
@@ -176,7 +186,7 @@ class SpeedPlanner::Solve {
           std::min(sw.max_iterations, kStagewiseIterationsPerIpoptIteration * settings_.replan_budget_iterations);
     const SolveResult r = solve_stagewise(problem, sw, warm_start ? &*warm_start : nullptr);
     result_.solve_ms += r.solve_ms;
-    if (r.success && r.max_violation <= kFeasibleTolerance) {
+    if (solved(r) && r.max_violation <= kFeasibleTolerance) {
       finish(problem, r.x, Rung::Stagewise, r.iterations);
       planner_.remember_ipopt(problem, r);
       return;
@@ -209,7 +219,7 @@ class SpeedPlanner::Solve {
       ipopt.max_iterations = std::min(ipopt.max_iterations, settings_.replan_budget_iterations);
     const SolveResult r = solve_ipopt(problem, ipopt, warm_start ? &*warm_start : nullptr);
     result_.solve_ms += r.solve_ms;
-    if (r.success) {
+    if (solved(r)) {
       finish(problem, r.x, Rung::Ipopt, r.iterations);
       planner_.remember_ipopt(problem, r);
       return Attempt::Done;
@@ -270,7 +280,7 @@ class SpeedPlanner::Solve {
     const SolveResult late = solve_ipopt(problem, settings_.ipopt_warm, &stopped);
     result_.solve_ms += late.solve_ms;
     result_.past_budget = true;
-    if (late.success) {
+    if (solved(late)) {
       finish(problem, late.x, Rung::Ipopt, stopped.iterations + late.iterations);
       planner_.remember_ipopt(problem, late);
       return Attempt::Done;
@@ -287,7 +297,7 @@ class SpeedPlanner::Solve {
     if (budgeted_ && timed()) slsqp.max_time_s = std::min(slsqp.max_time_s, budget_left_s());
     const SolveResult r = solve_slsqp(condensed, slsqp);
     result_.solve_ms += r.solve_ms;
-    if (r.success) finish(problem, condensed.full_point(r.x.data()), Rung::Slsqp, r.iterations);
+    if (solved(r)) finish(problem, condensed.full_point(r.x.data()), Rung::Slsqp, r.iterations);
     else notes_ << describe(r) << "; ";
   }
 

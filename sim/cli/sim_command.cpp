@@ -12,6 +12,7 @@
 
 #include "sim/cli/commands.hpp"
 #include "sim/cli/controller_cli.hpp"
+#include "planner/solvers/fault_injection.hpp"
 #include "sim/control/closed_loop.hpp"
 #include "sim/io/number_text.hpp"
 #ifdef LIBTRACI
@@ -111,6 +112,7 @@ int sim_command(int argc, char** argv) {
     return usage_error(e.what());
   }
   if (const std::string error = check_out_folder(cli.run.out_dir); !error.empty()) return usage_error(error);
+  if (!fault::spec_error().empty()) return usage_error(fault::spec_error());  // test-only INLANE_FAULT
   options.end_s = end_s;
   // One seed for the run: --seed is also SUMO's unless SUMO's own arguments give one.
   const auto& sumo_args = options.sumo.sumo_args;

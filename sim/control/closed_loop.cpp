@@ -8,6 +8,8 @@
 #include <optional>
 
 #include "sim/control/controller_settings.hpp"
+#include "sim/control/sim_faults.hpp"
+#include "planner/solvers/fault_injection.hpp"
 #include "sim/io/steps_csv.hpp"
 #include "sim/io/summary_json.hpp"
 
@@ -57,6 +59,7 @@ inlane::RunSummary drive(const ClosedLoopOptions& options, SumoSession& session,
         return controller.abort("interrupted by a signal at t = " + csv_number(session.time_s()) + " s");
       }
       session.step();
+      apply_sim_faults(session.time_s(), ego);  // test-only (INLANE_FAULT); nothing otherwise
       controller.step();
       if (options.after_step) options.after_step(controller, session.time_s());
       if (controller.finished()) break;
@@ -93,7 +96,9 @@ inlane::RunSummary write_unstarted_summary(const inlane::ControllerOptions& opti
 }
 
 inlane::RunSummary run_closed_loop(const ClosedLoopOptions& options) {
-  if (const std::string error = inlane::validate(options.controller); !error.empty()) {
+  std::string error = inlane::validate(options.controller);
+  if (error.empty()) error = fault::spec_error();  // test-only INLANE_FAULT, malformed
+  if (!error.empty()) {
     inlane::RunSummary out;  // bad options: nothing is written
     out.reason = error;
     return out;

@@ -114,7 +114,11 @@ bool ControlledVehicle::present(double t) {
 }
 
 bool ControlledVehicle::update_guide_line(const EgoState& ego) {
-  if (!guide_.update(ego)) return false;
+  const bool rebuilt = guide_.update(ego);
+  // A failed build keeps the last line or brakes (guide_line_tracker.hpp): the summary says so.
+  summary_.guide_line_failures = guide_.failed_builds();
+  summary_.guide_line_error = guide_.last_build_error();
+  if (!rebuilt) return false;
   SpeedEnvelopeOptions envelope_options;
   envelope_options.decel_mps2 = options_.envelope_decel_mps2;
   envelope_ = SpeedEnvelope(guide_.planning_curvature(), guide_.line().length(), options_.limits,

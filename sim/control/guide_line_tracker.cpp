@@ -7,6 +7,7 @@
 
 #include "planner/geometry/knots.hpp"
 #include "planner/geometry/lane_jogs.hpp"
+#include "planner/solvers/fault_injection.hpp"
 
 namespace inlane::sim {
 namespace {
@@ -15,6 +16,11 @@ namespace {
 constexpr double kContinuationTolerance_m = 0.5;
 // Lane joints that step back by less than this are dropped (knots.hpp, drop_backtracks).
 constexpr double kBacktrack_m = 1.0;
+// A kept line (its rebuild failed) still covers the ego this close to it sideways.
+constexpr double kCoverLateral_m = 2.0;
+// The stand-in line when no build ever succeeded: straight along the ego's heading.
+constexpr double kStubBehind_m = 5.0;
+constexpr double kStubLength_m = 50.0;
 // The lanes' curvature in path arc length, each lane's whole shape simplified alone
 // (planner/geometry/lane_curvature.hpp), so that a lane reads the same in every build whatever
 // part of it the path starts with; the first lane's part behind the path start lies at
@@ -68,6 +74,10 @@ bool GuideLineTracker::needs_rebuild(const EgoState& ego, const LaneChain& chain
 }
 
 void GuideLineTracker::rebuild(const EgoState& ego, const LaneChain& chain) {
+  if (fault::enabled() && fault::active(fault::Kind::GuideFail)) {  // test-only (INLANE_FAULT)
+    fault::note(fault::Kind::GuideFail);
+    throw std::runtime_error("injected fault: guide-line build failed");
+  }
   const auto start = std::chrono::steady_clock::now();
   const double back = std::max(0.0, ego.lane_pos_m - options_.behind_m);
   const double start_pos = std::floor(back / options_.start_chunk_m) * options_.start_chunk_m;
@@ -77,8 +87,9 @@ void GuideLineTracker::rebuild(const EgoState& ego, const LaneChain& chain) {
   if (lanes.path.empty()) throw std::runtime_error("lane '" + chain.lane_ids.front() + "' has no usable shape");
   // Where the lanes end (the route's end, where the ego leaves the network) the road is
   // continued straight: a horizon reaching past the end must not read it as a wall.
-  road_ends_ = lanes.length() + 1.0 < wanted;
-  if (road_ends_) {
+  // (Members change only once the build has succeeded: a failed build keeps the old line whole.)
+  const bool road_ends = lanes.length() + 1.0 < wanted;
+  if (road_ends) {
     std::vector<Point2> points = lanes.path.points();
     const double heading = lanes.path.heading_at(lanes.path.length());
     const Point2 end = points.back();
@@ -107,14 +118,20 @@ void GuideLineTracker::rebuild(const EgoState& ego, const LaneChain& chain) {
     if (std::hypot(g.x - p0.x, g.y - p0.y) < kContinuationTolerance_m && f.s > 0.0 && f.s < line_.length())
       start_pose = SmootherStartPose{g.x, g.y, g.theta, g.kappa, g.dkappa};
   }
-  GuideLine line = builder_(phase_one_polyline(lanes), start_pose);
-  if (!line_.empty()) {
+  GuideLine line;
+  {
+    const fault::SolverFaultsSuspended phase_one;  // injected solver faults are Phase II's
+    line = builder_(phase_one_polyline(lanes), start_pose);
+  }
+  if (!line_.empty() && !stub_) {
     // The new line starts on the old one (or near it): continue its route distance.
     const GuidePoint p = line.evaluate(0.0);
     route_offset_m_ += line_.project(p.x, p.y, hint_s).s;
   }
   lanes_ = std::move(lanes);
   line_ = std::move(line);
+  stub_ = false;
+  road_ends_ = road_ends;
   lane_curvature_ = lane_curvature_of(lanes_, lookup_, road_ends_);
   planning_curvature_ = std::make_shared<const CurvatureEnvelope>(curvature_of(line_), line_.length(),
                                                                   lane_curvature_on_line(), options_.lane_envelope);
@@ -136,9 +153,25 @@ bool GuideLineTracker::update(const EgoState& ego) {
     if (best.complete || best.lane_ids.size() > chain.lane_ids.size()) chain = std::move(best);
   }
   bool rebuilt = false;
-  if (needs_rebuild(ego, chain)) {
-    rebuild(ego, chain);
-    rebuilt = true;
+  // The fault asks for a build at its start time, as a reroute would (test-only).
+  if (fault::enabled() && fault::active(fault::Kind::GuideFail) && fault::take_event(fault::Kind::GuideFail))
+    build_wanted_ = true;
+  if (build_wanted_ || stub_ || needs_rebuild(ego, chain)) {
+    try {
+      rebuild(ego, chain);
+      rebuilt = true;
+      build_wanted_ = false;
+    } catch (const std::exception& e) {
+      build_failed(ego, e.what());
+    }
+  }
+  if (stub_) {
+    const FrenetPoint f = line_.project(ego.x, ego.y, kStubBehind_m);
+    ego_s_ = f.s;
+    ego_d_ = f.d;
+    ego_path_s_ = f.s;
+    covers_ego_ = false;
+    return false;
   }
   const std::string& lane = chain.lane_ids.front();
   const int index = lanes_.index_of(lane, ego_lane_index_);
@@ -151,7 +184,24 @@ bool GuideLineTracker::update(const EgoState& ego) {
   ego_s_ = f.s;
   ego_d_ = f.d;
   ego_path_s_ = path_s.value_or(f.s);
+  // A fresh line covers the ego by construction; a kept one while the ego is on its lanes.
+  covers_ego_ = !build_wanted_ || (index >= 0 && f.s < line_.length() && std::abs(f.d) < kCoverLateral_m);
   return rebuilt;
+}
+
+void GuideLineTracker::build_failed(const EgoState& ego, const std::string& error) {
+  ++failed_builds_;
+  last_build_error_ = error;
+  build_wanted_ = true;
+  if (!line_.empty()) return;  // keep the last line (update() judges whether it still covers the ego)
+  const double c = std::cos(ego.heading_rad), s = std::sin(ego.heading_rad);
+  const double x0 = ego.x - kStubBehind_m * c, y0 = ego.y - kStubBehind_m * s;
+  line_ = GuideLine({{x0, y0, ego.heading_rad, 0.0, 0.0},
+                     {x0 + kStubLength_m * c, y0 + kStubLength_m * s, ego.heading_rad, 0.0, 0.0}},
+                    {kStubLength_m});
+  stub_ = true;
+  planning_curvature_.reset();
+  lane_curvature_.clear();
 }
 
 double GuideLineTracker::line_s_of_path_s(double path_s) const {

@@ -46,10 +46,20 @@ class GuideLineTracker {
   GuideLineTracker(const GuideLineTrackerOptions& options, GuideLineBuilder builder, LaneLookup lanes);
 
   // Rebuilds when needed and locates the ego; returns true when the line was rebuilt
-  // (arc lengths of the previous line are then meaningless).
+  // (arc lengths of the previous line are then meaningless). A build that fails does
+  // not throw: the last line is kept (covers_ego() says whether the ego is still on it),
+  // or, before any line was built, a short straight stub ahead of the ego stands in
+  // (covers_ego() false); the build is retried every step until it succeeds.
   bool update(const EgoState& ego);
 
   bool ready() const { return !line_.empty(); }
+  // The line can be planned on at the ego this step: built (not the stub), the ego's
+  // lane is one of its lanes and the ego is on it (within its length, near it
+  // sideways). False only after a failed build (then the controller must not plan on
+  // it: PlannerController brakes).
+  bool covers_ego() const { return covers_ego_; }
+  int failed_builds() const { return failed_builds_; }
+  const std::string& last_build_error() const { return last_build_error_; }
   const GuideLine& line() const { return line_; }
   const LaneSequence& lanes() const { return lanes_; }
   double ego_s() const { return ego_s_; }          // front bumper arc length on line()
@@ -82,6 +92,8 @@ class GuideLineTracker {
  private:
   bool needs_rebuild(const EgoState& ego, const LaneChain& chain) const;
   void rebuild(const EgoState& ego, const LaneChain& chain);
+  // A failed build: counted, kept for retry; the stub when there is no line at all.
+  void build_failed(const EgoState& ego, const std::string& error);
   // Polyline arc length -> guide-line arc length, by projection.
   double line_s_of_path_s(double path_s) const;
   // lane_curvature_ in line() arc length (span ends projected onto the line).
@@ -101,6 +113,11 @@ class GuideLineTracker {
   double route_offset_m_ = 0.0;
   bool road_ends_ = false;
   int builds_ = 0;
+  int failed_builds_ = 0;
+  std::string last_build_error_;
+  bool build_wanted_ = false;  // the last build failed: retry it
+  bool stub_ = false;          // line_ is the stand-in of build_failed()
+  bool covers_ego_ = true;
   double last_build_ms_ = 0.0;
   double max_build_ms_ = 0.0;
 };

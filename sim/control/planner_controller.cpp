@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "planner/speed/braking_profile.hpp"
 #include "sim/control/keep_clear.hpp"
 #include "sim/sumo/neighbour_relations.hpp"
 #include "sim/sumo/right_of_way.hpp"
@@ -205,6 +206,26 @@ void PlannerController::ensure_planner(const ControlInput& input, const std::opt
   if (input.line_rebuilt) have_plan_ = false;
 }
 
+// The guide-line build failed and the last line does not cover the ego (or there never
+// was one): nothing to plan on. Brake along the braking profile (the ladder's last rung)
+// until a build succeeds; the next plan then starts cold on the new line.
+ControlOutput PlannerController::brake_without_line(const ControlInput& input,
+                                                    std::chrono::steady_clock::time_point start) {
+  const auto& ego = input.world.ego;
+  const MotionState now{0.0, std::max(0.0, ego.speed_mps),
+                        std::clamp(ego.accel_mps2, limits_.a_min_mps2, limits_.a_max_mps2)};
+  const int points = std::max(2, static_cast<int>(std::ceil(input.step_s / options_.dt_s)) + 1);
+  const std::vector<TrajectoryPoint> brake = braking_profile(now, limits_, options_.dt_s, points);
+  ControlOutput out;
+  out.speed_mps = std::max(0.0, plan_at(brake, input.step_s).v);
+  out.rung = to_string(Rung::Braking);
+  out.status = "no_guide_line";
+  out.held_by = "no_guide_line";
+  have_plan_ = false;
+  out.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
 PlanResult PlannerController::plan_keeping_clear(const SpeedPlannerInput& in, double elapsed_s,
                                                  const ControlInput& input, ControlOutput& out) {
   const auto solve = [&](const SpeedPlannerInput& problem) {
@@ -234,6 +255,7 @@ PlanResult PlannerController::plan_keeping_clear(const SpeedPlannerInput& in, do
 
 ControlOutput PlannerController::control(const ControlInput& input) {
   const auto start = std::chrono::steady_clock::now();
+  if (!input.guide.covers_ego()) return brake_without_line(input, start);
   const auto& ego = input.world.ego;
   const std::optional<double> stop_s = stop_target(input);
   ensure_planner(input, stop_s);

@@ -1,6 +1,7 @@
 #pragma once
 // The `planner` controller: neighbours -> predictions -> path-time graph -> Phase II
 // (warm-started replan) -> the speed at the end of the next step, every SUMO step.
+#include <chrono>
 #include <memory>
 #include <optional>
 #include <string>
@@ -103,6 +104,8 @@ class PlannerController final : public Controller {
   PlanResult plan_keeping_clear(const SpeedPlannerInput& in, double elapsed_s, const ControlInput& input,
                                 ControlOutput& out);
   void ensure_planner(const ControlInput& input, const std::optional<double>& stop_s);
+  // No guide line covers the ego (a failed build): the braking profile's next speed.
+  ControlOutput brake_without_line(const ControlInput& input, std::chrono::steady_clock::time_point start);
   void apply_start_weights(double speed_mps, double bound_ahead_m, SpeedWeights& weights);
   // At least keep_clear.junction_ref_speed_weight near an intersection (keep_clear.hpp).
   void apply_junction_weights(const ControlInput& input, SpeedPlannerInput& in) const;

@@ -24,6 +24,10 @@ struct RunSummary {
   int sumo_clipped_steps = 0;  // planner steps where SUMO drove a different speed than commanded
   int guide_line_builds = 0;   // Phase I runs (once per lane sequence)
   double guide_line_ms_max = 0.0;
+  // Builds that failed (the last line kept, or braking: guide_line_tracker.hpp) and the
+  // last one's message.
+  int guide_line_failures = 0;
+  std::string guide_line_error;
   double wall_s = 0.0;
   double sim_time_s = 0.0;     // SUMO time covered by the loop
   double realtime_factor = 0.0;  // sim_time_s / wall_s

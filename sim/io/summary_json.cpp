@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "planner/solvers/fault_injection.hpp"
 #include "sim/io/atomic_file.hpp"
 
 namespace inlane::sim {
@@ -65,6 +66,10 @@ nlohmann::json to_json(const RunSummary& s) {
   j["sumo_clipped_steps"] = s.sumo_clipped_steps;
   j["guide_line_builds"] = s.guide_line_builds;
   j["guide_line_ms_max"] = finite(s.guide_line_ms_max);
+  j["guide_line_failures"] = s.guide_line_failures;
+  if (s.guide_line_failures > 0) j["guide_line_error"] = s.guide_line_error;
+  // Test-only faults (INLANE_FAULT): what was injected, so that the run says so itself.
+  if (fault::enabled()) j["injected_faults"] = fault::log();
   j["stalled_s"] = finite(s.stalled_s);
   j["stalls"] = s.stalls;
   j["neighbours_per_step"] = finite(s.neighbours_per_step);

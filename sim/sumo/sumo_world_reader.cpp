@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/control/sim_faults.hpp"
 #include "sim/sumo/lane_relation.hpp"
 #include "sim/sumo/sumo_session.hpp"
 
@@ -212,6 +213,7 @@ WorldSnapshot SumoWorldReader::read() {
       w.leader_gap_m = leader.second + e.min_gap_m;
       w.leader_speed_mps = ls::Vehicle::getSpeed(leader.first);
     }
+    apply_snapshot_faults(w);  // test-only (INLANE_FAULT); nothing otherwise
   } catch (const ls::TraCIException& ex) {
     throw SumoError(std::string("SUMO while reading the world: ") + ex.what());
   }
