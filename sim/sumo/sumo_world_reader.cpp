@@ -186,12 +186,18 @@ WorldSnapshot SumoWorldReader::read() {
       n.lateral_offset_m = as_double(vars, ls::VAR_LANEPOSITION_LAT, 0.0);
       // Teleporting vehicles have no lane: they are nowhere on the road.
       if (n.lane_id.empty() || !std::isfinite(n.x) || std::abs(n.x) > 1e12) continue;
-      n.continuation_lanes = continuation_of(id, n.lane_id);
-      if (contains(ego_edges, lanes_.get(n.lane_id).edge_id)) n.change_target_lane = change_target(id, n.lane_id);
-      n.route_edges_ahead = route_after(id, ls::Vehicle::getRouteIndex(id));
-      for (const auto& tls : ls::Vehicle::getNextTLS(id)) {
-        if (is_stop_signal(tls.state)) n.red_light_ahead_m = tls.dist;
-        break;  // only the next light matters within a horizon
+      try {
+        n.continuation_lanes = continuation_of(id, n.lane_id);
+        if (contains(ego_edges, lanes_.get(n.lane_id).edge_id)) n.change_target_lane = change_target(id, n.lane_id);
+        n.route_edges_ahead = route_after(id, ls::Vehicle::getRouteIndex(id));
+        for (const auto& tls : ls::Vehicle::getNextTLS(id)) {
+          if (is_stop_signal(tls.state)) n.red_light_ahead_m = tls.dist;
+          break;  // only the next light matters within a horizon
+        }
+      } catch (const ls::TraCIException&) {
+        // Gone since the step's subscription results (removed by a TraCI client, e.g.
+        // another attached one; INLANE_FAULT=leader_removed): it is nowhere now.
+        continue;
       }
       w.neighbours.push_back(std::move(n));
     }
@@ -208,10 +214,14 @@ WorldSnapshot SumoWorldReader::read() {
 
     const auto leader = ls::Vehicle::getLeader(ego_id_, options_.leader_range_m);
     if (!leader.first.empty()) {
-      w.leader_id = leader.first;
-      // getLeader measures from the ego's front bumper + minGap to the leader's rear.
-      w.leader_gap_m = leader.second + e.min_gap_m;
-      w.leader_speed_mps = ls::Vehicle::getSpeed(leader.first);
+      try {
+        w.leader_speed_mps = ls::Vehicle::getSpeed(leader.first);
+        w.leader_id = leader.first;
+        // getLeader measures from the ego's front bumper + minGap to the leader's rear.
+        w.leader_gap_m = leader.second + e.min_gap_m;
+      } catch (const ls::TraCIException&) {
+        w.leader_speed_mps = 0.0;  // removed since the step (as above): no leader
+      }
     }
     apply_snapshot_faults(w);  // test-only (INLANE_FAULT); nothing otherwise
   } catch (const ls::TraCIException& ex) {

@@ -10,7 +10,7 @@ and checks that the run survived it (issue 15 section 4):
 - steps.csv has its header and one row per SUMO step, without gaps, up to the end (or
   the fault's end of the run), no NaN anywhere, no inf outside gap/ttc/v_envelope;
 - the vehicle is commanded every step (no row with rung "sumo"), and from the fault's
-  time the rungs are what the fallback must give (--rung-after: at least one of these;
+  time (to --until) the rungs are what the fallback must give (--rung-after: at least one of these;
   --no-rung-after: none of these), without emergency braking (a >= --min-a).
 Prints "fault run ok" when every check passes; exit 1 otherwise, 2 on usage errors.
 """
@@ -42,6 +42,7 @@ def main():
     p.add_argument("--incomplete", action="store_true", help="the run must end incomplete")
     p.add_argument("--reason", default="", help="a text the summary's reason must contain")
     p.add_argument("--ends-at", type=float, help="the last steps.csv row's t (default --end)")
+    p.add_argument("--until", type=float, default=math.inf, help="the rung checks end here (the fault's end)")
     p.add_argument("--rung-after", default="", help="comma-separated: one of these rungs appears from --at on")
     p.add_argument("--no-rung-after", default="", help="comma-separated: none of these rungs from --at on")
     p.add_argument("--status", default="", help="a status_counts key the summary must have")
@@ -116,7 +117,7 @@ def main():
     sumo_rows = [r["t"] for r in rows if r["rung"] == "sumo"]
     if sumo_rows:
         failures.append(f"not commanded (rung sumo) at t = {sumo_rows[:5]}")
-    after = [r for r in rows if float(r["t"]) >= args.at - 1e-9]
+    after = [r for r in rows if args.at - 1e-9 <= float(r["t"]) < args.until - 1e-9]
     rungs_after = {r["rung"] for r in after}
     wanted = {x for x in args.rung_after.split(",") if x}
     if wanted and not wanted & rungs_after:
