@@ -177,6 +177,9 @@ def main():
     p.add_argument("--inlane", default=os.path.join(ROOT, "build", "sim", "inlane"))
     p.add_argument("--sample-s", type=float, default=5.0, help="wall seconds between RSS samples")
     p.add_argument("--out", required=True)
+    p.add_argument("--analyse-only", action="store_true",
+                   help="no run: the report of OUT's run so far (e.g. one stopped early), "
+                        "its --duration the simulated time it reached")
     args = p.parse_args()
     if not (args.duration >= 60 and math.isfinite(args.duration)):
         print("soak.py: --duration: expected at least 60 s", file=sys.stderr)
@@ -189,6 +192,8 @@ def main():
         return 2
 
     out = os.path.abspath(args.out)
+    if args.analyse_only:
+        return analyse(args, out, read_samples(out), None, None, None)
     os.makedirs(out, exist_ok=True)
     config, net, kept_routes, period = SCENARIOS[args.scenario]
     traffic = os.path.join(out, "traffic.rou.xml")
@@ -215,6 +220,32 @@ def main():
         f.write("wall_s,sim_t,rss_kb\n")
         for w, t, r in samples:
             f.write(f"{w:.1f},{t:.1f},{r}\n")
+    return analyse(args, out, samples, cmd, rc, wall)
+
+
+def read_samples(out):
+    samples = []
+    try:
+        with open(os.path.join(out, "rss.csv")) as f:
+            for row in csv.DictReader(f):
+                samples.append((float(row["wall_s"]), float(row["sim_t"]), int(row["rss_kb"])))
+    except OSError:
+        pass
+    return samples
+
+
+def analyse(args, out, samples, cmd, rc, wall):
+    run_dir = os.path.join(out, "run")
+    collisions_xml = os.path.join(out, "collisions.xml")
+    if cmd is None:  # --analyse-only: what the earlier run left
+        try:
+            with open(os.path.join(out, "report.json")) as f:
+                earlier = json.load(f)
+        except (OSError, ValueError):
+            earlier = {}
+        cmd = [earlier.get("command", "?")]
+        rc = earlier.get("exit_code", 0)
+        wall = earlier.get("wall_s", samples[-1][0] if samples else 0.0)
 
     # RSS at each simulated minute: the first sample at or after it.
     per_minute = []
@@ -236,7 +267,7 @@ def main():
 
     p99_first, p99_last = percentile(first, 0.99), percentile(last, 0.99)
     report = {
-        "command": " ".join(f"'{c}'" if (not c or " " in c) else c for c in cmd),
+        "command": cmd[0] if len(cmd) == 1 else " ".join(f"'{c}'" if (not c or " " in c) else c for c in cmd),
         "scenario": args.scenario, "duration_s": args.duration, "penetration": args.penetration,
         "seed": args.seed, "wall_s": round(wall, 1), "exit_code": rc,
         "crashed": rc < 0 or rc >= 128, "run_complete": summary.get("complete"),
