@@ -119,6 +119,7 @@ def scan_outputs(run_dir, duration):
     """NaN/inf cells and planning times of every vehicle's steps.csv."""
     bad_cells, files, rows = [], 0, 0
     first, last = [], []
+    driven_seconds = set()  # whole simulated seconds with a planner-driven vehicle in them
     window = min(600.0, duration / 3.0)
     for path in sorted(glob.glob(os.path.join(run_dir, "vehicles", "*", "steps.csv"))):
         files += 1
@@ -137,6 +138,10 @@ def scan_outputs(run_dir, duration):
                 if row.get("rung", "sumo") == "sumo" or not row.get("solve_ms"):
                     continue
                 try:
+                    driven_seconds.add(int(float(row["t"])))
+                except ValueError:
+                    pass
+                try:
                     t, ms = float(row["t"]), float(row["solve_ms"])
                 except ValueError:
                     continue
@@ -144,7 +149,7 @@ def scan_outputs(run_dir, duration):
                     first.append(ms)
                 elif t >= duration - window:
                     last.append(ms)
-    return bad_cells, files, rows, first, last, window
+    return bad_cells, files, rows, first, last, window, len(driven_seconds)
 
 
 def controlled_ids(run_dir):
@@ -255,7 +260,7 @@ def analyse(args, out, samples, cmd, rc, wall):
             per_minute.append((minute * 60.0, later[0][1]))
     tail = [(t, r) for t, r in per_minute if t >= args.duration - 1800.0]
     growth = fit_growth_percent(tail)
-    bad_cells, files, rows, first, last, window = scan_outputs(run_dir, args.duration)
+    bad_cells, files, rows, first, last, window, driven_s = scan_outputs(run_dir, args.duration)
     ids = controlled_ids(run_dir)
     total_collisions, ours = collisions_with(collisions_xml, ids)
     summary = {}
@@ -273,6 +278,7 @@ def analyse(args, out, samples, cmd, rc, wall):
         "crashed": rc < 0 or rc >= 128, "run_complete": summary.get("complete"),
         "reason": summary.get("reason"),
         "controlled_vehicles": len(ids), "steps_rows": rows, "steps_files": files,
+        "seconds_with_a_planner_driven_vehicle": driven_s,
         "nan_or_inf_cells": len(bad_cells), "nan_examples": bad_cells[:5],
         "collisions_total": total_collisions, "collisions_planner_driven": len(ours),
         "collision_examples": ours[:5],
@@ -299,7 +305,8 @@ def analyse(args, out, samples, cmd, rc, wall):
     with open(os.path.join(out, "report.md"), "w") as f:
         f.write(f"# Soak: {args.scenario}, {args.duration:.0f} s simulated, penetration {args.penetration}\n\n")
         f.write(f"    {report['command']}\n\n")
-        for key in ("wall_s", "exit_code", "run_complete", "reason", "controlled_vehicles", "steps_rows",
+        for key in ("wall_s", "exit_code", "run_complete", "reason", "controlled_vehicles",
+                    "seconds_with_a_planner_driven_vehicle", "steps_rows",
                     "nan_or_inf_cells", "collisions_total", "collisions_planner_driven", "rss_kb_first",
                     "rss_kb_last", "rss_growth_last_30min_percent", "plan_ms_p50_first", "plan_ms_p50_last",
                     "plan_ms_p99_first", "plan_ms_p99_last", "machine"):
