@@ -1,4 +1,5 @@
 #include "sim/suite/penetration_study.hpp"
+#include "sim/suite/suite_report.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -76,13 +77,7 @@ PenetrationRow read_penetration_row(const SuiteRun& run, const std::filesystem::
   row.run_dir = std::filesystem::relative(run.dir, suite_dir).string();
   row.reason = run.failure;
   row.wall_s = run.wall_s;
-  std::ifstream in(run.dir / "summary.json");
-  nlohmann::json summary;
-  try {
-    if (in) in >> summary;
-  } catch (const nlohmann::json::exception&) {
-    summary = nlohmann::json();
-  }
+  const nlohmann::json summary = read_run_summary(run.dir);
   if (!summary.is_object()) {
     if (row.reason.empty()) row.reason = "no readable summary.json";
     return row;

@@ -51,6 +51,17 @@ std::string first_line(const std::string& text) { return text.substr(0, text.fin
 
 }  // namespace
 
+nlohmann::json read_run_summary(const std::filesystem::path& run_dir) {
+  std::ifstream in(run_dir / "summary.json");
+  nlohmann::json summary;
+  try {
+    if (in) in >> summary;
+  } catch (const nlohmann::json::exception&) {
+    return nlohmann::json();
+  }
+  return summary.is_object() ? summary : nlohmann::json();
+}
+
 SuiteRow read_suite_row(const SuiteRun& run, const std::filesystem::path& suite_dir) {
   SuiteRow row;
   row.scenario = run.scenario;
@@ -59,13 +70,7 @@ SuiteRow read_suite_row(const SuiteRun& run, const std::filesystem::path& suite_
   row.run_dir = std::filesystem::relative(run.dir, suite_dir).string();
   row.reason = run.failure;
   row.jobs = run.jobs;
-  std::ifstream in(run.dir / "summary.json");
-  nlohmann::json summary;
-  try {
-    if (in) in >> summary;
-  } catch (const nlohmann::json::exception&) {
-    summary = nlohmann::json();
-  }
+  const nlohmann::json summary = read_run_summary(run.dir);
   if (!summary.is_object()) {
     if (row.reason.empty()) row.reason = "no readable summary.json";
     return row;

@@ -1,6 +1,8 @@
 #pragma once
 // The suite's outputs: summary.csv (one row per scenario x controller x preset) and
 // report.md (one table per scenario, links to the plots tools/report.py draws).
+#include <nlohmann/json.hpp>
+
 #include <filesystem>
 #include <limits>
 #include <string>
@@ -35,6 +37,9 @@ struct SuiteRow {
 
 // Reads run.dir/summary.json; metrics it lacks stay NaN.
 SuiteRow read_suite_row(const SuiteRun& run, const std::filesystem::path& suite_dir);
+
+// A run's DIR/summary.json as an object; null when it is missing or unreadable.
+nlohmann::json read_run_summary(const std::filesystem::path& run_dir);
 
 std::string summary_csv(const std::vector<SuiteRow>& rows);
 

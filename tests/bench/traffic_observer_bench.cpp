@@ -7,6 +7,7 @@
 #include <libsumo/libsumo.h>
 
 #include <filesystem>
+#include <memory>
 #include <set>
 #include <string>
 
@@ -17,19 +18,27 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void BM_TrafficObserverStep(benchmark::State& state) {
+// a10kw run to state.range(0) seconds; none (and the benchmark skipped) without the scenario.
+std::unique_ptr<inlane::sim::SumoSession> a10kw_at(benchmark::State& state) {
   using namespace inlane::sim;
   const fs::path config = fs::path(INLANE_SOURCE_DIR) / "routes" / "a10kw.sumocfg";
   if (!fs::exists(config) || !fs::exists(fs::path(INLANE_SOURCE_DIR) / "routes" / "generated" / "a10kw.traffic.rou.xml")) {
     state.SkipWithError("no a10kw scenario (cmake --build build makes routes/generated/)");
-    return;
+    return nullptr;
   }
   SumoSessionOptions options;
   options.config_path = config.string();
   options.sumo_args = {"--seed", "42", "--no-warnings", "true", "--end", "3600"};
-  SumoSession session(options);
-  const double warm_up_s = static_cast<double>(state.range(0));
-  while (session.time_s() < warm_up_s) session.step();
+  auto session = std::make_unique<SumoSession>(options);
+  while (session->time_s() < static_cast<double>(state.range(0))) session->step();
+  return session;
+}
+
+void BM_TrafficObserverStep(benchmark::State& state) {
+  using namespace inlane::sim;
+  const auto owned = a10kw_at(state);
+  if (!owned) return;
+  SumoSession& session = *owned;
   TrafficObserver observer(2.0, session.step_length_s());
   const std::set<std::string> controlled;
   double vehicles = 0.0;
@@ -47,19 +56,10 @@ void BM_TrafficObserverStep(benchmark::State& state) {
 }
 // SUMO's own step at the same point, for scale.
 void BM_SumoStepAlone(benchmark::State& state) {
-  using namespace inlane::sim;
-  const fs::path config = fs::path(INLANE_SOURCE_DIR) / "routes" / "a10kw.sumocfg";
-  if (!fs::exists(fs::path(INLANE_SOURCE_DIR) / "routes" / "generated" / "a10kw.traffic.rou.xml")) {
-    state.SkipWithError("no a10kw scenario (cmake --build build makes routes/generated/)");
-    return;
-  }
-  SumoSessionOptions options;
-  options.config_path = config.string();
-  options.sumo_args = {"--seed", "42", "--no-warnings", "true", "--end", "3600"};
-  SumoSession session(options);
-  while (session.time_s() < static_cast<double>(state.range(0))) session.step();
-  for (auto _ : state) session.step();
-  session.close();
+  const auto session = a10kw_at(state);
+  if (!session) return;
+  for (auto _ : state) session->step();
+  session->close();
 }
 BENCHMARK(BM_SumoStepAlone)->Arg(200)->Unit(benchmark::kMillisecond)->Iterations(300)->UseRealTime();
 
