@@ -12,6 +12,7 @@
 #include "sim/control/vehicle_selection.hpp"
 #include "sim/io/atomic_file.hpp"
 #include "sim/io/fleet_outputs.hpp"
+#include "sim/io/steps_csv.hpp"
 #include "sim/io/summary_json.hpp"
 #include "sim/sumo/traffic_observer.hpp"
 
@@ -95,7 +96,8 @@ class Controller::Impl {
       last_time_s_ = libsumo::Simulation::getTime();
       if (picks_up()) pick_up_departures();
     } catch (const std::exception& e) {  // SUMO is gone: nothing can be controlled any more
-      for (auto& vehicle : vehicles_) vehicle->end(false, std::string("SUMO: ") + e.what());
+      const std::string reason = "SUMO ended or failed after t = " + sim::csv_number(last_time_s_) + " s: " + e.what();
+      for (auto& vehicle : vehicles_) vehicle->end(false, reason);
       return;
     }
     try {
