@@ -144,7 +144,7 @@ TEST(ControllerApi, SteppingAfterSumoClosedEndsTheVehicleInsteadOfThrowing) {
   EXPECT_TRUE(controller.finished());
   const inlane::RunSummary summary = controller.finish();
   EXPECT_FALSE(summary.complete);
-  EXPECT_EQ(summary.reason.rfind("SUMO: ", 0), 0u) << summary.reason;  // getTime refused
+  EXPECT_EQ(summary.reason.rfind("SUMO ended or failed after t = ", 0), 0u) << summary.reason;  // getTime refused
   EXPECT_EQ(summary.vehicles.at(0).steps, 3);
 }
 
