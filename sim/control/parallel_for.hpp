@@ -2,7 +2,7 @@
 // Runs fn(0), ..., fn(n - 1) on up to `threads` threads (the caller's among them), each
 // taking the next index as it finishes one; returns when all are done. Threads live for
 // one call: no idle worker spins between the steps of a run, which on a machine shared
-// with other jobs cost more than starting them (OpenMP's default wait policy: 60 % more
+// with other jobs cost more than starting them (OpenMP's default wait policy: 55 % more
 // CPU time for the same fleet run here). fn must not throw.
 #include <algorithm>
 #include <atomic>
