@@ -42,6 +42,20 @@ find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 
 include(GNUInstallDirs)
+
+# Every program loads the reference BLAS and LAPACK (packages libblas3, liblapack3) ahead
+# of the libblas.so.3 that the system's alternatives select. Ipopt's MUMPS is their only
+# user. A fresh Debian 12 selects OpenBLAS (coinor-libipopt-dev pulls libopenblas-dev),
+# whose results change in the last bits with where its arrays lie in memory, and that
+# changes with the number of planning threads: fleet runs differed between 1 and 3
+# threads there (README "Fleets"). The reference BLAS is reproducible and no slower on
+# Phase II's small fronts. DT_RPATH, not RUNPATH: only DT_RPATH also serves MUMPS's own
+# dependency on libblas.so.3.
+set(INLANE_REFERENCE_BLAS_DIRS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/blas
+                               /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/lapack)
+list(APPEND CMAKE_BUILD_RPATH ${INLANE_REFERENCE_BLAS_DIRS})
+list(APPEND CMAKE_INSTALL_RPATH ${INLANE_REFERENCE_BLAS_DIRS})
+add_link_options(LINKER:--disable-new-dtags)
 enable_testing()
 
 add_subdirectory(planner)

@@ -2,8 +2,10 @@
 // and the derivative checks on a problem with a deliberately wrong Hessian.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <thread>
 
 #include "planner/solvers/ipopt_solver.hpp"
@@ -138,6 +140,69 @@ TEST(IpoptAdapter, WallClockDeadlineStopsWithTheCurrentIterateAndItsMultipliers)
   ASSERT_TRUE(solved.success) << solved.status;
   EXPECT_NEAR(solved.objective, kHs071Optimum, 1e-5);
 }
+
+// HS071 whose every objective evaluation spends 5 ms of CPU time.
+class BusyHs071 : public Hs071 {
+ public:
+  double objective(const double* x) const override {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(5);
+    volatile double sink = 0.0;
+    while (std::chrono::steady_clock::now() < until) sink = sink + 1.0;
+    return Hs071::objective(x);
+  }
+};
+
+TEST(IpoptAdapter, CpuTimeCapStopsASolveThatSpendsIt) {
+  const BusyHs071 problem;
+  inlane::IpoptSettings settings;
+  settings.max_cpu_s = 0.001;
+  const auto stopped = inlane::solve_ipopt(problem, settings);
+  EXPECT_FALSE(stopped.success);
+  EXPECT_EQ(stopped.status, "Maximum_CpuTime_Exceeded");
+  EXPECT_LE(stopped.iterations, 1);
+}
+
+// A fleet plans in several threads, and a solve's CPU cap must not depend on the threads
+// beside it: Ipopt's max_cpu_time counts the solving thread's CPU time (Debian's 3.11.9
+// calls getrusage with RUSAGE_THREAD). Here each objective evaluation waits until a
+// thread beside it has spent 10 ms more of CPU time: the process spends more than the
+// 50 ms cap during the solve, the solving thread not.
+double thread_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+class Hs071BesideABusyThread : public Hs071 {
+ public:
+  explicit Hs071BesideABusyThread(const std::atomic<double>& busy_cpu_s) : busy_cpu_s_(busy_cpu_s) {}
+  double objective(const double* x) const override {
+    const double until = busy_cpu_s_.load() + 0.01;
+    while (busy_cpu_s_.load() < until) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    return Hs071::objective(x);
+  }
+
+ private:
+  const std::atomic<double>& busy_cpu_s_;
+};
+
+TEST(IpoptAdapter, CpuTimeCapCountsOnlyTheSolvingThread) {
+  std::atomic<bool> stop{false};
+  std::atomic<double> busy_cpu_s{0.0};
+  std::thread busy([&] {
+    while (!stop.load()) busy_cpu_s.store(thread_cpu_s());
+  });
+  const Hs071BesideABusyThread problem(busy_cpu_s);
+  inlane::IpoptSettings settings;
+  settings.max_cpu_s = 0.05;
+  const auto solved = inlane::solve_ipopt(problem, settings);
+  stop = true;
+  busy.join();
+  ASSERT_TRUE(solved.success) << solved.status;
+  EXPECT_NEAR(solved.objective, kHs071Optimum, 1e-5);
+  EXPECT_GT(busy_cpu_s.load(), 0.07);  // the process spent more than the cap meanwhile
+}
+
 
 TEST(SlsqpAdapter, SolvesHs071) {
   const Hs071 problem;

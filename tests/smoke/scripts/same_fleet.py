@@ -3,9 +3,8 @@
 "Fleets") drove the same: the same vehicles in vehicles.csv, and each vehicle's steps.csv
 row by row and summary.json key by key the same but for timings (same_physics.py's rules).
 With --tolerance, numbers may differ by that much relative (1e-9 absolute near 0) and the
-rows that are not bitwise identical are counted: one clean-room run found one SUMO gap
-differ by 1e-8 m between 1 and 3 planning threads (README "Fleets"), which no run here
-reproduced."""
+rows that are not bitwise identical are counted; fleet_threads_same asks for bitwise
+(README "Fleets": why inlane loads the reference BLAS)."""
 import csv
 import json
 import math
