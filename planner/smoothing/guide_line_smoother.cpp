@@ -63,7 +63,7 @@ StagewiseSettings SmootherSettings::default_stagewise() {
 SlsqpSettings SmootherSettings::default_slsqp() {
   SlsqpSettings settings;
   settings.max_evaluations = 2000;
-  settings.max_time_s = 10.0;
+  settings.max_cpu_s = 10.0;
   settings.constraint_tolerance = 1e-9;
   // In solver units (smoother_frame.hpp): about 10 micrometres, or a disc 5 ppm too big.
   settings.feasibility_tolerance = 1e-5;

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <exception>
 #include <limits>
 
@@ -19,10 +20,17 @@ bool finite_bound(double b) { return std::abs(b) < kNlpInfinity; }
 
 // NLopt wants separate equality and "c(x) <= 0" constraint groups with dense Jacobians;
 // this splits two-sided rows g_L <= g <= g_U into one or two such rows.
+double thread_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 class SlsqpAdapter {
  public:
-  explicit SlsqpAdapter(const NlpProblem& problem)
+  SlsqpAdapter(const NlpProblem& problem, double max_cpu_s)
       : problem_(problem),
+        cpu_limit_s_(thread_cpu_s() + max_cpu_s),
         n_(problem.num_variables()),
         m_(problem.num_constraints()),
         g_(m_),
@@ -46,8 +54,14 @@ class SlsqpAdapter {
     return static_cast<unsigned>(upper_rows_.size() + lower_rows_.size());
   }
 
+  bool out_of_cpu_time = false;
+
   static double objective(unsigned, const double* x, double* grad, void* data) {
     auto* self = static_cast<SlsqpAdapter*>(data);
+    if (thread_cpu_s() >= self->cpu_limit_s_) {
+      self->out_of_cpu_time = true;
+      throw nlopt::forced_stop();  // NLopt stops and optimize() rethrows it
+    }
     if (grad != nullptr) self->problem_.objective_gradient(x, grad);
     return self->problem_.objective(x);
   }
@@ -89,6 +103,7 @@ class SlsqpAdapter {
   }
 
   const NlpProblem& problem_;
+  double cpu_limit_s_;
   int n_;
   int m_;
   std::vector<double> g_, g_lo_, g_hi_, jac_values_, dense_jac_;
@@ -132,7 +147,7 @@ SolveResult solve_slsqp(const NlpProblem& problem, const SlsqpSettings& settings
     x[i] = std::clamp(x[i], lo[i], hi[i]);  // SLSQP requires a start inside the box
   }
 
-  SlsqpAdapter adapter(problem);
+  SlsqpAdapter adapter(problem, settings.max_cpu_s);
   nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(n));
   opt.set_lower_bounds(lo);
   opt.set_upper_bounds(hi);
@@ -146,13 +161,16 @@ SolveResult solve_slsqp(const NlpProblem& problem, const SlsqpSettings& settings
   opt.set_maxeval(settings.max_evaluations);
   opt.set_xtol_rel(settings.relative_x_tolerance);
   opt.set_ftol_rel(settings.relative_f_tolerance);
-  opt.set_maxtime(settings.max_time_s);
+  if (settings.max_time_s > 0.0) opt.set_maxtime(settings.max_time_s);
 
   double objective = 0.0;
   nlopt::result status = nlopt::FAILURE;
   try {
     status = opt.optimize(x, objective);
     result.status = result_name(status);
+  } catch (const nlopt::forced_stop&) {
+    status = nlopt::FORCED_STOP;  // x holds the last iterate
+    result.status = adapter.out_of_cpu_time ? "Maximum_CpuTime_Exceeded" : result_name(status);
   } catch (const nlopt::roundoff_limited&) {
     status = nlopt::ROUNDOFF_LIMITED;  // x holds the last iterate; judged by violation below
     result.status = result_name(status);

@@ -11,7 +11,10 @@ struct SlsqpSettings {
   double relative_x_tolerance = 1e-8;
   double relative_f_tolerance = 1e-10;
   double constraint_tolerance = 1e-7;
-  double max_time_s = 2.0;
+  // CPU time of the solving thread, checked at every evaluation: the same cap whatever the
+  // machine's load and the threads beside it (a fleet's results do not depend on them).
+  double max_cpu_s = 2.0;
+  double max_time_s = 0.0;  // wall clock (0: none), for a planner's replan budget
   // After NLopt returns, x counts as a solution when its violation is below this.
   double feasibility_tolerance = 1e-5;
 };

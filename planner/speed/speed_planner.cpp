@@ -159,7 +159,7 @@ SlsqpSettings SpeedPlannerSettings::default_slsqp() {
   s.max_evaluations = 400;
   s.relative_f_tolerance = 1e-10;
   s.relative_x_tolerance = 1e-8;
-  s.max_time_s = 5.0;
+  s.max_cpu_s = 5.0;
   s.feasibility_tolerance = 1e-5;
   return s;
 }

@@ -298,7 +298,8 @@ class SpeedPlanner::Solve {
     const SpeedProblem& problem = current_problem();
     SpeedCondensedProblem condensed(problem);
     SlsqpSettings slsqp = settings_.slsqp;
-    if (budgeted_ && timed()) slsqp.max_time_s = std::min(slsqp.max_time_s, budget_left_s());
+    if (budgeted_ && timed())
+      slsqp.max_time_s = slsqp.max_time_s > 0.0 ? std::min(slsqp.max_time_s, budget_left_s()) : budget_left_s();
     const SolveResult r = solve_slsqp(condensed, slsqp);
     result_.solve_ms += r.solve_ms;
     if (solved(r)) finish(problem, condensed.full_point(r.x.data()), Rung::Slsqp, r.iterations);

@@ -78,7 +78,7 @@ BENCHMARK(BM_StagewiseColdSport)->Arg(81)->Arg(151)->Unit(benchmark::kMillisecon
 void BM_SlsqpCold(benchmark::State& state) {
   SpeedPlannerSettings settings;
   settings.use_ipopt = false;
-  settings.slsqp.max_time_s = 60.0;
+  settings.slsqp.max_cpu_s = 60.0;
   settings.slsqp.max_evaluations = 2000;
   cold_plan(state, SpeedPreset::Comfort, settings, Rung::Slsqp);
 }

@@ -45,7 +45,7 @@ class AttachCli : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("inlane_attach_cli_test_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("inlane_attach_cli_test_" + std::to_string(::getpid()) + "_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }

@@ -3,6 +3,7 @@
 // the vehicle wait, drive under the planner's command and end as finish()/abort() say.
 // Each test runs in its own process (gtest_discover_tests), one libsumo run each.
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <libsumo/libsumo.h>
 
 #include <filesystem>
@@ -113,7 +114,7 @@ TEST(ControllerApi, AVehicleThatNeverDepartsEndsIncomplete) {
 
 TEST(ControllerApi, AbortEndsTheRunIncompleteWithTheReasonAndWritesTheFiles) {
   start_uturn();
-  const fs::path out = fs::temp_directory_path() / "inlane_controller_api_test_abort";
+  const fs::path out = fs::temp_directory_path() / ("inlane_controller_api_test_abort_" + std::to_string(::getpid()));
   fs::remove_all(out);
   inlane::ControllerOptions options;
   options.out_dir = out.string();

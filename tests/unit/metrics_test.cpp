@@ -1,6 +1,7 @@
 // Per-run metrics from rows: jerk and ac filled in, maxima, RMS, time over the limit,
 // gaps, percentiles; and the CSV/JSON writers never emit NaN or half files.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -118,7 +119,7 @@ class WriterTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = std::filesystem::temp_directory_path() /
-           ("inlane_metrics_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+           ("inlane_metrics_test_" + std::to_string(::getpid()) + "_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
             ::testing::UnitTest::GetInstance()->current_test_info()->name());
     std::filesystem::create_directories(dir_);
   }

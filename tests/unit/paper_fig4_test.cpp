@@ -182,7 +182,7 @@ TEST(PaperFig4, SlsqpReachesIpoptsObjectiveOnComfortCruise) {
   settings.use_ipopt = false;
   // SLSQP's wall-clock limit (5 s, for closed-loop use) is not what this test is about:
   // on a loaded machine it stopped a solve that its evaluation budget would finish.
-  settings.slsqp.max_time_s = 600.0;
+  settings.slsqp.max_cpu_s = 600.0;
   SpeedPlanner slsqp_planner(fixtures::smoothed_uturn(), settings);
   const PlanResult by_slsqp = slsqp_planner.plan(in);
   ASSERT_EQ(by_slsqp.rung, Rung::Slsqp) << by_slsqp.message;

@@ -3,6 +3,7 @@
 // SUMO teleports or removes the ego), which must keep the rows so far and write a
 // complete=false summary.
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -40,7 +41,7 @@ class SimCli : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("inlane_sim_cli_test_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("inlane_sim_cli_test_" + std::to_string(::getpid()) + "_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }

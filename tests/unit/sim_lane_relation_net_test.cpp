@@ -3,6 +3,7 @@
 // SUMO reports must give the relations the rules expect. One libsumo run per test
 // (ctest runs each test in its own process).
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <libsumo/libsumo.h>
 
 #include <cstdlib>
@@ -30,7 +31,7 @@ class NetRelations : public ::testing::Test {
   // netconvert NAME.nod.xml + NAME.edg.xml, then SUMO on the net alone.
   void load(const std::string& name) {
     dir_ = fs::temp_directory_path() /
-           ("inlane_lane_relation_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("inlane_lane_relation_" + std::to_string(::getpid()) + "_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::create_directories(dir_);
     const fs::path net = dir_ / (name + ".net.xml");
     const std::string cmd = "SUMO_HOME=/usr/share/sumo netconvert --no-turnarounds true --no-warnings -n " +

@@ -213,6 +213,44 @@ TEST(SlsqpAdapter, SolvesHs071) {
   EXPECT_LT(result.max_violation, 1e-5);
 }
 
+TEST(SlsqpAdapter, CpuTimeCapStopsASolveThatSpendsIt) {
+  const BusyHs071 problem;
+  inlane::SlsqpSettings settings;
+  settings.max_cpu_s = 0.001;
+  const auto stopped = inlane::solve_slsqp(problem, settings);
+  EXPECT_FALSE(stopped.success);
+  EXPECT_EQ(stopped.status, "Maximum_CpuTime_Exceeded");
+  EXPECT_EQ(stopped.x.size(), 4u);
+}
+
+// As Ipopt's: the cap counts the solving thread's CPU time, neither the threads beside it
+// nor the wall clock (NLopt's maxtime, which a loaded machine runs out of).
+TEST(SlsqpAdapter, CpuTimeCapCountsOnlyTheSolvingThread) {
+  std::atomic<bool> stop{false};
+  std::atomic<double> busy_cpu_s{0.0};
+  std::thread busy([&] {
+    while (!stop.load()) busy_cpu_s.store(thread_cpu_s());
+  });
+  const Hs071BesideABusyThread problem(busy_cpu_s);
+  inlane::SlsqpSettings settings;
+  settings.max_cpu_s = 0.05;
+  const auto solved = inlane::solve_slsqp(problem, settings);
+  stop = true;
+  busy.join();
+  ASSERT_TRUE(solved.success) << solved.status;
+  EXPECT_NEAR(solved.objective, kHs071Optimum, 1e-4);
+  EXPECT_GT(busy_cpu_s.load(), 0.07);
+}
+
+TEST(SlsqpAdapter, WallClockLimitWhenAsked) {
+  const SlowHs071 problem;  // 5 ms asleep per objective evaluation
+  inlane::SlsqpSettings settings;
+  settings.max_time_s = 0.001;
+  const auto stopped = inlane::solve_slsqp(problem, settings);
+  EXPECT_FALSE(stopped.success);
+  EXPECT_EQ(stopped.status, "MAXTIME_REACHED");
+}
+
 TEST(DerivativeCheck, ExactDerivativesPassAndAWrongHessianEntryIsFound) {
   const std::vector<double> x = {1.3, 4.2, 3.7, 1.9}, lambda = {0.7, -1.1};
   const auto good = inlane::testing::check_derivatives(Hs071(), x, lambda);
