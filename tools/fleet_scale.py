@@ -25,6 +25,9 @@ def describe(run):
                 if row["rung"] != "sumo":
                     at_once[row["t"]] += 1
     p99 = [float(v["solve_ms_p99"]) for v in vehicles if v["solve_ms_p99"]]
+    cpu_p99 = [float(v["solve_cpu_ms_p99"]) for v in vehicles if v.get("solve_cpu_ms_p99")]
+    cpu = (f" (CPU {statistics.median(cpu_p99):.1f} / {max(cpu_p99):.1f} ms, {sum(p > 25 for p in cpu_p99)} "
+           f"vehicles over 25)" if cpu_p99 else "")
     gaps = [float(v["min_gap"]) for v in vehicles if v["min_gap"]]
     arrived = [v for v in vehicles if "arrived" in v["reason"]]
     jerk = statistics.mean(float(v["rms_jerk"]) for v in vehicles) if vehicles else float("nan")
@@ -32,7 +35,7 @@ def describe(run):
     return (f"{run}: {len(vehicles)} vehicles, at once mean {steps / max(1, len(at_once)):.1f} "
             f"max {max(at_once.values(), default=0)}, sim {summary['sim_time_s']:.0f} s, "
             f"real-time factor {summary['realtime_factor']:.2f}, planning p99 per vehicle median "
-            f"{statistics.median(p99) if p99 else float('nan'):.1f} worst {max(p99, default=float('nan')):.1f} ms, "
+            f"{statistics.median(p99) if p99 else float('nan'):.1f} worst {max(p99, default=float('nan')):.1f} ms{cpu}, "
             f"collisions {summary['collisions']}, stalled {summary['stalled_s']:.1f} s, "
             f"inserted over the limit {summary.get('inserted_over_limit', '?')}, settled max |a_c| "
             f"{summary.get('max_abs_ac_settled', float('nan')):.2f} / {summary.get('max_abs_ac_lane_settled', float('nan')):.2f}; "

@@ -3,11 +3,11 @@
 #include <nlopt.hpp>
 
 #include "planner/solvers/fault_injection.hpp"
+#include "planner/solvers/thread_cpu_time.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <exception>
 #include <limits>
 
@@ -20,12 +20,6 @@ bool finite_bound(double b) { return std::abs(b) < kNlpInfinity; }
 
 // NLopt wants separate equality and "c(x) <= 0" constraint groups with dense Jacobians;
 // this splits two-sided rows g_L <= g <= g_U into one or two such rows.
-double thread_cpu_s() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
 class SlsqpAdapter {
  public:
   SlsqpAdapter(const NlpProblem& problem, double max_cpu_s)

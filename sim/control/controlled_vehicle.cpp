@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "planner/solvers/thread_cpu_time.hpp"
 #include "sim/control/insertion_check.hpp"
 #include "sim/io/summary_json.hpp"
 
@@ -107,14 +108,18 @@ void ControlledVehicle::plan(const SharedPlans* plans) {
   try {
     step.rebuilt = update_guide_line(step.world.ego);
     const auto relations_start = Clock::now();
+    const double cpu_start_s = thread_cpu_s();
     step.relations = assessor_.assess(step.world, guide_, step.rebuilt, lanes_.lookup());
-    const double relations_ms = ms_since(relations_start);
     RunArtifacts* artifacts = artifacts_ ? &*artifacts_ : nullptr;
     ControlInput input{step.world, guide_, envelope_, step.rebuilt, summary_.step_s, artifacts, lanes_.lookup(),
                        &step.relations, plans};
     step.command = driver_->control(input);
-    // The relations are the first part of a planning step (the baseline does not plan).
-    if (step.command.speed_mps) step.command.solve_ms += relations_ms;
+    // The relations are the first part of a planning step (the baseline does not plan);
+    // wall and CPU time over the same span.
+    if (step.command.speed_mps) {
+      step.command.solve_ms = ms_since(relations_start);
+      step.command.solve_cpu_ms = 1000.0 * (thread_cpu_s() - cpu_start_s);
+    }
   } catch (const std::exception& e) {
     step.error = e.what();
   }
@@ -213,6 +218,7 @@ void ControlledVehicle::record(double t, const WorldSnapshot& world, const Neigh
   }
   row.rung = command.rung;
   row.solve_ms = command.solve_ms;
+  row.solve_cpu_ms = command.solve_cpu_ms;
   last_row_ = metrics_.add(row);
   note_settling(*last_row_, MotionState{guide_.ego_s(), world.ego.speed_mps, world.ego.accel_mps2});
   if (command.speed_mps) {

@@ -35,6 +35,7 @@ struct ControlOutput {
   std::string rung = "sumo";
   double solve_ms = 0.0;   // the whole planning step: lane relations, predictions, path-time graph, Phase II
   double solver_ms = 0.0;  // Phase II's solver calls alone (PlanResult::solve_ms)
+  double solve_cpu_ms = 0.0;  // solve_ms's work in the planning thread's CPU time
   std::string status;      // Phase II's PlanStatus (optimal, least_violation, ...)
   bool past_budget = false;  // Phase II solved on past its replan budget
   // What bounds the plan nearest ahead (for the stall log): a neighbour's id, its lane

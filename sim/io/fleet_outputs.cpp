@@ -24,7 +24,7 @@ std::string vehicles_csv(const std::vector<FleetVehicle>& vehicles) {
   std::ostringstream out;
   out << "id,vtype,depart,complete,travel_time,distance,max_abs_ac,rms_ac,max_abs_ac_lane,rms_ac_lane,"
          "seconds_over_ac_lane,rms_jerk,max_abs_jerk,min_gap,min_ttc,collisions,stalled,solve_ms_p50,"
-         "solve_ms_p99,rungs,inserted_over_limit_s,max_abs_ac_settled,max_abs_ac_lane_settled,reason\n";
+         "solve_ms_p99,solve_cpu_ms_p99,rungs,inserted_over_limit_s,max_abs_ac_settled,max_abs_ac_lane_settled,reason\n";
   for (const FleetVehicle& v : vehicles) {
     const RunSummary& s = v.summary;
     const RunMetrics& m = s.metrics;
@@ -36,7 +36,7 @@ std::string vehicles_csv(const std::vector<FleetVehicle>& vehicles) {
         << csv_number(m.seconds_over_ac_lane) << ',' << csv_number(m.rms_jerk) << ',' << csv_number(m.max_abs_jerk)
         << ',' << optional_number(m.min_gap_m) << ',' << optional_number(m.min_ttc_s) << ',' << s.collisions << ','
         << csv_number(s.stalled_s) << ',' << csv_number(m.solve_ms_p50) << ',' << csv_number(m.solve_ms_p99) << ','
-        << rung_list(m.rung_counts) << ',' << csv_number(s.inserted_over_limit_s) << ','
+        << csv_number(m.solve_cpu_ms_p99) << ',' << rung_list(m.rung_counts) << ',' << csv_number(s.inserted_over_limit_s) << ','
         << csv_number(s.max_abs_ac_settled) << ',' << csv_number(s.max_abs_ac_lane_settled) << ',' << reason << '\n';
   }
   return out.str();
@@ -51,7 +51,7 @@ std::string fleet_summary_json(const std::vector<FleetVehicle>& vehicles, const 
   j["command"] = labels.command;
   j["vehicles"] = vehicles.size();
   int complete = 0, collisions = 0;
-  double stalled = 0.0, max_ac = 0.0, max_ac_lane = 0.0, worst_p99 = 0.0, sum_jerk = 0.0, sum_time = 0.0;
+  double stalled = 0.0, max_ac = 0.0, max_ac_lane = 0.0, worst_p99 = 0.0, worst_cpu_p99 = 0.0, sum_jerk = 0.0, sum_time = 0.0;
   double settled_ac = 0.0, settled_ac_lane = 0.0;
   int inserted_over = 0;
   std::string reason;
@@ -67,6 +67,7 @@ std::string fleet_summary_json(const std::vector<FleetVehicle>& vehicles, const 
     settled_ac_lane = std::max(settled_ac_lane, s.max_abs_ac_lane_settled);
     inserted_over += s.inserted_over_limit_s > 0.0 ? 1 : 0;
     worst_p99 = std::max(worst_p99, s.metrics.solve_ms_p99);
+    worst_cpu_p99 = std::max(worst_cpu_p99, s.metrics.solve_cpu_ms_p99);
     sum_jerk += s.metrics.rms_jerk;
     sum_time += s.metrics.travel_time_s;
   }
@@ -86,6 +87,7 @@ std::string fleet_summary_json(const std::vector<FleetVehicle>& vehicles, const 
   j["mean_rms_jerk"] = sum_jerk / n;
   j["mean_travel_time_s"] = sum_time / n;
   j["solve_ms_p99_worst"] = worst_p99;
+  j["solve_cpu_ms_p99_worst"] = worst_cpu_p99;  // the same in planning-thread CPU time
   j["sim_time_s"] = sim_time_s;
   j["wall_s"] = wall_s;
   j["realtime_factor"] = wall_s > 0.0 ? sim_time_s / wall_s : 0.0;

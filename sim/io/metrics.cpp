@@ -56,7 +56,10 @@ StepRow MetricsAccumulator::add(StepRow row) {
   jerk_.push_back(row.jerk);
   ac_.push_back(row.ac);
   ac_lane_.push_back(row.ac_lane);
-  if (row.rung != "sumo") solve_ms_.push_back(row.solve_ms);
+  if (row.rung != "sumo") {
+    solve_ms_.push_back(row.solve_ms);
+    solve_cpu_ms_.push_back(row.solve_cpu_ms);
+  }
   if (std::isfinite(row.gap)) min_gap_ = std::min(min_gap_.value_or(row.gap), row.gap);
   if (std::isfinite(row.ttc)) min_ttc_ = std::min(min_ttc_.value_or(row.ttc), row.ttc);
   ++rung_counts_[row.rung];
@@ -91,6 +94,8 @@ RunMetrics MetricsAccumulator::summary() const {
   m.solve_ms_p50 = percentile(solve_ms_, 50.0);
   m.solve_ms_p99 = percentile(solve_ms_, 99.0);
   m.solve_ms_max = solve_ms_.empty() ? 0.0 : *std::max_element(solve_ms_.begin(), solve_ms_.end());
+  m.solve_cpu_ms_p50 = percentile(solve_cpu_ms_, 50.0);
+  m.solve_cpu_ms_p99 = percentile(solve_cpu_ms_, 99.0);
   m.solver_ms_p50 = percentile(solver_ms_, 50.0);
   m.solver_ms_p99 = percentile(solver_ms_, 99.0);
   return m;

@@ -35,6 +35,8 @@ struct RunMetrics {
   double solve_ms_p50 = 0.0;
   double solve_ms_p99 = 0.0;
   double solve_ms_max = 0.0;
+  double solve_cpu_ms_p50 = 0.0;  // the same steps in the planning thread's CPU time
+  double solve_cpu_ms_p99 = 0.0;
   double solver_ms_p50 = 0.0;  // Phase II solver calls alone
   double solver_ms_p99 = 0.0;
 };
@@ -60,7 +62,7 @@ class MetricsAccumulator {
   double ac_limit_mps2_;
   double step_s_;
   double distance_m_ = 0.0;
-  std::vector<double> a_, jerk_, ac_, ac_lane_, solve_ms_, solver_ms_;
+  std::vector<double> a_, jerk_, ac_, ac_lane_, solve_ms_, solve_cpu_ms_, solver_ms_;
   std::optional<double> min_gap_, min_ttc_;
   std::map<std::string, int> rung_counts_;
   std::map<std::string, int> status_counts_;

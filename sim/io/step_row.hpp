@@ -27,10 +27,13 @@ struct StepRow {
   double ttc = kNoValue;     // s, gap / closing speed (inf: not closing)
   std::string rung = "sumo"; // which planner rung commanded this step, or "sumo"
   double solve_ms = 0.0;     // planner wall time this step
+  // The planning thread's CPU time for the same work: what the planner costs, apart from
+  // the preemption a loaded machine adds to solve_ms.
+  double solve_cpu_ms = 0.0;
 };
 
 // Header of steps.csv, in column order (issue 7).
-constexpr const char* kStepsCsvHeader = "t,s,x,y,v,a,jerk,kappa,ac,ac_lane,speed_limit,v_envelope,gap,ttc,rung,solve_ms";
+constexpr const char* kStepsCsvHeader = "t,s,x,y,v,a,jerk,kappa,ac,ac_lane,speed_limit,v_envelope,gap,ttc,rung,solve_ms,solve_cpu_ms";
 
 // Time to collision with a leader gap_m ahead; inf when not closing in.
 double time_to_collision(double gap_m, double speed_mps, double leader_speed_mps);

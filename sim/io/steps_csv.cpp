@@ -25,7 +25,8 @@ void StepsCsvWriter::write(const StepRow& r) {
   out_ << csv_number(r.t) << ',' << csv_number(r.s) << ',' << csv_number(r.x) << ',' << csv_number(r.y) << ','
        << csv_number(r.v) << ',' << csv_number(r.a) << ',' << csv_number(r.jerk) << ',' << csv_number(r.kappa)
        << ',' << csv_number(r.ac) << ',' << csv_number(r.ac_lane) << ',' << csv_number(r.speed_limit) << ',' << csv_number(r.v_envelope) << ','
-       << csv_number(r.gap) << ',' << csv_number(r.ttc) << ',' << r.rung << ',' << csv_number(r.solve_ms) << '\n';
+       << csv_number(r.gap) << ',' << csv_number(r.ttc) << ',' << r.rung << ',' << csv_number(r.solve_ms) << ','
+       << csv_number(r.solve_cpu_ms) << '\n';
   out_.flush();
   if (!out_) throw std::runtime_error(path_ + ": write failed");
 }

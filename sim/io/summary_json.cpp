@@ -57,6 +57,8 @@ nlohmann::json to_json(const RunSummary& s) {
   j["solve_ms_p50"] = finite(m.solve_ms_p50);
   j["solve_ms_p99"] = finite(m.solve_ms_p99);
   j["solve_ms_max"] = finite(m.solve_ms_max);
+  j["solve_cpu_ms_p50"] = finite(m.solve_cpu_ms_p50);
+  j["solve_cpu_ms_p99"] = finite(m.solve_cpu_ms_p99);
   j["solver_ms_p50"] = finite(m.solver_ms_p50);
   j["solver_ms_p99"] = finite(m.solver_ms_p99);
   j["steps"] = m.steps;

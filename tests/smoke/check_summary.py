@@ -27,12 +27,12 @@ SUMMARY_KEYS = [
 ]
 STEP_COLUMNS = [
     "t", "s", "x", "y", "v", "a", "jerk", "kappa", "ac", "ac_lane", "speed_limit", "v_envelope",
-    "gap", "ttc", "rung", "solve_ms",
+    "gap", "ttc", "rung", "solve_ms", "solve_cpu_ms",
 ]
 # Without a leader there is no gap or time to collision: these may be null.
 NULLABLE_KEYS = {"min_gap_m", "min_ttc_s"}
 # Columns that may be empty or non-finite in a row (no leader, no plan in sumo mode).
-OPTIONAL_COLUMNS = {"gap", "ttc", "rung", "solve_ms", "v_envelope"}
+OPTIONAL_COLUMNS = {"gap", "ttc", "rung", "solve_ms", "solve_cpu_ms", "v_envelope"}
 # Printed values are rounded; a recomputed maximum may differ by this much.
 CSV_TOLERANCE = 0.01
 # "At rest at the stop": slower than this, this close to the stop point.
@@ -163,6 +163,14 @@ def read_steps(path, failures, stop_point=None):
                         max_ac = max(max_ac, abs(value))
                     elif name == "ac_lane":
                         max_ac_lane = max(max_ac_lane, abs(value))
+                cells = dict(zip(header, row))
+                if cells.get("rung", "sumo") not in ("sumo", "") and "solve_cpu_ms" in cells:
+                    # One thread's CPU time for the planning step cannot exceed its wall time.
+                    cpu, wall = float(cells["solve_cpu_ms"]), float(cells["solve_ms"])
+                    if not (0.0 < cpu <= wall + 0.5):
+                        failures.append(f"{path}:{line_number}: solve_cpu_ms {cpu} outside (0, "
+                                        f"solve_ms {wall} + 0.5]")
+                        return None
                 if stop_point is not None and values["v"] <= STOP_SPEED:
                     rest_m = min(rest_m, math.dist(stop_point, (values["x"], values["y"])))
             return last_t, max_ac, rows, rest_m, max_ac_lane
@@ -280,7 +288,7 @@ def self_test():
     # 10 m/s for 20 s along the x axis, s = x; one row to edit at t = 10 s (x = 100 m).
     rows = [f"{i / 10:.1f},{i:.1f},{i:.1f},0,10,0,0,0.01,{1.9 if i == 7 else 1.0},"
             f"{1.95 if i == 8 else 1.0},30,20,,,"
-            f"ipopt,2.5" for i in range(201)]
+            f"ipopt,2.5,2.1" for i in range(201)]
 
     def rest_at_100(r):
         return r[:100] + [r[100].replace(",0,10,0,0,", ",0,0.05,0,0,")] + r[101:]
@@ -288,6 +296,8 @@ def self_test():
     cases = [  # name, summary text edit, rows edit, extra args, should pass
         ("good", None, None, ["--max-abs-ac", "2.05", "--max-abs-ac-lane", "2.05",
                               "--no-collisions"], True),
+        ("planning CPU time above its wall time", None,
+         lambda r: r[:9] + [r[9].rsplit(",", 1)[0] + ",3.5"] + r[10:], [], False),
         ("ac on the lanes over the bound", None, None, ["--max-abs-ac", "2.05",
                                                          "--max-abs-ac-lane", "1.9"], False),
         ("ac_lane disagrees with steps", lambda s: s.replace('"max_abs_ac_lane": 1.95',

@@ -81,6 +81,20 @@ TEST(Metrics, LateralAccelerationOnTheLanesIsSummarisedLikeOnTheGuideLine) {
   EXPECT_NEAR(s.seconds_over_ac, 0.0, 1e-12);
 }
 
+TEST(Metrics, PlanningCpuTimeIsSummarisedApartFromTheWallTime) {
+  MetricsAccumulator m(2.0, 0.1);
+  for (int i = 0; i < 100; ++i) {
+    StepRow r = row(0.1 * (i + 1), 10.0, 0.0, 0.0, "stagewise", i == 99 ? 40.0 : 1.0);  // one preempted step
+    r.solve_cpu_ms = 0.5 + 0.01 * i;
+    m.add(r);
+  }
+  m.add(row(10.1, 10.0, 0.0, 0.0, "sumo", 0.0));  // not a planning step
+  const RunMetrics s = m.summary();
+  EXPECT_NEAR(s.solve_cpu_ms_p50, 0.995, 1e-9);
+  EXPECT_NEAR(s.solve_cpu_ms_p99, 1.4801, 1e-9);
+  EXPECT_GT(s.solve_ms_p99, 1.0);  // the wall time's p99 carries the preempted step
+}
+
 TEST(Metrics, BaselineStepsDoNotCountAsSolves) {
   MetricsAccumulator m(2.0, 0.1);
   m.add(row(0.1, 10.0, 0.0, 0.0, "sumo", 0.0));
@@ -140,13 +154,13 @@ TEST_F(WriterTest, StepsCsvHasTheIssueHeaderAndNoNan) {
   std::string header, line;
   std::getline(in, header);
   std::getline(in, line);
-  EXPECT_EQ(header, "t,s,x,y,v,a,jerk,kappa,ac,ac_lane,speed_limit,v_envelope,gap,ttc,rung,solve_ms");
+  EXPECT_EQ(header, "t,s,x,y,v,a,jerk,kappa,ac,ac_lane,speed_limit,v_envelope,gap,ttc,rung,solve_ms,solve_cpu_ms");
   EXPECT_EQ(line.find("nan"), std::string::npos);
   EXPECT_NE(line.find("inf"), std::string::npos);
   EXPECT_NE(line.find(",sumo,"), std::string::npos);
   int commas = 0;
   for (char c : line) commas += c == ',';
-  EXPECT_EQ(commas, 15);
+  EXPECT_EQ(commas, 16);
 }
 
 TEST_F(WriterTest, SummaryJsonHasTheIssueKeysAndNullsForMissingValues) {
@@ -162,6 +176,7 @@ TEST_F(WriterTest, SummaryJsonHasTheIssueKeysAndNullsForMissingValues) {
   for (const char* key : {"complete", "reason", "travel_time_s", "distance_m", "max_abs_a", "rms_a",
                           "max_abs_jerk", "rms_jerk", "max_abs_ac", "rms_ac", "seconds_over_ac", "min_gap_m",
                           "min_ttc_s", "collisions", "rung_counts", "solve_ms_p50", "solve_ms_p99", "solve_ms_max",
+                          "solve_cpu_ms_p50", "solve_cpu_ms_p99",
                           "steps", "wall_s", "realtime_factor", "status_counts", "budget_overruns", "max_abs_ac_lane",
                           "rms_ac_lane", "seconds_over_ac_lane"})
     EXPECT_TRUE(j.contains(key)) << key;

@@ -5,11 +5,11 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <thread>
 
 #include "planner/solvers/ipopt_solver.hpp"
 #include "planner/solvers/slsqp_solver.hpp"
+#include "planner/solvers/thread_cpu_time.hpp"
 #include "tests/support/derivative_check.hpp"
 
 namespace {
@@ -167,12 +167,6 @@ TEST(IpoptAdapter, CpuTimeCapStopsASolveThatSpendsIt) {
 // calls getrusage with RUSAGE_THREAD). Here each objective evaluation waits until a
 // thread beside it has spent 10 ms more of CPU time: the process spends more than the
 // 50 ms cap during the solve, the solving thread not.
-double thread_cpu_s() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
 class Hs071BesideABusyThread : public Hs071 {
  public:
   explicit Hs071BesideABusyThread(const std::atomic<double>& busy_cpu_s) : busy_cpu_s_(busy_cpu_s) {}
@@ -190,7 +184,7 @@ TEST(IpoptAdapter, CpuTimeCapCountsOnlyTheSolvingThread) {
   std::atomic<bool> stop{false};
   std::atomic<double> busy_cpu_s{0.0};
   std::thread busy([&] {
-    while (!stop.load()) busy_cpu_s.store(thread_cpu_s());
+    while (!stop.load()) busy_cpu_s.store(inlane::thread_cpu_s());
   });
   const Hs071BesideABusyThread problem(busy_cpu_s);
   inlane::IpoptSettings settings;
@@ -229,7 +223,7 @@ TEST(SlsqpAdapter, CpuTimeCapCountsOnlyTheSolvingThread) {
   std::atomic<bool> stop{false};
   std::atomic<double> busy_cpu_s{0.0};
   std::thread busy([&] {
-    while (!stop.load()) busy_cpu_s.store(thread_cpu_s());
+    while (!stop.load()) busy_cpu_s.store(inlane::thread_cpu_s());
   });
   const Hs071BesideABusyThread problem(busy_cpu_s);
   inlane::SlsqpSettings settings;

@@ -24,7 +24,7 @@ import subprocess
 import sys
 
 STEP_COLUMNS = ["t", "s", "x", "y", "v", "a", "jerk", "kappa", "ac", "ac_lane", "speed_limit", "v_envelope",
-                "gap", "ttc", "rung", "solve_ms"]
+                "gap", "ttc", "rung", "solve_ms", "solve_cpu_ms"]
 INF_OK = {"gap", "ttc", "v_envelope"}  # inf: no leader / not closing / no envelope
 
 

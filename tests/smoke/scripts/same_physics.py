@@ -12,13 +12,15 @@ import sys
 import tempfile
 
 TIMING_KEYS = {"wall_s", "realtime_factor", "solve_ms_p50", "solve_ms_p99", "solve_ms_max", "solver_ms_p50",
-               "solver_ms_p99", "guide_line_ms_max", "command", "config"}
+               "solver_ms_p99", "solve_cpu_ms_p50", "solve_cpu_ms_p99", "solve_cpu_ms_p99_worst",
+               "guide_line_ms_max", "command", "config"}
+TIMING_COLUMNS = {"solve_ms", "solve_cpu_ms"}
 
 
 def steps(run):
     with open(f"{run}/steps.csv", newline="") as f:
         rows = list(csv.reader(f))
-    keep = [i for i, name in enumerate(rows[0]) if name != "solve_ms"]
+    keep = [i for i, name in enumerate(rows[0]) if name not in TIMING_COLUMNS]
     return rows[0], [[row[i] for i in keep] for row in rows[1:]]
 
 
