@@ -14,8 +14,9 @@ namespace inlane {
 enum class Rung { Ipopt, Slsqp, Braking, PreviousPlan, Stagewise };
 
 enum class PlanStatus {
-  Optimal,         // a solver converged and every constraint holds (no slack used)
-  LeastViolation,  // infeasible start: the solver minimised the (L1) violation; slack used
+  Optimal,         // a solver converged and every limit holds (within 1e-6)
+  LeastViolation,  // a limit broken by more than 1e-6 after the start, or by the start
+                   // state itself (an infeasible start: the solver minimised the L1 violation)
   Fallback,        // both solvers disabled or failed, or a start no plan within the
                    // limits can follow (see message): the braking profile
   InvalidInput,    // validate_input() refused the input; no trajectory
@@ -61,7 +62,7 @@ struct PlanResult {
   double solve_ms = 0.0;       // wall time inside the solvers, failed attempts included
   double total_ms = 0.0;       // wall time of the whole plan() call (guess, checks, solvers)
   double objective = 0.0;      // Phase II objective without the slack penalty
-  double max_violation = 0.0;  // largest constraint violation of the plan (slack included)
+  double max_violation = 0.0;  // largest violation: limits, the start's own, continuity (speed_plan_violation.hpp)
   double slack_used = 0.0;     // sum of slack variables (> 0 only for LeastViolation)
   std::string message;         // why this rung (earlier rungs' failures), or the input error
   bool past_budget = false;    // an online replan solved on past its budget (nothing else kept the limits)

@@ -100,9 +100,10 @@ struct SpeedPlannerSettings {
   // The same, counted in Ipopt iterations (0 for none): deterministic, unlike the clock,
   // so that a closed-loop run does not depend on the machine's load.
   int replan_budget_iterations = 0;
-  // LeastViolation: summed slack and the largest violation of the real limits (without
-  // the between-grid margins) both above this.
-  double slack_tolerance = 1e-4;
+  // LeastViolation: a limit (without the between-grid margins) broken by more than this
+  // after the start point, or by the start state itself; the continuity residuals are
+  // reported in max_violation, never flagged (speed_plan_violation.hpp).
+  double limit_tolerance = 1e-6;
 
   static StagewiseSettings default_stagewise();
   static StagewiseSettings default_stagewise_warm();

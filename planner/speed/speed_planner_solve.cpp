@@ -8,6 +8,7 @@
 #include "planner/speed/braking_profile.hpp"
 #include "planner/speed/speed_condensed_problem.hpp"
 #include "planner/speed/speed_deadline.hpp"
+#include "planner/speed/speed_plan_violation.hpp"
 #include "planner/speed/speed_planner.hpp"
 #include "planner/speed/speed_previous_plan.hpp"
 #include "planner/speed/speed_problem_guess.hpp"
@@ -18,8 +19,8 @@ namespace {
 
 // A budgeted solver still gets this long (its set-up alone takes about a millisecond).
 constexpr double kMinSolverTimeS = 1e-3;
-// Largest violation of a plan that was stopped early and is still called feasible
-// (Ipopt's constr_viol_tol).
+// Largest violation of a limit by a plan that is still called optimal or feasible
+// (Ipopt's constr_viol_tol; the randomised batch checks the limits to it).
 constexpr double kFeasibleTolerance = 1e-6;
 // An iteration budget counted in Ipopt iterations allows the stagewise solver this many
 // of its own per Ipopt iteration (one costs about a tenth: speed_bench).
@@ -252,7 +253,7 @@ class SpeedPlanner::Solve {
     candidates.replay = replay_previous_plan(*warm_, elapsed_s_, in_.start, in_.limits, in_.dt_s, n_, tail_decel);
     candidates.braking = brake_;
     const DeadlineChoice choice = choose_at_deadline(
-        candidates, def_.soft, [this](const auto& traj) { return violation_of_limits(traj); }, kFeasibleTolerance);
+        candidates, def_.soft, [this](const auto& traj) { return violation_after_start(traj); }, kFeasibleTolerance);
     notes_ << choice.note;
     switch (choice.answer) {
       case DeadlineAnswer::Braking:
@@ -268,7 +269,8 @@ class SpeedPlanner::Solve {
            from_iterate ? r.iterations : 0);
     const bool least = choice.answer == DeadlineAnswer::LeastViolatingIterate ||
                        choice.answer == DeadlineAnswer::LeastViolatingReplay;
-    result_.status = least ? PlanStatus::LeastViolation : PlanStatus::Feasible;
+    // A start beyond a limit is in every candidate (the point is fixed): flagged all the same.
+    result_.status = least || start_excess_ > settings_.limit_tolerance ? PlanStatus::LeastViolation : PlanStatus::Feasible;
     // The next replan goes on from this iterate and its multipliers (anytime: the
     // iterations carry over from step to step).
     if (from_iterate) planner_.remember_ipopt(problem, r);
@@ -315,7 +317,7 @@ class SpeedPlanner::Solve {
     const SpeedProblem& problem = current_problem();
     const std::vector<double> x = point_of(problem, brake_);
     result_.objective = problem.objective_without_slack(x.data());
-    result_.max_violation = violation_of_limits(brake_);
+    result_.max_violation = violation_of(brake_).worst();
     notes_ << "braking profile";
     planner_.last_ipopt_.reset();
   }
@@ -326,11 +328,14 @@ class SpeedPlanner::Solve {
     result_.iterations = iterations;
     result_.objective = problem.objective_without_slack(x.data());
     result_.slack_used = problem.slack_sum(x.data());
-    result_.max_violation = violation_of_limits(result_.trajectory);
-    // Slack that only ate into the between-grid margins is no violation of the limits.
-    const double tol = settings_.slack_tolerance;
-    result_.status = result_.slack_used > tol && result_.max_violation > tol ? PlanStatus::LeastViolation
-                                                                              : PlanStatus::Optimal;
+    // Flagged by the limits (and the start's own excess) alone: slack that only ate into
+    // the between-grid margins is no violation, and the continuity residuals are the
+    // solvers' tolerance (speed_plan_violation.hpp).
+    const PlanViolation violation = violation_of(result_.trajectory);
+    start_excess_ = violation.start;
+    result_.max_violation = violation.worst();
+    result_.status = std::max(violation.limits, violation.start) > settings_.limit_tolerance ? PlanStatus::LeastViolation
+                                                                                              : PlanStatus::Optimal;
     solved_ = true;
   }
 
@@ -353,8 +358,14 @@ class SpeedPlanner::Solve {
     return *problem;
   }
 
-  double violation_of_limits(const std::vector<TrajectoryPoint>& trajectory) const {
-    return max_violation(*real_limits_, states_of(trajectory));
+  PlanViolation violation_of(const std::vector<TrajectoryPoint>& trajectory) const {
+    return plan_violation(*real_limits_, states_of(trajectory));
+  }
+  // How the budget's candidates are compared: all start at the same fixed point, so its
+  // own excess tells none from another.
+  double violation_after_start(const std::vector<TrajectoryPoint>& trajectory) const {
+    const PlanViolation v = violation_of(trajectory);
+    return std::max(v.limits, v.equalities);
   }
   // Online replans may have a time budget: each solver gets what is left of it.
   bool timed() const { return settings_.replan_budget_ms > 0.0; }
@@ -380,6 +391,7 @@ class SpeedPlanner::Solve {
   // A softened replan out of time whose candidates break the limits more than braking.
   bool soft_deadline_braking_ = false;
   bool start_infeasible_ = false;  // even braking breaks a limit: softened from the start
+  double start_excess_ = 0.0;      // the start point's own excess over the limits (finish())
   std::ostringstream notes_;
   PlanResult result_;
 };

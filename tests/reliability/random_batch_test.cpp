@@ -79,6 +79,20 @@ TEST(RandomBatch, SeedsFromTheEnvironment) {
   for (const std::string& f : tally.failures) std::cout << "failure: " << f << '\n';
 }
 
+// Seed 1937 (stagewise first, the 100 000-case run's one unflagged violation): the
+// softened replan's slack ate the a_c margin and 9.7e-5 m/s^2 of the limit itself, below
+// the old flag's 1e-4 slack tolerance. Flagged now by the limit rows alone (1e-6), apart
+// from the continuity residuals (planner/speed/speed_plan_violation.hpp).
+TEST(RandomBatch, Seed1937ReplanOverTheLateralLimitIsFlagged) {
+  BatchTally tally;
+  run_batch_case(1937, FirstRung::Stagewise, tally);
+  std::cout << tally.summary() << '\n';
+  EXPECT_EQ(tally.plans, 2);
+  EXPECT_EQ(tally.unflagged_violations, 0) << "worst " << tally.worst_unflagged << ": " << tally.worst_unflagged_case;
+  EXPECT_EQ(tally.unflagged_only_at_start, 0);  // its cold plan's start is over a_c,max too
+  EXPECT_EQ(tally.under_reported, 0);
+}
+
 TEST(RandomBatch, ThousandCasesIpoptFirst) { expect_clean(run_batch(1, 500, FirstRung::Ipopt)); }
 TEST(RandomBatch, ThousandCasesStagewiseFirst) { expect_clean(run_batch(100001, 500, FirstRung::Stagewise)); }
 
