@@ -169,7 +169,7 @@ def collisions_with(path, ids):
         total += 1
         pair = (c.get("collider"), c.get("victim"))
         if pair[0] in ids or pair[1] in ids:
-            found.append(f"t={c.get('time')} {pair[0]} -> {pair[1]} ({c.get('type')})")
+            found.append(f"t={c.get('time')} {pair[0]} -> {pair[1]} ({c.get('type')}, {c.get('lane')} at {c.get('pos')} m)")
     return total, found
 
 
