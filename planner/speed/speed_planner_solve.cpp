@@ -270,7 +270,8 @@ class SpeedPlanner::Solve {
     const bool least = choice.answer == DeadlineAnswer::LeastViolatingIterate ||
                        choice.answer == DeadlineAnswer::LeastViolatingReplay;
     // A start beyond a limit is in every candidate (the point is fixed): flagged all the same.
-    result_.status = least || start_excess_ > settings_.limit_tolerance ? PlanStatus::LeastViolation : PlanStatus::Feasible;
+    const bool beyond = least || start_excess_ > settings_.limit_tolerance;
+    result_.status = beyond ? PlanStatus::LeastViolation : PlanStatus::Feasible;
     // The next replan goes on from this iterate and its multipliers (anytime: the
     // iterations carry over from step to step).
     if (from_iterate) planner_.remember_ipopt(problem, r);
@@ -334,8 +335,8 @@ class SpeedPlanner::Solve {
     const PlanViolation violation = violation_of(result_.trajectory);
     start_excess_ = violation.start;
     result_.max_violation = violation.worst();
-    result_.status = std::max(violation.limits, violation.start) > settings_.limit_tolerance ? PlanStatus::LeastViolation
-                                                                                              : PlanStatus::Optimal;
+    const bool beyond = std::max(violation.limits, violation.start) > settings_.limit_tolerance;
+    result_.status = beyond ? PlanStatus::LeastViolation : PlanStatus::Optimal;
     solved_ = true;
   }
 
