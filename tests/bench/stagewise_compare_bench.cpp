@@ -98,7 +98,8 @@ void BM_StagewiseTrace(benchmark::State& state) {
   const SpeedProblem problem(c.definition);
   auto settings = test_problems::tight_stagewise(problem.definition().soft);
   settings.on_iteration = [](const StagewiseIteration& it) {
-    std::printf("%3d mu %.1e err %.2e alpha %.2e/%.2e dw %.1e nu %.1e f %.10g theta %.2e\n", it.iteration, it.mu,
+    std::printf("%3d%s mu %.1e err %.2e alpha %.2e/%.2e dw %.1e nu %.1e f %.10g theta %.2e\n", it.iteration,
+                it.restoration ? "r" : " ", it.mu,
                 it.error, it.alpha, it.alpha_max, it.delta_w, it.nu, it.objective, it.infeasibility);
   };
   for (auto _ : state) {
@@ -113,5 +114,34 @@ void BM_StagewiseTrace(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_StagewiseTrace)->Iterations(1);
+
+// Not a statistic: the comparison of BM_StagewiseVsIpopt on the listed seeds only, one
+// line each (for the failures it listed, after a change):
+//   STAGEWISE_SEEDS=383,1021 stagewise_compare_bench --benchmark_filter=Seeds
+void BM_StagewiseSeeds(benchmark::State& state) {
+  const char* list = std::getenv("STAGEWISE_SEEDS");
+  if (!list) {
+    state.SkipWithError("set STAGEWISE_SEEDS");
+    return;
+  }
+  for (auto _ : state) {
+    Stats hard, soft;
+    for (const char* p = list; *p;) {
+      char* end = nullptr;
+      const std::uint64_t k = std::strtoull(p, &end, 10);
+      if (end == p) break;
+      p = *end ? end + 1 : end;
+      const auto c = test_problems::random_case(k, k % 3 == 0 ? 41 : 81);
+      const SpeedProblem problem(c.definition);
+      const auto r = test_problems::compare_solvers(problem);
+      tally(c.definition.soft ? soft : hard, c, r);
+      std::printf("%s: ipopt %s (%d it), stagewise %s (%d it), rel %.1e\n", c.describe.c_str(), r.ipopt.status.c_str(),
+                  r.ipopt.iterations, r.stagewise.status.c_str(), r.stagewise.iterations, r.objective_rel);
+    }
+    hard.print("hard");
+    soft.print("softened");
+  }
+}
+BENCHMARK(BM_StagewiseSeeds)->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace

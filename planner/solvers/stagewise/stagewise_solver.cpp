@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "planner/solvers/stagewise/stagewise_restoration.hpp"
 #include "planner/solvers/stagewise/stagewise_work.hpp"
 
 namespace inlane {
@@ -80,7 +81,7 @@ void StagewiseWork::read_bounds() {
 StagewiseWork::StagewiseWork(const NlpProblem& problem, const std::vector<int>& variable_stage,
                             const StagewiseSettings& settings)
     : nlp(&problem), set(settings), n(problem.num_variables()), m(problem.num_constraints()),
-      kkt(1, 0) {
+      stage(variable_stage), kkt(1, 0) {
   read_bounds();
   pattern = pattern_key(problem);
   bounds_key = bound_structure(xl, xu, gl, gu);
@@ -113,6 +114,8 @@ StagewiseWork::StagewiseWork(const NlpProblem& problem, const std::vector<int>& 
   rhs.assign(order.size, 0.0), sol.assign(order.size, 0.0), res.assign(order.size, 0.0);
   for (auto* v : {&sigma_s, &r_s}) v->assign(ni, 0.0);
 }
+
+StagewiseWork::~StagewiseWork() = default;
 
 StagewiseSolver::StagewiseSolver(const NlpProblem& problem, const std::vector<int>& variable_stage,
                                  StagewiseSettings settings)
@@ -293,8 +296,9 @@ void fill_result(const StagewiseWork& w, SolveResult& result) {
 
 }  // namespace
 
-SolveResult StagewiseSolver::solve(const SolveResult* warm_start) {
-  StagewiseWork& w = *w_;
+SolveResult StagewiseSolver::solve(const SolveResult* warm_start) { return solve_work(*w_, warm_start); }
+
+SolveResult solve_work(StagewiseWork& w, const SolveResult* warm_start) {
   const auto t0 = std::chrono::steady_clock::now();
   SolveResult result;
   result.solver = SolverKind::Stagewise;
@@ -311,6 +315,11 @@ SolveResult StagewiseSolver::solve(const SolveResult* warm_start) {
     }
     const double error = w.kkt_error(0.0);
     const bool feasible = max_residual(w) <= w.set.constraint_violation_tolerance;
+    if (w.finished_early && iter > 0 && w.finished_early(w)) {  // a restoration phase's exit
+      result.success = true;
+      result.status = "Restoration_Succeeded";
+      break;
+    }
     remember_acceptable(w, error, feasible, iter);
     if (const char* reason = stop_reason(w, error, feasible, iter, acceptable, t0, result.success)) {
       result.status = reason;
@@ -334,6 +343,13 @@ SolveResult StagewiseSolver::solve(const SolveResult* warm_start) {
     if (alpha == 0.0 && !w.monotone) {  // adaptive barrier lost: go on monotone from here
       w.monotone = true;
       continue;
+    }
+    if (alpha == 0.0 && w.filter_mode && w.set.restoration) {
+      // Ipopt's restoration phase (stagewise_restoration.cpp): least infeasibility from
+      // here, back to this problem at a point its filter accepts.
+      if (restore(w, iter, t0)) continue;
+      result.status = "Restoration_Failed";
+      break;
     }
     if (alpha == 0.0) {
       result.status = "Line_Search_Failed";

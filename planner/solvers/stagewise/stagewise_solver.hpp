@@ -34,6 +34,7 @@ struct StagewiseIteration {
   double mu = 0.0, error = 0.0, alpha = 0.0, alpha_max = 0.0, delta_w = 0.0, nu = 0.0;
   double objective = 0.0;  // scaled
   double infeasibility = 0.0;  // l1 norm of the rows' residuals
+  bool restoration = false;    // an iteration of the restoration phase (its own problem)
 };
 
 struct StagewiseSettings {
@@ -52,6 +53,9 @@ struct StagewiseSettings {
   bool filter = false;
   double mu_init = 0.1;     // monotone start (and adaptive upper cap)
   double bound_push = 1e-2; // relative distance the start is pushed inside its bounds
+  // Ipopt's restoration phase where the filter line search finds no step: minimise the
+  // rows' l1 violation near the point, then go on from a point the filter accepts.
+  bool restoration = true;
   int max_half_bandwidth = 64;
   std::function<void(const StagewiseIteration&)> on_iteration;  // empty: no trace
 };

@@ -1,6 +1,9 @@
 #pragma once
 // The solver's workspace (internal to planner/solvers/stagewise/): the problem's fixed
 // data, the iterate, the direction and the KKT factor, all sized at construction.
+#include <chrono>
+#include <functional>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -17,13 +20,17 @@ struct PrimalDual {
   void resize(int n, int ni, int m);
 };
 
+struct StagewiseRestoration;  // stagewise_restoration.hpp
+
 struct StagewiseWork {
   StagewiseWork(const NlpProblem& problem, const std::vector<int>& variable_stage, const StagewiseSettings& settings);
+  ~StagewiseWork();
 
   // Problem data.
   const NlpProblem* nlp;  // the problem being solved (StagewiseSolver::reuse may change it)
   StagewiseSettings set;
   int n = 0, m = 0, ni = 0, n_rows = 0;  // n_rows: rows in the KKT system
+  std::vector<int> stage;  // of each variable, as given at construction
   std::vector<double> xl, xu, gl, gu;
   std::vector<char> fixed, has_xl, has_xu, is_eq;
   std::vector<int> ineq_row, ineq_of;  // inequality -> row, row -> inequality (-1: none)
@@ -78,6 +85,11 @@ struct StagewiseWork {
   double best_error = 0.0;
   int best_iteration = 0;
   int factorizations = 0;  // in the current solve (with the inertia corrections)
+  // The restoration phase's problem and solver, made the first time one is needed.
+  std::unique_ptr<StagewiseRestoration> resto;
+  // Set on a restoration phase's own work: true at an iterate (after the first) that
+  // ends the solve with success (stagewise_restoration.cpp).
+  std::function<bool(const StagewiseWork&)> finished_early;
 
   void read_bounds();  // xl .. has_su from nlp (stagewise_solver.cpp)
   // stagewise_newton.cpp
@@ -103,5 +115,12 @@ struct StagewiseWork {
   double filter_line_search(double alpha_max, double tau);  // stagewise_filter.cpp; 0: failed
   double complementarity_average(double& min_product) const;
 };
+
+// The interior-point iteration on a workspace (StagewiseSolver::solve; stagewise_solver.cpp).
+SolveResult solve_work(StagewiseWork& w, const SolveResult* warm_start);
+// Ipopt's restoration phase from the iterate, whose line search failed: true with the
+// iterate moved to a less infeasible point the filter accepts; iterations counts the
+// phase's iterations (stagewise_restoration.cpp).
+bool restore(StagewiseWork& w, int& iterations, std::chrono::steady_clock::time_point t0);
 
 }  // namespace inlane
