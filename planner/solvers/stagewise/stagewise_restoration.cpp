@@ -6,9 +6,6 @@
 namespace inlane {
 namespace {
 
-// Ipopt's required_infeasibility_reduction: the phase ends once the rows' violation is
-// at most this fraction of its value where it began (and the filter accepts the point).
-constexpr double kReduction = 0.9;
 // The restoration problem's objective is scaled as any (stagewise_iterate.cpp: largest
 // gradient entry at most 100), and its gradient at the start is rho on every p and n.
 constexpr double kScaledRho = std::min(RestorationNlp::kRho, 100.0);
@@ -135,12 +132,12 @@ void fit_pairs(const StagewiseWork& w, StagewiseRestoration& R, double mu) {
 // The outer problem's test of a restoration iterate: its rows' violation reduced
 // enough, and (theta, barrier) acceptable to the outer filter (which holds the point
 // where the phase began).
-bool acceptable_to_outer(StagewiseWork& w, const StagewiseWork& inner, double theta_start) {
+bool acceptable_to_outer(StagewiseWork& w, const StagewiseWork& inner, double theta_start, double reduction) {
   std::copy(inner.it.x.begin(), inner.it.x.begin() + w.n, w.xt.begin());
   std::copy(inner.it.s.begin(), inner.it.s.end(), w.st.begin());
   w.nlp->constraints(w.xt.data(), w.gt.data());
   const double theta = w.infeasibility(w.gt.data(), w.st.data());
-  if (!(theta <= kReduction * theta_start)) return false;
+  if (!(theta <= reduction * theta_start)) return false;
   const double phi = w.barrier(w.xt.data(), w.st.data());
   if (!std::isfinite(phi)) return false;
   for (const auto& [theta_j, phi_j] : w.filter)
@@ -154,7 +151,7 @@ double elapsed_ms(std::chrono::steady_clock::time_point since) {
 
 }  // namespace
 
-bool restore(StagewiseWork& w, int& iterations, std::chrono::steady_clock::time_point t0) {
+bool restore(StagewiseWork& w, int& iterations, std::chrono::steady_clock::time_point t0, double reduction) {
   if (!w.resto) w.resto = std::make_unique<StagewiseRestoration>(w);
   StagewiseRestoration& R = *w.resto;
   R.nlp.set_base(w.nlp);
@@ -187,7 +184,9 @@ bool restore(StagewiseWork& w, int& iterations, std::chrono::steady_clock::time_
       marked.restoration = true;
       w.set.on_iteration(marked);
     };
-  inner.finished_early = [&w, theta_start](const StagewiseWork& at) { return acceptable_to_outer(w, at, theta_start); };
+  inner.finished_early = [&w, theta_start, reduction](const StagewiseWork& at) {
+    return acceptable_to_outer(w, at, theta_start, reduction);
+  };
   const SolveResult r = solve_work(inner, &R.start);
   iterations += r.iterations;
   // A converged restoration problem is a success when the rows' violation fell (the
@@ -196,7 +195,7 @@ bool restore(StagewiseWork& w, int& iterations, std::chrono::steady_clock::time_
   std::copy(inner.it.x.begin(), inner.it.x.begin() + w.n, w.it.x.begin());
   std::copy(inner.it.s.begin(), inner.it.s.end(), w.it.s.begin());
   w.nlp->constraints(w.it.x.data(), w.g.data());
-  if (!(w.infeasibility(w.g.data(), w.it.s.data()) <= kReduction * theta_start)) return false;
+  if (!(w.infeasibility(w.g.data(), w.it.s.data()) <= reduction * theta_start)) return false;
   // Bound multipliers on the central path of the outer barrier, row multipliers by
   // least squares (as a cold start).
   for (int j = 0; j < w.n; ++j) {

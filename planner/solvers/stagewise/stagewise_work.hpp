@@ -118,9 +118,12 @@ struct StagewiseWork {
 
 // The interior-point iteration on a workspace (StagewiseSolver::solve; stagewise_solver.cpp).
 SolveResult solve_work(StagewiseWork& w, const SolveResult* warm_start);
-// Ipopt's restoration phase from the iterate, whose line search failed: true with the
-// iterate moved to a less infeasible point the filter accepts; iterations counts the
-// phase's iterations (stagewise_restoration.cpp).
-bool restore(StagewiseWork& w, int& iterations, std::chrono::steady_clock::time_point t0);
+// Ipopt's restoration phase from the iterate: true with the iterate moved to a point
+// the filter accepts whose rows' l1 violation is at most `reduction` times the
+// iterate's; iterations counts the phase's iterations (stagewise_restoration.cpp).
+// Ipopt's required_infeasibility_reduction, after a failed line search:
+constexpr double kRestorationReduction = 0.9;
+bool restore(StagewiseWork& w, int& iterations, std::chrono::steady_clock::time_point t0,
+             double reduction = kRestorationReduction);
 
 }  // namespace inlane
