@@ -214,6 +214,7 @@ TEST(StagewiseSolver, FailedWarmStartIsRetriedCold) {
     warm.z_upper.assign(problem.num_variables(), 1e6);
     StagewiseSettings settings = SpeedPlannerSettings::default_stagewise_warm();
     settings.max_iterations = 60;
+    settings.restoration = false;  // (the restoration phase rescues these warm starts: the retry is tested)
     StagewiseSolver alone(problem, speed_variable_stages(problem), settings);
     const SolveResult first = alone.solve(&warm);
     if (first.success || first.status == "Maximum_Iterations_Exceeded") continue;  // nothing to retry
