@@ -147,6 +147,11 @@ constexpr RegressionCase kSoftenedFixed[] = {
 // function; the filter line search takes over when it stalls (stagewise_solver.cpp).
 constexpr RegressionCase kHardFixed[] = {{1230, 41}, {1384, 81}, {3150, 41}, {3748, 81},
                                          {5111, 81}, {5520, 41}, {5738, 81}, {7322, 81}};
+// Softened cases whose filter line search failed from the infeasible start (the
+// 2000-case run's failures after the watchdog): the restoration phase
+// (stagewise_restoration.cpp) takes them on to Ipopt's objective.
+constexpr RegressionCase kSoftenedRestored[] = {{383, 81},  {533, 81},  {575, 81},  {832, 81}, {1064, 81},
+                                                {1180, 81}, {1235, 81}, {1340, 81}, {1403, 81}};
 constexpr RegressionCase kOtherOptimum[] = {{18, 81},   {51, 81},   {71, 81},   {72, 81},   {79, 81},   {87, 81},
                                             {100, 81},  {1678, 81}, {2720, 81}, {2866, 81}, {4693, 81}, {7228, 81},
                                             {7304, 81}, {7537, 81}, {8108, 81}};
@@ -196,6 +201,17 @@ void expect_converges_to_ipopts_objective(const RegressionCase& rc, bool soft) {
 TEST(StagewiseSolver, CasesThatFailedConvergeToIpoptsObjective) {
   for (const RegressionCase& rc : kSoftenedFixed) expect_converges_to_ipopts_objective(rc, true);
   for (const RegressionCase& rc : kHardFixed) expect_converges_to_ipopts_objective(rc, false);
+}
+
+TEST(StagewiseSolver, SoftenedCasesRestoredConvergeToIpoptsObjective) {
+  for (const RegressionCase& rc : kSoftenedRestored) expect_converges_to_ipopts_objective(rc, true);
+  // Without the phase the first of them fails where its line search does (the case
+  // needs it: a test that could fail).
+  const auto c = random_case(kSoftenedRestored[0].seed, kSoftenedRestored[0].points);
+  const SpeedProblem problem(c.definition);
+  StagewiseSettings off = test_problems::tight_stagewise(true);
+  off.restoration = false;
+  EXPECT_FALSE(solve_stagewise(problem, off).success) << c.describe;
 }
 
 // solve_stagewise: a warm start that fails (here: multipliers of the wrong size by
