@@ -11,6 +11,7 @@ namespace {
 constexpr double kBoundPushFraction = 1e-2;  // Ipopt's bound_frac
 constexpr double kScaleMax = 100.0;          // Ipopt's s_max for the error scaling
 constexpr double kKappaSigma = 1e10;         // bound multipliers kept within this of mu / slack
+constexpr double kWarmInfeasible = 1.0;      // a warm start's largest row violation that makes it cold
 
 // A point pushed inside [lo, hi] (Ipopt's bound_push / bound_frac).
 double pushed(double v, bool has_lo, double lo, bool has_hi, double hi, double push) {
@@ -32,9 +33,24 @@ void PrimalDual::resize(int n, int ni, int m) {
   y.assign(m, 0.0);
 }
 
+// x (fixed variables at their value) and the slacks pushed inside their bounds; g at x.
+void StagewiseWork::push_inside(double push) {
+  for (int j = 0; j < n; ++j)
+    it.x[j] = fixed[j] ? xl[j] : pushed(it.x[j], has_xl[j], xl[j], has_xu[j], xu[j], push);
+  nlp->constraints(it.x.data(), g.data());
+  for (int i = 0; i < ni; ++i) it.s[i] = pushed(g[ineq_row[i]], has_sl[i], sl[i], has_su[i], su[i], push);
+}
+
+// The rows' largest violation of their bounds at g.
+double StagewiseWork::largest_violation() const {
+  double worst = 0.0;
+  for (int r = 0; r < m; ++r) worst = std::max({worst, gl[r] - g[r], g[r] - gu[r]});
+  return worst;
+}
+
 void StagewiseWork::initialise(const SolveResult* warm) {
   const bool warm_x = warm && static_cast<int>(warm->x.size()) == n;
-  const bool warm_duals = warm_x && static_cast<int>(warm->lambda.size()) == m &&
+  bool warm_duals = warm_x && static_cast<int>(warm->lambda.size()) == m &&
                           static_cast<int>(warm->z_lower.size()) == n && static_cast<int>(warm->z_upper.size()) == n;
   if (warm_x) std::copy(warm->x.begin(), warm->x.end(), it.x.begin());
   else nlp->initial_point(it.x.data());
@@ -43,12 +59,18 @@ void StagewiseWork::initialise(const SolveResult* warm) {
   for (int j = 0; j < n; ++j)
     if (!fixed[j]) grad_max = std::max(grad_max, std::abs(grad[j]));
   obj_scale = grad_max > kScaleMax ? kScaleMax / grad_max : 1.0;
-  mu = set.mu_init;
-  const double push = set.bound_push;
-  for (int j = 0; j < n; ++j)
-    it.x[j] = fixed[j] ? xl[j] : pushed(it.x[j], has_xl[j], xl[j], has_xu[j], xu[j], push);
-  nlp->constraints(it.x.data(), g.data());
-  for (int i = 0; i < ni; ++i) it.s[i] = pushed(g[ineq_row[i]], has_sl[i], sl[i], has_su[i], su[i], push);
+  mu = mu_cap = set.mu_init;
+  push_inside(set.bound_push);
+  // A warm start far from feasible (a shifted plan that a new bound cuts by metres) is
+  // started as a cold one from its x: with the small warm barrier and push its iterates
+  // crept along their bounds, steps cut to 1e-2 by the fraction to the boundary, and
+  // ran out of iterations (the closed loop's handovers to Ipopt).
+  if (warm_x && largest_violation() > kWarmInfeasible) {
+    const StagewiseSettings cold;
+    mu = mu_cap = std::max(set.mu_init, cold.mu_init);
+    push_inside(std::max(set.bound_push, cold.bound_push));
+    warm_duals = false;
+  }
   // Multipliers live in the scaled problem.
   for (int r = 0; r < m; ++r) it.y[r] = warm_duals ? obj_scale * warm->lambda[r] : 0.0;
   // Bound multipliers: the warm ones (at least mu / slack, on the central path), else 1.
@@ -289,7 +311,7 @@ void StagewiseWork::update_mu_value() {
   }
   const double xi = std::max(1e-300, min_product / avg);
   const double sigma = 0.1 * std::pow(std::min(0.05 * (1.0 - xi) / xi, 2.0), 3.0);
-  mu = std::clamp(sigma * avg, mu_min, std::max(mu_min, set.mu_init));
+  mu = std::clamp(sigma * avg, mu_min, std::max(mu_min, mu_cap));
 }
 
 }  // namespace inlane

@@ -60,6 +60,7 @@ struct StagewiseWork {
   // Ipopt's gradient-based objective scaling: f is multiplied by this (<= 1) so that
   // its largest gradient entry at the start is at most 100.
   double obj_scale = 1.0;
+  double mu_cap = 0.1;  // the adaptive barrier's upper bound (set.mu_init, or a cold start's)
   double mu = 0.1, nu = 1.0, delta_w_last = 0.0, delta_c = 0.0;
   bool monotone = false;
   // Filter line search (stagewise_filter.cpp): (theta, barrier) pairs, capacity fixed.
@@ -100,6 +101,8 @@ struct StagewiseWork {
   void direction();                       // d from the factor and c_resid
   // stagewise_iterate.cpp
   void initialise(const SolveResult* warm);
+  void push_inside(double push);
+  double largest_violation() const;
   double kkt_error(double barrier);  // scaled, as Ipopt's E_mu
   double barrier(const double* x, const double* s) const;
   double barrier_at_iterate() const;  // needs f from evaluate() at it.x
