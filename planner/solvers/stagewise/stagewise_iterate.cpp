@@ -11,7 +11,6 @@ namespace {
 constexpr double kBoundPushFraction = 1e-2;  // Ipopt's bound_frac
 constexpr double kScaleMax = 100.0;          // Ipopt's s_max for the error scaling
 constexpr double kKappaSigma = 1e10;         // bound multipliers kept within this of mu / slack
-constexpr double kWarmInfeasible = 1.0;      // a warm start's largest row violation that makes it cold
 
 // A point pushed inside [lo, hi] (Ipopt's bound_push / bound_frac).
 double pushed(double v, bool has_lo, double lo, bool has_hi, double hi, double push) {
@@ -41,14 +40,7 @@ void StagewiseWork::push_inside(double push) {
   for (int i = 0; i < ni; ++i) it.s[i] = pushed(g[ineq_row[i]], has_sl[i], sl[i], has_su[i], su[i], push);
 }
 
-// The rows' largest violation of their bounds at g.
-double StagewiseWork::largest_violation() const {
-  double worst = 0.0;
-  for (int r = 0; r < m; ++r) worst = std::max({worst, gl[r] - g[r], g[r] - gu[r]});
-  return worst;
-}
-
-void StagewiseWork::initialise(const SolveResult* warm) {
+void StagewiseWork::initialise(const SolveResult* warm, bool cold_barrier) {
   const bool warm_x = warm && static_cast<int>(warm->x.size()) == n;
   bool warm_duals = warm_x && static_cast<int>(warm->lambda.size()) == m &&
                           static_cast<int>(warm->z_lower.size()) == n && static_cast<int>(warm->z_upper.size()) == n;
@@ -61,11 +53,9 @@ void StagewiseWork::initialise(const SolveResult* warm) {
   obj_scale = grad_max > kScaleMax ? kScaleMax / grad_max : 1.0;
   mu = mu_cap = set.mu_init;
   push_inside(set.bound_push);
-  // A warm start far from feasible (a shifted plan that a new bound cuts by metres) is
-  // started as a cold one from its x: with the small warm barrier and push its iterates
-  // crept along their bounds, steps cut to 1e-2 by the fraction to the boundary, and
-  // ran out of iterations (the closed loop's handovers to Ipopt).
-  if (warm_x && largest_violation() > kWarmInfeasible) {
+  // A warm start restarted with the cold barrier, push and multipliers from its x
+  // (stagewise_solver.cpp: one that has not converged in kWarmRestartIteration).
+  if (warm_x && cold_barrier) {
     const StagewiseSettings cold;
     mu = mu_cap = std::max(set.mu_init, cold.mu_init);
     push_inside(std::max(set.bound_push, cold.bound_push));

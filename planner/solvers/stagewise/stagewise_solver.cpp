@@ -276,6 +276,13 @@ void fall_back_to_best(StagewiseWork& w, SolveResult& result) {
   result.status = "Solved_To_Acceptable_Level";
 }
 
+// A warm start not converged after this many iterations starts again from its x with
+// the cold barrier, push and multipliers. Closed-loop warm starts whose start state's
+// acceleration is far from the shifted plan's (the first jerk row violated by 16) crept
+// with the warm barrier (1e-5) and ran out of the planner's 60 iterations (braunschweig
+// sport: 19 handovers to Ipopt); warm replans converge in 3-11 iterations.
+constexpr int kWarmRestartIteration = 20;
+
 void report_iteration(StagewiseWork& w, int iter, double error, double alpha, double tau) {
   StagewiseIteration log{iter, w.mu, error, alpha, w.max_step_primal(tau), w.delta_w_last, w.nu, w.f, 0.0};
   log.infeasibility = w.infeasibility(w.g.data(), w.it.s.data());
@@ -307,6 +314,7 @@ SolveResult solve_work(StagewiseWork& w, const SolveResult* warm_start) {
   w.best_error = kNlpInfinity;
   w.best_iteration = 0;
   int iter = 0, acceptable = 0;
+  bool warm_restarted = false;
   for (;; ++iter) {
     w.evaluate();
     if (!std::isfinite(w.f) || !finite_point(w.g) || !finite_point(w.grad)) {
@@ -324,6 +332,11 @@ SolveResult solve_work(StagewiseWork& w, const SolveResult* warm_start) {
     if (const char* reason = stop_reason(w, error, feasible, iter, acceptable, t0, result.success)) {
       result.status = reason;
       break;
+    }
+    if (warm_start && iter >= kWarmRestartIteration && !warm_restarted) {
+      warm_restarted = true;  // from the warm x again, with the cold barrier
+      w.initialise(warm_start, true);
+      continue;
     }
     w.update_mu();
     if (!w.factor_with_inertia_correction()) {

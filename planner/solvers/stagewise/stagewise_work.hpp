@@ -100,9 +100,8 @@ struct StagewiseWork {
   void constraint_residuals();            // c_resid at the iterate
   void direction();                       // d from the factor and c_resid
   // stagewise_iterate.cpp
-  void initialise(const SolveResult* warm);
+  void initialise(const SolveResult* warm, bool cold_barrier = false);
   void push_inside(double push);
-  double largest_violation() const;
   double kkt_error(double barrier);  // scaled, as Ipopt's E_mu
   double barrier(const double* x, const double* s) const;
   double barrier_at_iterate() const;  // needs f from evaluate() at it.x
