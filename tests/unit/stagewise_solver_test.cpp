@@ -149,9 +149,12 @@ constexpr RegressionCase kHardFixed[] = {{1230, 41}, {1384, 81}, {3150, 41}, {37
                                          {5111, 81}, {5520, 41}, {5738, 81}, {7322, 81}};
 // Softened cases whose filter line search failed from the infeasible start (the
 // 2000-case run's failures after the watchdog): the restoration phase
-// (stagewise_restoration.cpp) takes them on to Ipopt's objective.
-constexpr RegressionCase kSoftenedRestored[] = {{383, 81},  {533, 81},  {575, 81},  {832, 81}, {1064, 81},
-                                                {1180, 81}, {1235, 81}, {1340, 81}, {1403, 81}};
+// (stagewise_restoration.cpp) takes them on to Ipopt's objective. Then those of the
+// 10 000-case run that cycled between the watchdog's point and its full steps (a new
+// barrier ends the watchdog now).
+constexpr RegressionCase kSoftenedRestored[] = {{383, 81},  {533, 81},  {575, 81},  {832, 81},  {1064, 81},
+                                                {1180, 81}, {1235, 81}, {1340, 81}, {1403, 81}, {3178, 81},
+                                                {3221, 81}, {3977, 81}, {6973, 81}};
 constexpr RegressionCase kOtherOptimum[] = {{18, 81},   {51, 81},   {71, 81},   {72, 81},   {79, 81},   {87, 81},
                                             {100, 81},  {1678, 81}, {2720, 81}, {2866, 81}, {4693, 81}, {7228, 81},
                                             {7304, 81}, {7537, 81}, {8108, 81}};

@@ -284,7 +284,14 @@ double StagewiseWork::complementarity_average(double& min_product) const {
 void StagewiseWork::update_mu() {
   const double mu_before = mu;
   update_mu_value();
-  if (mu != mu_before) filter.clear();  // the filter holds values of one barrier function
+  if (mu == mu_before) return;
+  filter.clear();  // the filter holds values of one barrier function
+  // So does the watchdog's reference point: a new barrier ends the watchdog at the
+  // current point (Ipopt's line search Reset). Going back from there to the stored
+  // point at the old barrier cycled: softened seed 6973 reached error 1e-1 in the
+  // watchdog's full steps, went back to 1e2, crept, and did so again to 300 iterations.
+  watchdog.active = false;
+  watchdog.shortened = 0;
 }
 
 void StagewiseWork::update_mu_value() {
