@@ -334,3 +334,40 @@ TEST(StagewiseSolver, ThreadsGiveBitwiseTheSerialResults) {
 
 }  // namespace
 }  // namespace inlane
+
+namespace inlane {
+namespace {
+
+// A warm start from the plan of another start acceleration (the closed loop's: the
+// car's measured a differs from the shifted plan's, so the first jerk row is off by
+// 16): where the small warm barrier has not converged in 20 iterations the solve starts
+// again from the same x with the cold barrier, and within the planner's 60 iterations
+// reaches the cold solve's objective.
+TEST(StagewiseSolver, WarmStartFromAnotherStartAccelerationConverges) {
+  int restarted = 0, tried = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    const auto c = random_case(seed);
+    if (c.definition.soft) continue;
+    const SpeedProblem before(c.definition);
+    const SolveResult previous = solve_stagewise(before, SpeedPlannerSettings::default_stagewise());
+    if (!previous.success) continue;
+    SpeedProblemDefinition changed = c.definition;
+    changed.start.a -= 1.6;
+    const SpeedProblem problem(changed);
+    const SolveResult cold = solve_stagewise(problem, SpeedPlannerSettings::default_stagewise());
+    if (!cold.success) continue;  // the new start may leave no plan within the hard limits
+    StagewiseSettings warm = SpeedPlannerSettings::default_stagewise_warm();
+    warm.max_iterations = 60;
+    StagewiseSolver solver(problem, speed_variable_stages(problem), warm);
+    const SolveResult r = solver.solve(&previous);
+    ++tried;
+    if (r.iterations > 20) ++restarted;
+    EXPECT_TRUE(r.success) << c.describe << ": " << r.status << " after " << r.iterations;
+    if (r.success) EXPECT_NEAR(r.objective, cold.objective, 1e-3 * std::max(1.0, std::abs(cold.objective))) << c.describe;
+  }
+  std::printf("[ report ] %d warm starts from another start acceleration, %d restarted cold\n", tried, restarted);
+  EXPECT_GE(tried, 5);
+}
+
+}  // namespace
+}  // namespace inlane
