@@ -11,6 +11,8 @@
 // stage-wise as the original is. Softened Phase II problems need it: from an infeasible
 // start their line search was cut to 1e-4 steps for twenty iterations and then failed
 // where Ipopt's restoration phase went on (1.5 % of the random softened problems).
+// Unlike an iteration the phase allocates: its problem and workspace the first time one
+// is needed (then kept, with the outer solver), its result and exit test each time.
 #include <vector>
 
 #include "planner/solvers/nlp.hpp"

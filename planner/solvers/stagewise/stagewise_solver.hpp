@@ -12,8 +12,9 @@
 //   - fraction-to-boundary; an l1 merit function with Armijo backtracking, or Ipopt's
 //     filter line search; Ipopt's second-order correction; the LOQO-adaptive or the
 //     monotone (Fiacco-McCormick) barrier; Ipopt's objective scaling and least-squares
-//     starting multipliers.
-// Everything is allocated at construction; solve() allocates only its result. No
+//     starting multipliers; Ipopt's restoration phase where the filter finds no step.
+// Everything is allocated at construction; solve() allocates only its result (and a
+// restoration phase, where one is needed: stagewise_restoration.hpp). No
 // global or static mutable state: solvers on different problems run in parallel threads.
 #include <chrono>
 #include <functional>
