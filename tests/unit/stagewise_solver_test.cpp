@@ -147,6 +147,14 @@ constexpr RegressionCase kSoftenedFixed[] = {
 // function; the filter line search takes over when it stalls (stagewise_solver.cpp).
 constexpr RegressionCase kHardFixed[] = {{1230, 41}, {1384, 81}, {3150, 41}, {3748, 81},
                                          {5111, 81}, {5520, 41}, {5738, 81}, {7322, 81}};
+// Softened cases whose filter line search failed from the infeasible start (the
+// 2000-case run's failures after the watchdog): the restoration phase
+// (stagewise_restoration.cpp) takes them on to Ipopt's objective. Then those of the
+// 10 000-case run that cycled between the watchdog's point and its full steps (a new
+// barrier ends the watchdog now).
+constexpr RegressionCase kSoftenedRestored[] = {{383, 81},  {533, 81},  {575, 81},  {832, 81},  {1064, 81},
+                                                {1180, 81}, {1235, 81}, {1340, 81}, {1403, 81}, {3178, 81},
+                                                {3221, 81}, {3977, 81}, {6973, 81}};
 constexpr RegressionCase kOtherOptimum[] = {{18, 81},   {51, 81},   {71, 81},   {72, 81},   {79, 81},   {87, 81},
                                             {100, 81},  {1678, 81}, {2720, 81}, {2866, 81}, {4693, 81}, {7228, 81},
                                             {7304, 81}, {7537, 81}, {8108, 81}};
@@ -198,6 +206,17 @@ TEST(StagewiseSolver, CasesThatFailedConvergeToIpoptsObjective) {
   for (const RegressionCase& rc : kHardFixed) expect_converges_to_ipopts_objective(rc, false);
 }
 
+TEST(StagewiseSolver, SoftenedCasesRestoredConvergeToIpoptsObjective) {
+  for (const RegressionCase& rc : kSoftenedRestored) expect_converges_to_ipopts_objective(rc, true);
+  // Without the phase the first of them fails where its line search does (the case
+  // needs it: a test that could fail).
+  const auto c = random_case(kSoftenedRestored[0].seed, kSoftenedRestored[0].points);
+  const SpeedProblem problem(c.definition);
+  StagewiseSettings off = test_problems::tight_stagewise(true);
+  off.restoration = false;
+  EXPECT_FALSE(solve_stagewise(problem, off).success) << c.describe;
+}
+
 // solve_stagewise: a warm start that fails (here: multipliers of the wrong size by
 // orders of magnitude) is retried cold from the same states within the budget left.
 TEST(StagewiseSolver, FailedWarmStartIsRetriedCold) {
@@ -214,6 +233,7 @@ TEST(StagewiseSolver, FailedWarmStartIsRetriedCold) {
     warm.z_upper.assign(problem.num_variables(), 1e6);
     StagewiseSettings settings = SpeedPlannerSettings::default_stagewise_warm();
     settings.max_iterations = 60;
+    settings.restoration = false;  // (the restoration phase rescues these warm starts: the retry is tested)
     StagewiseSolver alone(problem, speed_variable_stages(problem), settings);
     const SolveResult first = alone.solve(&warm);
     if (first.success || first.status == "Maximum_Iterations_Exceeded") continue;  // nothing to retry
@@ -310,6 +330,43 @@ TEST(StagewiseSolver, ThreadsGiveBitwiseTheSerialResults) {
     EXPECT_TRUE(serial[k].x == parallel[k].x) << k;  // bitwise
     EXPECT_TRUE(serial[k].lambda == parallel[k].lambda) << k;
   }
+}
+
+}  // namespace
+}  // namespace inlane
+
+namespace inlane {
+namespace {
+
+// A warm start from the plan of another start acceleration (the closed loop's: the
+// car's measured a differs from the shifted plan's, so the first jerk row is off by
+// 16): where the small warm barrier has not converged in 20 iterations the solve starts
+// again from the same x with the cold barrier, and within the planner's 60 iterations
+// reaches the cold solve's objective.
+TEST(StagewiseSolver, WarmStartFromAnotherStartAccelerationConverges) {
+  int restarted = 0, tried = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    const auto c = random_case(seed);
+    if (c.definition.soft) continue;
+    const SpeedProblem before(c.definition);
+    const SolveResult previous = solve_stagewise(before, SpeedPlannerSettings::default_stagewise());
+    if (!previous.success) continue;
+    SpeedProblemDefinition changed = c.definition;
+    changed.start.a -= 1.6;
+    const SpeedProblem problem(changed);
+    const SolveResult cold = solve_stagewise(problem, SpeedPlannerSettings::default_stagewise());
+    if (!cold.success) continue;  // the new start may leave no plan within the hard limits
+    StagewiseSettings warm = SpeedPlannerSettings::default_stagewise_warm();
+    warm.max_iterations = 60;
+    StagewiseSolver solver(problem, speed_variable_stages(problem), warm);
+    const SolveResult r = solver.solve(&previous);
+    ++tried;
+    if (r.iterations > 20) ++restarted;
+    EXPECT_TRUE(r.success) << c.describe << ": " << r.status << " after " << r.iterations;
+    if (r.success) EXPECT_NEAR(r.objective, cold.objective, 1e-3 * std::max(1.0, std::abs(cold.objective))) << c.describe;
+  }
+  std::printf("[ report ] %d warm starts from another start acceleration, %d restarted cold\n", tried, restarted);
+  EXPECT_GE(tried, 5);
 }
 
 }  // namespace

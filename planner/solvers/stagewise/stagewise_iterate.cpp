@@ -32,9 +32,17 @@ void PrimalDual::resize(int n, int ni, int m) {
   y.assign(m, 0.0);
 }
 
-void StagewiseWork::initialise(const SolveResult* warm) {
+// x (fixed variables at their value) and the slacks pushed inside their bounds; g at x.
+void StagewiseWork::push_inside(double push) {
+  for (int j = 0; j < n; ++j)
+    it.x[j] = fixed[j] ? xl[j] : pushed(it.x[j], has_xl[j], xl[j], has_xu[j], xu[j], push);
+  nlp->constraints(it.x.data(), g.data());
+  for (int i = 0; i < ni; ++i) it.s[i] = pushed(g[ineq_row[i]], has_sl[i], sl[i], has_su[i], su[i], push);
+}
+
+void StagewiseWork::initialise(const SolveResult* warm, bool cold_barrier) {
   const bool warm_x = warm && static_cast<int>(warm->x.size()) == n;
-  const bool warm_duals = warm_x && static_cast<int>(warm->lambda.size()) == m &&
+  bool warm_duals = warm_x && static_cast<int>(warm->lambda.size()) == m &&
                           static_cast<int>(warm->z_lower.size()) == n && static_cast<int>(warm->z_upper.size()) == n;
   if (warm_x) std::copy(warm->x.begin(), warm->x.end(), it.x.begin());
   else nlp->initial_point(it.x.data());
@@ -43,12 +51,16 @@ void StagewiseWork::initialise(const SolveResult* warm) {
   for (int j = 0; j < n; ++j)
     if (!fixed[j]) grad_max = std::max(grad_max, std::abs(grad[j]));
   obj_scale = grad_max > kScaleMax ? kScaleMax / grad_max : 1.0;
-  mu = set.mu_init;
-  const double push = set.bound_push;
-  for (int j = 0; j < n; ++j)
-    it.x[j] = fixed[j] ? xl[j] : pushed(it.x[j], has_xl[j], xl[j], has_xu[j], xu[j], push);
-  nlp->constraints(it.x.data(), g.data());
-  for (int i = 0; i < ni; ++i) it.s[i] = pushed(g[ineq_row[i]], has_sl[i], sl[i], has_su[i], su[i], push);
+  mu = mu_cap = set.mu_init;
+  push_inside(set.bound_push);
+  // A warm start restarted with the cold barrier, push and multipliers from its x
+  // (stagewise_solver.cpp: one that has not converged in kWarmRestartIteration).
+  if (warm_x && cold_barrier) {
+    const StagewiseSettings cold;
+    mu = mu_cap = std::max(set.mu_init, cold.mu_init);
+    push_inside(std::max(set.bound_push, cold.bound_push));
+    warm_duals = false;
+  }
   // Multipliers live in the scaled problem.
   for (int r = 0; r < m; ++r) it.y[r] = warm_duals ? obj_scale * warm->lambda[r] : 0.0;
   // Bound multipliers: the warm ones (at least mu / slack, on the central path), else 1.
@@ -272,7 +284,14 @@ double StagewiseWork::complementarity_average(double& min_product) const {
 void StagewiseWork::update_mu() {
   const double mu_before = mu;
   update_mu_value();
-  if (mu != mu_before) filter.clear();  // the filter holds values of one barrier function
+  if (mu == mu_before) return;
+  filter.clear();  // the filter holds values of one barrier function
+  // So does the watchdog's reference point: a new barrier ends the watchdog at the
+  // current point (Ipopt's line search Reset). Going back from there to the stored
+  // point at the old barrier cycled: softened seed 6973 reached error 1e-1 in the
+  // watchdog's full steps, went back to 1e2, crept, and did so again to 300 iterations.
+  watchdog.active = false;
+  watchdog.shortened = 0;
 }
 
 void StagewiseWork::update_mu_value() {
@@ -289,7 +308,7 @@ void StagewiseWork::update_mu_value() {
   }
   const double xi = std::max(1e-300, min_product / avg);
   const double sigma = 0.1 * std::pow(std::min(0.05 * (1.0 - xi) / xi, 2.0), 3.0);
-  mu = std::clamp(sigma * avg, mu_min, std::max(mu_min, set.mu_init));
+  mu = std::clamp(sigma * avg, mu_min, std::max(mu_min, mu_cap));
 }
 
 }  // namespace inlane
