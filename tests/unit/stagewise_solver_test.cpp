@@ -363,7 +363,9 @@ TEST(StagewiseSolver, WarmStartFromAnotherStartAccelerationConverges) {
     ++tried;
     if (r.iterations > 20) ++restarted;
     EXPECT_TRUE(r.success) << c.describe << ": " << r.status << " after " << r.iterations;
-    if (r.success) EXPECT_NEAR(r.objective, cold.objective, 1e-3 * std::max(1.0, std::abs(cold.objective))) << c.describe;
+    if (r.success) {
+      EXPECT_NEAR(r.objective, cold.objective, 1e-3 * std::max(1.0, std::abs(cold.objective))) << c.describe;
+    }
   }
   std::printf("[ report ] %d warm starts from another start acceleration, %d restarted cold\n", tried, restarted);
   EXPECT_GE(tried, 5);
