@@ -79,12 +79,12 @@ void GuideLineTracker::rebuild(const EgoState& ego, const LaneChain& chain) {
     throw std::runtime_error("injected fault: guide-line build failed");
   }
   const auto start = std::chrono::steady_clock::now();
-  const double back = std::max(0.0, ego.lane_pos_m - options_.behind_m);
-  const double start_pos = std::floor(back / options_.start_chunk_m) * options_.start_chunk_m;
-  const double wanted = (ego.lane_pos_m - start_pos) + options_.lookahead_m + options_.extension_m;
-  LaneSequence lanes = make_lane_sequence(chain.lane_ids, lookup_, start_pos, wanted);
+  const LineStart from = line_start(ego, chain);
+  const double start_pos = from.lane_pos_m;
+  const double wanted = from.to_ego_m + options_.lookahead_m + options_.extension_m;
+  LaneSequence lanes = make_lane_sequence(from.lane_ids, lookup_, start_pos, wanted);
   lanes.complete = chain.complete;
-  if (lanes.path.empty()) throw std::runtime_error("lane '" + chain.lane_ids.front() + "' has no usable shape");
+  if (lanes.path.empty()) throw std::runtime_error("lane '" + from.lane_ids.front() + "' has no usable shape");
   // Where the lanes end (the route's end, where the ego leaves the network) the road is
   // continued straight: a horizon reaching past the end must not read it as a wall.
   // (Members change only once the build has succeeded: a failed build keeps the old line whole.)
@@ -105,10 +105,11 @@ void GuideLineTracker::rebuild(const EgoState& ego, const LaneChain& chain) {
   // so that curvature does not jump under the car (not after a lane change).
   // The old line's arc length near the new start: where the start lies on the old lanes
   // (after a jump along the road it can be far from the ego's last s), else behind the ego.
-  const auto old_path_s = line_.empty() ? std::nullopt : lanes_.s_at(chain.lane_ids.front(), start_pos);
+  const int old_index = line_.empty() ? -1 : lanes_.index_of(from.lane_ids.front(), from.old_index);
+  const auto old_path_s = old_index < 0 ? std::nullopt : lanes_.s_at(from.lane_ids.front(), start_pos, old_index);
   const double hint_s = old_path_s ? line_s_of_path_s(*old_path_s) : std::max(0.0, ego_s_ - options_.behind_m);
   std::optional<SmootherStartPose> start_pose;
-  if (!line_.empty() && lanes_.index_of(chain.lane_ids.front()) >= 0) {
+  if (old_index >= 0) {
     const Point2 p0 = lanes.path.points().front();  // bridging keeps the first point
     const FrenetPoint f = line_.project(p0.x, p0.y, hint_s);
     const GuidePoint g = line_.evaluate(f.s);
@@ -139,6 +140,38 @@ void GuideLineTracker::rebuild(const EgoState& ego, const LaneChain& chain) {
   ++builds_;
   last_build_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   max_build_ms_ = std::max(max_build_ms_, last_build_ms_);
+}
+
+GuideLineTracker::LineStart GuideLineTracker::line_start(const EgoState& ego, const LaneChain& chain) const {
+  const auto chunk_floor = [&](double pos) {
+    return std::floor(std::max(0.0, pos) / options_.start_chunk_m) * options_.start_chunk_m;
+  };
+  LineStart start;
+  start.lane_ids = chain.lane_ids;
+  const double back = ego.lane_pos_m - options_.behind_m;
+  const int index = line_.empty() || stub_ ? -1 : lanes_.index_of(chain.lane_ids.front(), ego_lane_index_);
+  const auto ego_path_s = index < 0 ? std::nullopt : lanes_.s_at(chain.lane_ids.front(), ego.lane_pos_m, index);
+  if (back >= 0.0 || index <= 0 || !ego_path_s) {
+    start.lane_pos_m = chunk_floor(back);
+    start.to_ego_m = ego.lane_pos_m - start.lane_pos_m;
+    start.old_index = std::max(index, 0);
+    return start;
+  }
+  // The ego is less than behind_m into its lane and came along the old line's lanes:
+  // start on those, behind_m back (on the lane that holds that point).
+  const double back_s = *ego_path_s - options_.behind_m;
+  int k = index - 1;
+  while (k > 0 && lanes_.lanes[k].start_s > back_s) --k;
+  const LaneSpan& lane = lanes_.lanes[k];
+  const double offset = k == 0 ? lanes_.first_lane_pos_m : 0.0;  // lane position at start_s
+  const double pos = offset + std::max(0.0, back_s - lane.start_s) / lane.path_m_per_lane_m;
+  start.lane_pos_m = std::max(offset, chunk_floor(pos));
+  start.to_ego_m = *ego_path_s - (lane.start_s + (start.lane_pos_m - offset) * lane.path_m_per_lane_m);
+  std::vector<std::string> behind;
+  for (int i = k; i < index; ++i) behind.push_back(lanes_.lanes[i].lane_id);
+  start.lane_ids.insert(start.lane_ids.begin(), behind.begin(), behind.end());
+  start.old_index = k;
+  return start;
 }
 
 bool GuideLineTracker::update(const EgoState& ego) {

@@ -90,6 +90,18 @@ class GuideLineTracker {
   bool road_ends_on_line() const { return road_ends_; }
 
  private:
+  // Where a build starts: behind_m behind the ego's front, rounded down to start_chunk_m
+  // of lane position. Not on the ego's lane alone: an ego just into a lane (a short
+  // internal lane, such as a lateral jog's) that came along the old line's lanes starts
+  // on those, so that the new line begins on road both lines share and reaches the
+  // ego as the old one did, never with the ego's lane joint (or jog) at its free start.
+  struct LineStart {
+    std::vector<std::string> lane_ids;  // the lanes to build on, from the start's lane
+    double lane_pos_m = 0.0;            // lane position of the start on lane_ids.front()
+    double to_ego_m = 0.0;              // from the start to the ego's front, m
+    int old_index = 0;                  // lane_ids.front()'s index in lanes_ (search hint)
+  };
+  LineStart line_start(const EgoState& ego, const LaneChain& chain) const;
   bool needs_rebuild(const EgoState& ego, const LaneChain& chain) const;
   void rebuild(const EgoState& ego, const LaneChain& chain);
   // A failed build: counted, kept for retry; the stub when there is no line at all.

@@ -226,5 +226,87 @@ TEST(GuideLineTracker, LaneCurvatureDoesNotDependOnWhereTheLineStarts) {
         << lane_s;
 }
 
+// a10kw's motorway 290296351_0 -> :27474176_0_0 -> 240042212_0: a straight lane, a 4.1 m
+// internal lane that steps 3.3 m sideways in 2.5 m of travel (a lateral jog,
+// planner/geometry/lane_jogs.hpp), and a straight lane on, at 27.78 m/s.
+class JogRoad {
+ public:
+  JogRoad() {
+    add("a_0", "a", {{0, 0}, {300, 0}}, {{"c_0", ":J_0_0"}});
+    add(":J_0_0", ":J_0", {{300, 0}, {302.5, 3.3}}, {{"c_0", ""}});
+    add("c_0", "c", {{302.5, 3.3}, {802.5, 3.3}}, {});
+  }
+  LaneLookup lookup() const {
+    return [this](const std::string& id) -> const LaneInfo& { return lanes_.at(id); };
+  }
+  // The ego where SUMO draws it: on the lane's shape.
+  EgoState ego_at(const std::string& lane, double pos) const {
+    const LaneInfo& info = lanes_.at(lane);
+    const Point2 a = info.shape.front(), b = info.shape.back();
+    const double f = pos / info.length_m;
+    EgoState e;
+    e.id = "ego";
+    e.lane_id = lane;
+    e.lane_pos_m = pos;
+    e.x = a.x + f * (b.x - a.x);
+    e.y = a.y + f * (b.y - a.y);
+    e.heading_rad = std::atan2(b.y - a.y, b.x - a.x);
+    e.speed_mps = 27.78;
+    e.continuation_lanes = lane == "a_0" ? std::vector<std::string>{"a_0", "c_0"} : std::vector<std::string>{"c_0"};
+    e.route_edges_ahead = {"c"};
+    return e;
+  }
+
+ private:
+  void add(const std::string& id, const std::string& edge, std::vector<Point2> shape, std::vector<LaneLink> links) {
+    LaneInfo info;
+    info.id = id;
+    info.edge_id = edge;
+    info.length_m = std::hypot(shape.back().x - shape.front().x, shape.back().y - shape.front().y);
+    info.shape = std::move(shape);
+    info.max_speed_mps = 27.78;
+    info.links = std::move(links);
+    lanes_[id] = info;
+  }
+  std::map<std::string, LaneInfo> lanes_;
+};
+
+TEST(GuideLineTracker, ARebuildOnAJogLaneStartsBehindTheEgoAndKeepsTheLineDrivable) {
+  // pre397 (a10kw, P = 1): the line was due for a rebuild just as the ego entered the
+  // jog's internal lane (2.6 m into it). The new line started on that lane, 2.6 m behind
+  // the ego, with the jog's 53-degree step at its free start: kappa 0.2 under the ego,
+  // 80 m/s^2 at 20 m/s, and the lanes read 9.6 m/s^2 (the jog, at the path's first point,
+  // was not bridged). The rebuild must start behind the ego on the lanes it came by.
+  JogRoad road;
+  GuideLineTrackerOptions options;
+  options.lookahead_m = 150.0;
+  options.extension_m = 100.0;  // built at 200: due again once the ego is 100 m further
+  GuideLineTracker tracker(options, phase_one_builder(), road.lookup());
+  ASSERT_TRUE(tracker.update(road.ego_at("a_0", 200.0)));
+  double last_route_s = tracker.route_offset_m() + tracker.ego_s();
+  for (double pos = 202.5; pos <= 300.0; pos += 2.5) {
+    ASSERT_FALSE(tracker.update(road.ego_at("a_0", pos))) << pos;
+    last_route_s = tracker.route_offset_m() + tracker.ego_s();
+  }
+  ASSERT_TRUE(tracker.update(road.ego_at(":J_0_0", 2.6)));  // the rebuild, on the jog
+  EXPECT_EQ(tracker.lanes().lanes.front().lane_id, "a_0");
+  EXPECT_GE(tracker.ego_s(), options.behind_m - 1.0);
+  // Route distance goes on across the rebuild (2.5 m along the road, give or take the
+  // jog's bridging).
+  EXPECT_NEAR(tracker.route_offset_m() + tracker.ego_s() - last_route_s, 2.6, 1.0);
+  EXPECT_LT(std::abs(tracker.ego_lateral_m()), 2.0);
+  // Drivable at the speed limit within the comfort limit (2 m/s^2), on the line and on
+  // the lanes, from the ego on.
+  const double kappa_max = 2.0 / (27.78 * 27.78);
+  for (double s = tracker.ego_s(); s < tracker.line().length(); s += 0.5)
+    ASSERT_LT(std::abs(tracker.line().kappa(s)), kappa_max) << "guide line at s = " << s;
+  EXPECT_LT(std::abs(tracker.ego_lane_kappa()), kappa_max);
+  for (double pos = 2.5; pos <= 100.0; pos += 2.5) {
+    tracker.update(road.ego_at("c_0", pos));
+    ASSERT_LT(std::abs(tracker.ego_lane_kappa()), kappa_max) << "lanes at c_0 " << pos;
+    ASSERT_LT(std::abs(tracker.line().kappa(tracker.ego_s())), kappa_max) << "line at c_0 " << pos;
+  }
+}
+
 }  // namespace
 }  // namespace inlane::sim
