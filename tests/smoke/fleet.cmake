@@ -33,3 +33,12 @@ add_test(NAME fleet_threads_same
          COMMAND ${CMAKE_COMMAND} -E env SUMO_HOME=/usr/share/sumo
                  sh -c "for n in 1 3; do $<TARGET_FILE:inlane> sim --config ${PROJECT_SOURCE_DIR}/routes/scurve-traffic.sumocfg --ego '' --penetration 0.3 --end 25 --threads $n --out ${CMAKE_BINARY_DIR}/smoke/fleet-threads-$n -- --seed 42 --no-warnings true >/dev/null || exit 1; done && /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/same_fleet.py ${CMAKE_BINARY_DIR}/smoke/fleet-threads-1 ${CMAKE_BINARY_DIR}/smoke/fleet-threads-3 --min-vehicles 5 && /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/check_fleet.py ${CMAKE_BINARY_DIR}/smoke/fleet-threads-3 5 --skip-ac --shared-plans")
 set_tests_properties(fleet_threads_same PROPERTIES LABELS "smoke;fleet" TIMEOUT 600 PASS_REGULAR_EXPRESSION "fleet ok")
+
+# Guide-line rebuilds at a lane joint: on a10kw pre397 (t = 20.8 s) and pre104 (t = 97.6 s)
+# are due for a rebuild just as they enter a short internal lane, pre397's a lateral jog;
+# a new line that started there read 80.7 / 22.7 m/s^2 (README "Fleets", issue 14). Both
+# within the lateral limit once settled (pre104 is inserted over it), no stall.
+add_test(NAME fleet_jog_rebuild
+         COMMAND ${CMAKE_COMMAND} -E env SUMO_HOME=/usr/share/sumo
+                 sh -c "$<TARGET_FILE:inlane> sim --config ${PROJECT_SOURCE_DIR}/routes/a10kw.sumocfg --ego pre397,pre104 --end 100 --out ${CMAKE_BINARY_DIR}/smoke/fleet-jog -- --seed 42 --no-warnings true >/dev/null && /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/check_fleet.py ${CMAKE_BINARY_DIR}/smoke/fleet-jog 2 --skip-ac")
+set_tests_properties(fleet_jog_rebuild PROPERTIES LABELS "smoke;fleet" TIMEOUT 300 PASS_REGULAR_EXPRESSION "fleet ok")
