@@ -45,9 +45,55 @@ std::vector<CurvatureSpan> lane_curvature_of(const LaneSequence& lanes, const La
   return spans;
 }
 
-// Phase I's input: the path with its lateral jogs bridged (lane_jogs.hpp).
-std::vector<Point2> phase_one_polyline(const LaneSequence& lanes) {
-  return bridge_jogs(lanes.path.points(), [&](double s) { return lanes.speed_limit_at(s); }).points;
+// The path with its coarse arcs rounded (knots.hpp, refine_coarse_arcs) as the first
+// lane's whole shape reads them. Rounded from the path's own start, the first vertex
+// after it counts as the start of a bend after a straight, and when the next one does not
+// turn it stays a corner: car321 (a10kw, P = 0.1) changed lanes 7 m before a 3.5-degree
+// vertex and its new line, which started past the vertex before, read kappa 0.0041 there
+// against 0.0022 on a line built from before both (2.2 m/s^2 at 23.4 m/s). Phase I
+// rounds again; the rounded stretches stay about as they are. The path itself when the
+// first lane's vertices behind its start cannot be told apart.
+std::vector<Point2> rounded_path(const LaneSequence& lanes, const LaneLookup& lookup) {
+  const std::vector<Point2>& path = lanes.path.points();
+  if (lanes.lanes.empty() || path.size() < 2 || lanes.first_lane_pos_m <= 0.0) return path;
+  const LaneInfo& first = lookup(lanes.lanes.front().lane_id);
+  const Polyline shape(first.shape);
+  const double lane_length = first.length_m > 0.0 ? first.length_m : shape.length();
+  if (shape.empty() || lane_length <= 0.0) return path;
+  const double from = lanes.first_lane_pos_m * shape.length() / lane_length;  // shape arc length of path[0]
+  std::vector<Point2> context;  // the first lane's vertices up to the start, then the path after it
+  for (std::size_t i = 0; i < shape.points().size() && shape.arc_lengths()[i] <= from + 1e-6; ++i)
+    context.push_back(shape.points()[i]);
+  if (context.size() < 2) return path;
+  const Point2 corner = context.back(), next = path[1];  // path[0] lies on the segment between them
+  context.insert(context.end(), path.begin() + 1, path.end());
+  const std::vector<Point2> rounded = refine_coarse_arcs(drop_backtracks(merge_duplicates(context, 1e-3), kBacktrack_m));
+  const auto same = [](const Point2& a, const Point2& b) { return a.x == b.x && a.y == b.y; };
+  std::size_t a = 0;
+  while (a < rounded.size() && !same(rounded[a], corner)) ++a;
+  std::size_t b = a + 1;
+  while (b < rounded.size() && !same(rounded[b], next)) ++b;
+  if (b >= rounded.size()) return path;
+  // path[0] at the same share of the rounded stretch's length as of the chord's.
+  std::vector<double> along = {0.0};
+  for (std::size_t i = a + 1; i <= b; ++i)
+    along.push_back(along.back() + std::hypot(rounded[i].x - rounded[i - 1].x, rounded[i].y - rounded[i - 1].y));
+  const double chord = std::hypot(next.x - corner.x, next.y - corner.y);
+  const double share = chord > 0.0 ? std::hypot(path[0].x - corner.x, path[0].y - corner.y) / chord : 0.0;
+  const double target = std::clamp(share, 0.0, 1.0) * along.back();
+  std::size_t j = 1;
+  while (j + 1 < along.size() && along[j] <= target) ++j;
+  const double piece = along[j] - along[j - 1];
+  const double t = piece > 0.0 ? std::clamp((target - along[j - 1]) / piece, 0.0, 1.0) : 1.0;
+  const Point2 p = rounded[a + j - 1], q = rounded[a + j];
+  std::vector<Point2> out = {{p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)}};
+  out.insert(out.end(), rounded.begin() + static_cast<std::ptrdiff_t>(a + j), rounded.end());
+  return out;
+}
+
+// Phase I's input: the rounded path with its lateral jogs bridged (lane_jogs.hpp).
+std::vector<Point2> phase_one_polyline(const LaneSequence& lanes, const LaneLookup& lookup) {
+  return bridge_jogs(rounded_path(lanes, lookup), [&](double s) { return lanes.speed_limit_at(s); }).points;
 }
 
 }  // namespace
@@ -108,9 +154,10 @@ void GuideLineTracker::rebuild(const EgoState& ego, const LaneChain& chain) {
   const int old_index = line_.empty() ? -1 : lanes_.index_of(from.lane_ids.front(), from.old_index);
   const auto old_path_s = old_index < 0 ? std::nullopt : lanes_.s_at(from.lane_ids.front(), start_pos, old_index);
   const double hint_s = old_path_s ? line_s_of_path_s(*old_path_s) : std::max(0.0, ego_s_ - options_.behind_m);
+  const std::vector<Point2> polyline = phase_one_polyline(lanes, lookup_);
   std::optional<SmootherStartPose> start_pose;
   if (old_index >= 0) {
-    const Point2 p0 = lanes.path.points().front();  // bridging keeps the first point
+    const Point2 p0 = polyline.front();  // bridging keeps the first point
     const FrenetPoint f = line_.project(p0.x, p0.y, hint_s);
     const GuidePoint g = line_.evaluate(f.s);
     // The point itself must be near the old line: past the projection's search window
@@ -122,7 +169,7 @@ void GuideLineTracker::rebuild(const EgoState& ego, const LaneChain& chain) {
   GuideLine line;
   {
     const fault::SolverFaultsSuspended phase_one;  // injected solver faults are Phase II's
-    line = builder_(phase_one_polyline(lanes), start_pose);
+    line = builder_(polyline, start_pose);
   }
   if (!line_.empty() && !stub_) {
     // The new line starts on the old one (or near it): continue its route distance.

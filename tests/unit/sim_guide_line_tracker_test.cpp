@@ -308,5 +308,81 @@ TEST(GuideLineTracker, ARebuildOnAJogLaneStartsBehindTheEgoAndKeepsTheLineDrivab
   }
 }
 
+// a10kw's 240042212_1 / _2 (266 m): a gentle bend drawn by two vertices 97 m apart that
+// turn 4.0 and 3.5 degrees (radius about 1400 m), as SUMO's two lanes draw it.
+class CoarseBendRoad {
+ public:
+  CoarseBendRoad() {
+    add("m_1", {{1876.05, 2295.18}, {1814.50, 2328.28}, {1732.19, 2380.22}, {1651.89, 2437.97}});
+    add("m_2", {{1874.53, 2292.36}, {1812.88, 2325.52}, {1730.41, 2377.56}, {1650.02, 2435.37}});
+  }
+  LaneLookup lookup() const {
+    return [this](const std::string& id) -> const LaneInfo& { return lanes_.at(id); };
+  }
+  EgoState ego_at(const std::string& lane, double pos) const {
+    const Polyline line(lanes_.at(lane).shape);
+    const Point2 p = line.point_at(pos);
+    EgoState e;
+    e.id = "ego";
+    e.lane_id = lane;
+    e.lane_pos_m = pos;
+    e.x = p.x;
+    e.y = p.y;
+    e.heading_rad = line.heading_at(pos);
+    e.speed_mps = 23.4;
+    e.continuation_lanes = {lane};
+    e.route_edges_ahead = {"m"};
+    return e;
+  }
+
+ private:
+  void add(const std::string& id, std::vector<Point2> shape) {
+    LaneInfo info;
+    info.id = id;
+    info.edge_id = "m";
+    info.length_m = Polyline(shape).length();
+    info.shape = std::move(shape);
+    info.max_speed_mps = 27.78;
+    lanes_[id] = info;
+  }
+  std::map<std::string, LaneInfo> lanes_;
+};
+
+double max_abs_kappa_near(const GuideLineTracker& tracker, double x, double y, double radius_m) {
+  double k = 0.0;
+  for (double s = 0.0; s < tracker.line().length(); s += 0.25) {
+    const GuidePoint g = tracker.line().evaluate(s);
+    if (std::hypot(g.x - x, g.y - y) < radius_m) k = std::max(k, std::abs(g.kappa));
+  }
+  return k;
+}
+
+TEST(GuideLineTracker, ALaneChangeLineReadsACoarseBendAsTheOldLineDid) {
+  // car321 (a10kw, P = 0.1, t = 232.5 s) changed from 240042212_1 to _2 at lane position
+  // 162, 7 m before the vertex at 1730/2378. The new line started at 100, past the first
+  // vertex: the second was then read as a corner (kappa 0.0041, 2.2 m/s^2 at 23.4 m/s)
+  // where a line built from before both vertices reads an arc (0.0022).
+  CoarseBendRoad road;
+  GuideLineTracker reference(GuideLineTrackerOptions{}, phase_one_builder(), road.lookup());
+  reference.update(road.ego_at("m_2", 10.0));
+  const double kappa_arc = max_abs_kappa_near(reference, 1731.3, 2378.9, 8.0);
+  ASSERT_GT(kappa_arc, 0.0015);
+  GuideLineTracker tracker(GuideLineTrackerOptions{}, phase_one_builder(), road.lookup());
+  tracker.update(road.ego_at("m_1", 100.0));
+  for (double pos = 102.5; pos <= 160.0; pos += 2.5) tracker.update(road.ego_at("m_1", pos));
+  ASSERT_TRUE(tracker.update(road.ego_at("m_2", 162.0)));  // the lane change
+  ASSERT_EQ(tracker.lanes().lanes.front().lane_id, "m_2");
+  ASSERT_GT(tracker.lanes().first_lane_pos_m, 70.0);  // past the first vertex
+  const double kappa = max_abs_kappa_near(tracker, 1731.3, 2378.9, 8.0);
+  EXPECT_LT(kappa, 1.25 * kappa_arc);
+  EXPECT_LT(kappa * 23.4 * 23.4, 2.0);
+  // And wherever a build starts along the lane, it reads the bend alike.
+  for (const double pos : {80.0, 140.0, 200.0}) {
+    GuideLineTracker from(GuideLineTrackerOptions{}, phase_one_builder(), road.lookup());
+    from.update(road.ego_at("m_2", pos));
+    EXPECT_LT(max_abs_kappa_near(from, 1731.3, 2378.9, 8.0), 1.25 * kappa_arc) << pos;
+  }
+}
+
 }  // namespace
 }  // namespace inlane::sim
