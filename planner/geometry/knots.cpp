@@ -127,7 +127,7 @@ static std::vector<Point2> distinct_points(const std::vector<Point2>& points, co
   return merge_duplicates(drop_backtracks(p, settings.max_backtrack_m), settings.merge_distance_m);
 }
 
-std::vector<Point2> refine_coarse_arcs(const std::vector<Point2>& p, double max_piece_turn_rad) {
+std::vector<Point2> refine_coarse_arcs(const std::vector<Point2>& p, double max_piece_turn_rad, double max_piece_m) {
   // A vertex "turns" above this; an arc's segment is refined only when it would leave the
   // chord by more than kMinSagitta_m, and when both ends agree it is an arc (their half
   // turns within a factor of 2) of at most kMaxHalfTurn_rad each side.
@@ -164,7 +164,9 @@ std::vector<Point2> refine_coarse_arcs(const std::vector<Point2>& p, double max_
                      delta2 * turn[i] > 0.0 && big <= kMaxHalfTurn_rad &&
                      std::min(std::abs(delta1), std::abs(delta2)) >= 0.5 * big && 0.25 * chord * big > kMinSagitta_m;
     if (arc) {
-      const int pieces = static_cast<int>(std::ceil((std::abs(delta1) + std::abs(delta2)) / max_piece_turn_rad));
+      const double by_turn = std::ceil((std::abs(delta1) + std::abs(delta2)) / max_piece_turn_rad);
+      const double by_length = max_piece_m > 0.0 ? std::ceil(chord / max_piece_m) : 1.0;
+      const int pieces = static_cast<int>(std::min(1e4, std::max(by_turn, by_length)));
       for (int j = 1; j < pieces; ++j) {
         const double t = static_cast<double>(j) / pieces;
         const Point2 c1 = arc_point(p[i], tangent[i], delta1, chord, t);

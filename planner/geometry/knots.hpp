@@ -44,7 +44,12 @@ struct KnotSettings {
 // such segment becomes the blend cos^2(pi t / 2) C1(t) + sin^2(pi t / 2) C2(t) of the
 // circles through its ends tangent to either end's tangent, which is that circle when
 // the vertices lie on one, and the chord on straights. Vertices are kept.
-std::vector<Point2> refine_coarse_arcs(const std::vector<Point2>& points, double max_piece_turn_rad = 0.08);
+// Pieces also are at most max_piece_m long: on a long chord (a10kw's 240042212: 97 m,
+// turning 0.13 rad) pieces by turn alone left one point in the middle, turning 0.065 rad,
+// which Phase I (knots 8 m apart, 0.1 m deviation) rounded as a corner, kappa 0.005
+// against the arc's 0.0013.
+std::vector<Point2> refine_coarse_arcs(const std::vector<Point2>& points, double max_piece_turn_rad = 0.08,
+                                       double max_piece_m = 4.0);
 
 // Empty when points can be prepared; otherwise one line naming the point or field.
 std::string validate_polyline(const std::vector<Point2>& points, const KnotSettings& settings = {});

@@ -251,6 +251,25 @@ TEST(Knots, RefinedCoarseArcLiesOnTheCircleAndStraightsStayStraight) {
   EXPECT_EQ(refine_coarse_arcs({{0, 0}, {30, 0}, {60, 5}, {90, 5}}).size(), 4u);
 }
 
+TEST(Knots, RefinedPiecesAreShortOnALongChord) {
+  // a10kw's 240042212_3: a gentle bend drawn by two vertices 97.7 m apart (turning 4.0
+  // and 3.5 degrees). Pieces by turn alone (0.08 rad) put one point mid-chord that turned
+  // 0.065 rad, a corner Phase I rounded to kappa 0.005 (car203, P = 0.1: 2.04 m/s^2);
+  // pieces of at most 4 m turn by a few milliradians each.
+  const std::vector<Point2> lane = {{1873.01, 2289.54}, {1811.27, 2322.75}, {1728.62, 2374.91}, {1648.15, 2432.78}};
+  const auto refined = refine_coarse_arcs(lane);
+  ASSERT_GE(refined.size(), lane.size() + 24);
+  EXPECT_DOUBLE_EQ(refined.front().x, lane.front().x);
+  EXPECT_DOUBLE_EQ(refined.back().y, lane.back().y);
+  for (std::size_t i = 1; i + 1 < refined.size(); ++i) {
+    const Point2 &a = refined[i - 1], &b = refined[i], &c = refined[i + 1];
+    if (std::hypot(b.x - a.x, b.y - a.y) > 50.0 || std::hypot(c.x - b.x, c.y - b.y) > 50.0) continue;  // the straights' ends
+    const double turn = std::remainder(std::atan2(c.y - b.y, c.x - b.x) - std::atan2(b.y - a.y, b.x - a.x), 2 * M_PI);
+    EXPECT_LT(std::abs(turn), 0.01) << i;
+    EXPECT_LE(std::hypot(c.x - b.x, c.y - b.y), 4.0 + 1e-9) << i;
+  }
+}
+
 TEST(Knots, RejectsBadInput) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   auto message = [](const std::vector<Point2>& points, KnotSettings settings = {}) {

@@ -361,26 +361,36 @@ TEST(GuideLineTracker, ALaneChangeLineReadsACoarseBendAsTheOldLineDid) {
   // car321 (a10kw, P = 0.1, t = 232.5 s) changed from 240042212_1 to _2 at lane position
   // 162, 7 m before the vertex at 1730/2378. The new line started at 100, past the first
   // vertex: the second was then read as a corner (kappa 0.0041, 2.2 m/s^2 at 23.4 m/s)
-  // where a line built from before both vertices reads an arc (0.0022).
+  // where a line built from before both vertices read an arc. (And that arc had a corner
+  // of its own, kappa 0.005 mid-chord at 1770/2351: one rounded point on the 97 m chord;
+  // knots_test RefinedPiecesAreShortOnALongChord.)
   CoarseBendRoad road;
+  const auto bend_kappa = [](const GuideLineTracker& t) {  // the bend: 1830 > x > 1700
+    double k = 0.0;
+    for (double s = 0.0; s < t.line().length(); s += 0.25) {
+      const GuidePoint g = t.line().evaluate(s);
+      if (g.x < 1830.0 && g.x > 1700.0) k = std::max(k, std::abs(g.kappa));
+    }
+    return k;
+  };
   GuideLineTracker reference(GuideLineTrackerOptions{}, phase_one_builder(), road.lookup());
   reference.update(road.ego_at("m_2", 10.0));
-  const double kappa_arc = max_abs_kappa_near(reference, 1731.3, 2378.9, 8.0);
-  ASSERT_GT(kappa_arc, 0.0015);
+  const double kappa_arc = bend_kappa(reference);
+  ASSERT_GT(kappa_arc, 0.0005);                  // the bend is read
+  EXPECT_LT(kappa_arc * 27.78 * 27.78, 2.0);    // and drivable at the speed limit
   GuideLineTracker tracker(GuideLineTrackerOptions{}, phase_one_builder(), road.lookup());
   tracker.update(road.ego_at("m_1", 100.0));
   for (double pos = 102.5; pos <= 160.0; pos += 2.5) tracker.update(road.ego_at("m_1", pos));
   ASSERT_TRUE(tracker.update(road.ego_at("m_2", 162.0)));  // the lane change
   ASSERT_EQ(tracker.lanes().lanes.front().lane_id, "m_2");
   ASSERT_GT(tracker.lanes().first_lane_pos_m, 70.0);  // past the first vertex
-  const double kappa = max_abs_kappa_near(tracker, 1731.3, 2378.9, 8.0);
-  EXPECT_LT(kappa, 1.25 * kappa_arc);
-  EXPECT_LT(kappa * 23.4 * 23.4, 2.0);
+  EXPECT_LT(max_abs_kappa_near(tracker, 1731.3, 2378.9, 8.0) * 23.4 * 23.4, 2.0);
+  EXPECT_LT(bend_kappa(tracker), 1.25 * kappa_arc);
   // And wherever a build starts along the lane, it reads the bend alike.
   for (const double pos : {80.0, 140.0, 200.0}) {
     GuideLineTracker from(GuideLineTrackerOptions{}, phase_one_builder(), road.lookup());
     from.update(road.ego_at("m_2", pos));
-    EXPECT_LT(max_abs_kappa_near(from, 1731.3, 2378.9, 8.0), 1.25 * kappa_arc) << pos;
+    EXPECT_LT(bend_kappa(from), 1.25 * kappa_arc) << pos;
   }
 }
 
