@@ -226,5 +226,173 @@ TEST(GuideLineTracker, LaneCurvatureDoesNotDependOnWhereTheLineStarts) {
         << lane_s;
 }
 
+// a10kw's motorway 290296351_0 -> :27474176_0_0 -> 240042212_0: a straight lane, a 4.1 m
+// internal lane that steps 3.3 m sideways in 2.5 m of travel (a lateral jog,
+// planner/geometry/lane_jogs.hpp), and a straight lane on, at 27.78 m/s.
+class JogRoad {
+ public:
+  JogRoad() {
+    add("a_0", "a", {{0, 0}, {300, 0}}, {{"c_0", ":J_0_0"}});
+    add(":J_0_0", ":J_0", {{300, 0}, {302.5, 3.3}}, {{"c_0", ""}});
+    add("c_0", "c", {{302.5, 3.3}, {802.5, 3.3}}, {});
+  }
+  LaneLookup lookup() const {
+    return [this](const std::string& id) -> const LaneInfo& { return lanes_.at(id); };
+  }
+  // The ego where SUMO draws it: on the lane's shape.
+  EgoState ego_at(const std::string& lane, double pos) const {
+    const LaneInfo& info = lanes_.at(lane);
+    const Point2 a = info.shape.front(), b = info.shape.back();
+    const double f = pos / info.length_m;
+    EgoState e;
+    e.id = "ego";
+    e.lane_id = lane;
+    e.lane_pos_m = pos;
+    e.x = a.x + f * (b.x - a.x);
+    e.y = a.y + f * (b.y - a.y);
+    e.heading_rad = std::atan2(b.y - a.y, b.x - a.x);
+    e.speed_mps = 27.78;
+    e.continuation_lanes = lane == "a_0" ? std::vector<std::string>{"a_0", "c_0"} : std::vector<std::string>{"c_0"};
+    e.route_edges_ahead = {"c"};
+    return e;
+  }
+
+ private:
+  void add(const std::string& id, const std::string& edge, std::vector<Point2> shape, std::vector<LaneLink> links) {
+    LaneInfo info;
+    info.id = id;
+    info.edge_id = edge;
+    info.length_m = std::hypot(shape.back().x - shape.front().x, shape.back().y - shape.front().y);
+    info.shape = std::move(shape);
+    info.max_speed_mps = 27.78;
+    info.links = std::move(links);
+    lanes_[id] = info;
+  }
+  std::map<std::string, LaneInfo> lanes_;
+};
+
+TEST(GuideLineTracker, ARebuildOnAJogLaneStartsBehindTheEgoAndKeepsTheLineDrivable) {
+  // pre397 (a10kw, P = 1): the line was due for a rebuild just as the ego entered the
+  // jog's internal lane (2.6 m into it). The new line started on that lane, 2.6 m behind
+  // the ego, with the jog's 53-degree step at its free start: kappa 0.2 under the ego,
+  // 80 m/s^2 at 20 m/s, and the lanes read 9.6 m/s^2 (the jog, at the path's first point,
+  // was not bridged). The rebuild must start behind the ego on the lanes it came by.
+  JogRoad road;
+  GuideLineTrackerOptions options;
+  options.lookahead_m = 150.0;
+  options.extension_m = 100.0;  // built at 200: due again once the ego is 100 m further
+  GuideLineTracker tracker(options, phase_one_builder(), road.lookup());
+  ASSERT_TRUE(tracker.update(road.ego_at("a_0", 200.0)));
+  double last_route_s = tracker.route_offset_m() + tracker.ego_s();
+  for (double pos = 202.5; pos <= 300.0; pos += 2.5) {
+    ASSERT_FALSE(tracker.update(road.ego_at("a_0", pos))) << pos;
+    last_route_s = tracker.route_offset_m() + tracker.ego_s();
+  }
+  ASSERT_TRUE(tracker.update(road.ego_at(":J_0_0", 2.6)));  // the rebuild, on the jog
+  EXPECT_EQ(tracker.lanes().lanes.front().lane_id, "a_0");
+  EXPECT_GE(tracker.ego_s(), options.behind_m - 1.0);
+  // Route distance goes on across the rebuild (2.5 m along the road, give or take the
+  // jog's bridging).
+  EXPECT_NEAR(tracker.route_offset_m() + tracker.ego_s() - last_route_s, 2.6, 1.0);
+  EXPECT_LT(std::abs(tracker.ego_lateral_m()), 2.0);
+  // Drivable at the speed limit within the comfort limit (2 m/s^2), on the line and on
+  // the lanes, from the ego on.
+  const double kappa_max = 2.0 / (27.78 * 27.78);
+  for (double s = tracker.ego_s(); s < tracker.line().length(); s += 0.5)
+    ASSERT_LT(std::abs(tracker.line().kappa(s)), kappa_max) << "guide line at s = " << s;
+  EXPECT_LT(std::abs(tracker.ego_lane_kappa()), kappa_max);
+  for (double pos = 2.5; pos <= 100.0; pos += 2.5) {
+    tracker.update(road.ego_at("c_0", pos));
+    ASSERT_LT(std::abs(tracker.ego_lane_kappa()), kappa_max) << "lanes at c_0 " << pos;
+    ASSERT_LT(std::abs(tracker.line().kappa(tracker.ego_s())), kappa_max) << "line at c_0 " << pos;
+  }
+}
+
+// a10kw's 240042212_1 / _2 (266 m): a gentle bend drawn by two vertices 97 m apart that
+// turn 4.0 and 3.5 degrees (radius about 1400 m), as SUMO's two lanes draw it.
+class CoarseBendRoad {
+ public:
+  CoarseBendRoad() {
+    add("m_1", {{1876.05, 2295.18}, {1814.50, 2328.28}, {1732.19, 2380.22}, {1651.89, 2437.97}});
+    add("m_2", {{1874.53, 2292.36}, {1812.88, 2325.52}, {1730.41, 2377.56}, {1650.02, 2435.37}});
+  }
+  LaneLookup lookup() const {
+    return [this](const std::string& id) -> const LaneInfo& { return lanes_.at(id); };
+  }
+  EgoState ego_at(const std::string& lane, double pos) const {
+    const Polyline line(lanes_.at(lane).shape);
+    const Point2 p = line.point_at(pos);
+    EgoState e;
+    e.id = "ego";
+    e.lane_id = lane;
+    e.lane_pos_m = pos;
+    e.x = p.x;
+    e.y = p.y;
+    e.heading_rad = line.heading_at(pos);
+    e.speed_mps = 23.4;
+    e.continuation_lanes = {lane};
+    e.route_edges_ahead = {"m"};
+    return e;
+  }
+
+ private:
+  void add(const std::string& id, std::vector<Point2> shape) {
+    LaneInfo info;
+    info.id = id;
+    info.edge_id = "m";
+    info.length_m = Polyline(shape).length();
+    info.shape = std::move(shape);
+    info.max_speed_mps = 27.78;
+    lanes_[id] = info;
+  }
+  std::map<std::string, LaneInfo> lanes_;
+};
+
+double max_abs_kappa_near(const GuideLineTracker& tracker, double x, double y, double radius_m) {
+  double k = 0.0;
+  for (double s = 0.0; s < tracker.line().length(); s += 0.25) {
+    const GuidePoint g = tracker.line().evaluate(s);
+    if (std::hypot(g.x - x, g.y - y) < radius_m) k = std::max(k, std::abs(g.kappa));
+  }
+  return k;
+}
+
+TEST(GuideLineTracker, ALaneChangeLineReadsACoarseBendAsTheOldLineDid) {
+  // car321 (a10kw, P = 0.1, t = 232.5 s) changed from 240042212_1 to _2 at lane position
+  // 162, 7 m before the vertex at 1730/2378. The new line started at 100, past the first
+  // vertex: the second was then read as a corner (kappa 0.0041, 2.2 m/s^2 at 23.4 m/s)
+  // where a line built from before both vertices read an arc. (And that arc had a corner
+  // of its own, kappa 0.005 mid-chord at 1770/2351: one rounded point on the 97 m chord;
+  // knots_test RefinedPiecesAreShortOnALongChord.)
+  CoarseBendRoad road;
+  const auto bend_kappa = [](const GuideLineTracker& t) {  // the bend: 1830 > x > 1700
+    double k = 0.0;
+    for (double s = 0.0; s < t.line().length(); s += 0.25) {
+      const GuidePoint g = t.line().evaluate(s);
+      if (g.x < 1830.0 && g.x > 1700.0) k = std::max(k, std::abs(g.kappa));
+    }
+    return k;
+  };
+  GuideLineTracker reference(GuideLineTrackerOptions{}, phase_one_builder(), road.lookup());
+  reference.update(road.ego_at("m_2", 10.0));
+  const double kappa_arc = bend_kappa(reference);
+  ASSERT_GT(kappa_arc, 0.0005);                  // the bend is read
+  EXPECT_LT(kappa_arc * 27.78 * 27.78, 2.0);    // and drivable at the speed limit
+  GuideLineTracker tracker(GuideLineTrackerOptions{}, phase_one_builder(), road.lookup());
+  tracker.update(road.ego_at("m_1", 100.0));
+  for (double pos = 102.5; pos <= 160.0; pos += 2.5) tracker.update(road.ego_at("m_1", pos));
+  ASSERT_TRUE(tracker.update(road.ego_at("m_2", 162.0)));  // the lane change
+  ASSERT_EQ(tracker.lanes().lanes.front().lane_id, "m_2");
+  ASSERT_GT(tracker.lanes().first_lane_pos_m, 70.0);  // past the first vertex
+  EXPECT_LT(max_abs_kappa_near(tracker, 1731.3, 2378.9, 8.0) * 23.4 * 23.4, 2.0);
+  EXPECT_LT(bend_kappa(tracker), 1.25 * kappa_arc);
+  // And wherever a build starts along the lane, it reads the bend alike.
+  for (const double pos : {80.0, 140.0, 200.0}) {
+    GuideLineTracker from(GuideLineTrackerOptions{}, phase_one_builder(), road.lookup());
+    from.update(road.ego_at("m_2", pos));
+    EXPECT_LT(bend_kappa(from), 1.25 * kappa_arc) << pos;
+  }
+}
+
 }  // namespace
 }  // namespace inlane::sim
