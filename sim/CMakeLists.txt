@@ -17,6 +17,12 @@ target_include_directories(inlane_api INTERFACE $<BUILD_INTERFACE:${CMAKE_CURREN
 target_link_libraries(inlane_api INTERFACE inlane_sim)
 set_target_properties(inlane_api PROPERTIES EXPORT_NAME inlane)
 add_library(inlane::inlane ALIAS inlane_api)
+# A program of the user's that links the installed package loads the reference BLAS too
+# (CMakeLists.txt: INLANE_REFERENCE_BLAS_DIRS), so that it drives as `inlane sim` does.
+string(REPLACE ";" ":" INLANE_REFERENCE_BLAS_RPATH "${INLANE_REFERENCE_BLAS_DIRS}")
+set(INLANE_CONSUMER_LINK_OPTIONS "$<INSTALL_INTERFACE:LINKER:--disable-new-dtags>"
+    "$<INSTALL_INTERFACE:LINKER:-rpath,${INLANE_REFERENCE_BLAS_RPATH}>")
+target_link_options(inlane_api INTERFACE ${INLANE_CONSUMER_LINK_OPTIONS})
 
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(inlane ${CLI_SOURCES})
@@ -43,6 +49,7 @@ target_include_directories(inlane_api_traci INTERFACE $<BUILD_INTERFACE:${CMAKE_
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(inlane_api_traci INTERFACE inlane_sim_traci)
 set_target_properties(inlane_api_traci PROPERTIES EXPORT_NAME inlane_traci)
+target_link_options(inlane_api_traci INTERFACE ${INLANE_CONSUMER_LINK_OPTIONS})
 add_library(inlane::inlane_traci ALIAS inlane_api_traci)
 
 add_executable(inlane-attach ${CMAKE_CURRENT_SOURCE_DIR}/attach/attach_main.cpp
