@@ -5,6 +5,7 @@
 #include <IpTNLP.hpp>
 
 #include "planner/solvers/fault_injection.hpp"
+#include "planner/solvers/thread_cpu_time.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -27,9 +28,13 @@ using Ipopt::Number;
 class TnlpAdapter : public Ipopt::TNLP {
  public:
   using Clock = std::chrono::steady_clock;
-  TnlpAdapter(const NlpProblem& problem, const SolveResult* warm_start,
-              std::optional<Clock::time_point> deadline = std::nullopt)
-      : problem_(problem), warm_start_(warm_start), deadline_(deadline) {}
+  TnlpAdapter(const NlpProblem& problem, const SolveResult* warm_start, std::optional<Clock::time_point> deadline,
+              double max_thread_cpu_s)
+      : problem_(problem), warm_start_(warm_start), deadline_(deadline),
+        cpu_limit_s_(thread_cpu_s() + max_thread_cpu_s) {}
+  // Ipopt's own max_cpu_time counted the other planning threads' CPU time too in the
+  // clean room (a fresh Debian 12; not on the development machine): a solve's cap
+  // depended on the fleet beside it. This thread's CPU time is checked here instead.
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
@@ -110,7 +115,8 @@ class TnlpAdapter : public Ipopt::TNLP {
                              Number, Number, Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
     if (deadline_ && Clock::now() >= *deadline_) out_of_time = true;
-    return !out_of_time;
+    if (thread_cpu_s() >= cpu_limit_s_) out_of_cpu_time = true;
+    return !out_of_time && !out_of_cpu_time;
   }
 
   void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* z_l,
@@ -126,11 +132,13 @@ class TnlpAdapter : public Ipopt::TNLP {
 
   SolveResult result;
   bool out_of_time = false;
+  bool out_of_cpu_time = false;
 
  private:
   const NlpProblem& problem_;
   const SolveResult* warm_start_;
   std::optional<Clock::time_point> deadline_;
+  double cpu_limit_s_;
 };
 
 const char* status_name(Ipopt::ApplicationReturnStatus status) {
@@ -173,7 +181,7 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> make_application(const IpoptSettings& s
   options->SetIntegerValue("max_iter", settings.max_iterations);
   options->SetNumericValue("tol", settings.tolerance);
   options->SetNumericValue("acceptable_tol", settings.acceptable_tolerance);
-  options->SetNumericValue("max_cpu_time", settings.max_cpu_s);
+  options->SetNumericValue("max_cpu_time", 1e20);  // the adapter counts this thread's CPU time instead
   for (const auto& [name, value] : settings.string_options) options->SetStringValue(name, value);
   for (const auto& [name, value] : settings.numeric_options) options->SetNumericValue(name, value);
   for (const auto& [name, value] : settings.integer_options) options->SetIntegerValue(name, value);
@@ -197,7 +205,7 @@ SolveResult solve_ipopt(const NlpProblem& problem, const IpoptSettings& settings
   if (settings.max_wall_ms > 0.0)
     deadline = started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                              std::chrono::duration<double, std::milli>(settings.max_wall_ms));
-  Ipopt::SmartPtr<TnlpAdapter> tnlp = new TnlpAdapter(problem, warm ? warm_start : nullptr, deadline);
+  Ipopt::SmartPtr<TnlpAdapter> tnlp = new TnlpAdapter(problem, warm ? warm_start : nullptr, deadline, settings.max_cpu_s);
   auto app = make_application(settings);
   if (warm && static_cast<int>(warm_start->lambda.size()) == problem.num_constraints() &&
       static_cast<int>(warm_start->z_lower.size()) == problem.num_variables()) {
@@ -209,7 +217,9 @@ SolveResult solve_ipopt(const NlpProblem& problem, const IpoptSettings& settings
   if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(tnlp);
   result = std::move(tnlp->result);
   result.solver = SolverKind::Ipopt;
-  result.status = tnlp->out_of_time ? "Maximum_WallTime_Exceeded" : status_name(status);
+  result.status = tnlp->out_of_time       ? "Maximum_WallTime_Exceeded"
+                  : tnlp->out_of_cpu_time ? "Maximum_CpuTime_Exceeded"
+                                          : status_name(status);
   result.success = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
   if (Ipopt::IsValid(app->Statistics())) result.iterations = app->Statistics()->IterationCount();
   if (result.x.empty()) {  // Ipopt stopped before finalize_solution: report the start point
@@ -239,7 +249,7 @@ DerivativeCheckReport ipopt_derivative_check(const NlpProblem& problem, double t
   settings.integer_options = {{"file_print_level", 5}};
   {
     const std::lock_guard<std::mutex> lock(ipopt_mutex());
-    Ipopt::SmartPtr<TnlpAdapter> tnlp = new TnlpAdapter(problem, nullptr);
+    Ipopt::SmartPtr<TnlpAdapter> tnlp = new TnlpAdapter(problem, nullptr, std::nullopt, settings.max_cpu_s);
     auto app = make_application(settings);
     if (app->Initialize() == Ipopt::Solve_Succeeded) app->OptimizeTNLP(tnlp);
   }  // the application closes its output file here

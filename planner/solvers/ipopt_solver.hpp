@@ -13,7 +13,7 @@ struct IpoptSettings {
   int max_iterations = 200;
   double tolerance = 1e-6;
   double acceptable_tolerance = 1e-4;
-  double max_cpu_s = 1.0;
+  double max_cpu_s = 1.0;  // CPU time of the solving thread, checked after every iteration
   // Wall-clock deadline for the whole solve (0: none), checked after every iteration:
   // Ipopt 3.11 knows only CPU time, which a preempted process does not spend. A solve
   // stopped by it reports status "Maximum_WallTime_Exceeded" and its current iterate.

@@ -163,8 +163,8 @@ TEST(IpoptAdapter, CpuTimeCapStopsASolveThatSpendsIt) {
 }
 
 // A fleet plans in several threads, and a solve's CPU cap must not depend on the threads
-// beside it: Ipopt's max_cpu_time counts the solving thread's CPU time (Debian's 3.11.9
-// calls getrusage with RUSAGE_THREAD). Here each objective evaluation waits until a
+// beside it (Ipopt's own max_cpu_time counted them in the clean room; the adapter checks
+// the solving thread's CPU time itself). Here each objective evaluation waits until a
 // thread beside it has spent 10 ms more of CPU time: the process spends more than the
 // 50 ms cap during the solve, the solving thread not.
 class Hs071BesideABusyThread : public Hs071 {
