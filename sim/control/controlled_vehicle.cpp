@@ -108,17 +108,18 @@ void ControlledVehicle::plan(const SharedPlans* plans) {
   try {
     step.rebuilt = update_guide_line(step.world.ego);
     const auto relations_start = Clock::now();
-    const double cpu_start_s = thread_cpu_s();
+    const double relations_cpu_start_s = thread_cpu_s();
     step.relations = assessor_.assess(step.world, guide_, step.rebuilt, lanes_.lookup());
+    const double relations_ms = ms_since(relations_start);
+    const double relations_cpu_ms = 1000.0 * (thread_cpu_s() - relations_cpu_start_s);
     RunArtifacts* artifacts = artifacts_ ? &*artifacts_ : nullptr;
     ControlInput input{step.world, guide_, envelope_, step.rebuilt, summary_.step_s, artifacts, lanes_.lookup(),
                        &step.relations, plans};
     step.command = driver_->control(input);
-    // The relations are the first part of a planning step (the baseline does not plan);
-    // wall and CPU time over the same span.
+    // The relations are the first part of a planning step (the baseline does not plan).
     if (step.command.speed_mps) {
-      step.command.solve_ms = ms_since(relations_start);
-      step.command.solve_cpu_ms = 1000.0 * (thread_cpu_s() - cpu_start_s);
+      step.command.solve_ms += relations_ms;
+      step.command.solve_cpu_ms += relations_cpu_ms;
     }
   } catch (const std::exception& e) {
     step.error = e.what();

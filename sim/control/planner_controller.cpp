@@ -1,5 +1,7 @@
 #include "sim/control/planner_controller.hpp"
 
+#include "planner/solvers/thread_cpu_time.hpp"
+
 #include <libsumo/libsumo.h>
 
 #include <algorithm>
@@ -224,7 +226,8 @@ void PlannerController::ensure_planner(const ControlInput& input, const std::opt
 // was one): nothing to plan on. Brake along the braking profile (the ladder's last rung)
 // until a build succeeds; the next plan then starts cold on the new line.
 ControlOutput PlannerController::brake_without_line(const ControlInput& input,
-                                                    std::chrono::steady_clock::time_point start) {
+                                                    std::chrono::steady_clock::time_point start,
+                                                    double cpu_start_s) {
   const auto& ego = input.world.ego;
   const MotionState now{0.0, std::max(0.0, ego.speed_mps),
                         std::clamp(ego.accel_mps2, limits_.a_min_mps2, limits_.a_max_mps2)};
@@ -237,6 +240,7 @@ ControlOutput PlannerController::brake_without_line(const ControlInput& input,
   out.held_by = "no_guide_line";
   have_plan_ = false;
   out.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  out.solve_cpu_ms = 1000.0 * (thread_cpu_s() - cpu_start_s);
   return out;
 }
 
@@ -269,7 +273,8 @@ PlanResult PlannerController::plan_keeping_clear(const SpeedPlannerInput& in, do
 
 ControlOutput PlannerController::control(const ControlInput& input) {
   const auto start = std::chrono::steady_clock::now();
-  if (!input.guide.covers_ego()) return brake_without_line(input, start);
+  const double cpu_start_s = thread_cpu_s();
+  if (!input.guide.covers_ego()) return brake_without_line(input, start, cpu_start_s);
   const auto& ego = input.world.ego;
   const std::optional<double> stop_s = stop_target(input);
   ensure_planner(input, stop_s);
@@ -368,7 +373,9 @@ ControlOutput PlannerController::control(const ControlInput& input) {
   out.status = to_string(plan.status);
   out.past_budget = plan.past_budget;
   out.speed_mps = std::max(0.0, plan_at(plan.trajectory, input.step_s).v);
+  // Planning ends here; the snapshot files below are the run's output, not planning.
   out.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  out.solve_cpu_ms = 1000.0 * (thread_cpu_s() - cpu_start_s);
   out.predicted_neighbours = static_cast<int>(predictions.size());
   out.shared_plans_used = shared_used;
   if (!plan.trajectory.empty()) out.plan_end_s = plan.trajectory.back().s;

@@ -113,7 +113,8 @@ class PlannerController final : public Controller {
                                 ControlOutput& out);
   void ensure_planner(const ControlInput& input, const std::optional<double>& stop_s);
   // No guide line covers the ego (a failed build): the braking profile's next speed.
-  ControlOutput brake_without_line(const ControlInput& input, std::chrono::steady_clock::time_point start);
+  ControlOutput brake_without_line(const ControlInput& input, std::chrono::steady_clock::time_point start,
+                                   double cpu_start_s);
   void apply_start_weights(double speed_mps, double bound_ahead_m, SpeedWeights& weights);
   // At least keep_clear.junction_ref_speed_weight near an intersection (keep_clear.hpp).
   void apply_junction_weights(const ControlInput& input, SpeedPlannerInput& in) const;
