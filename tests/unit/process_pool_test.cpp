@@ -40,9 +40,10 @@ class ProcessPoolTest : public ::testing::Test {
 };
 
 TEST_F(ProcessPoolTest, OutcomesComeInJobOrderWithTheirExitCodes) {
-  // Job 0 ends last: it waits for the file the pool's on_finish writes for job 2. Yet
-  // its outcome comes first.
-  const fs::path flag = dir_ / "two_finished";
+  // Job 0 ends last: it waits for the file the pool's on_finish writes once jobs 1 and 2
+  // have both finished (written at job 2 alone, job 1 could be reaped after job 0 under
+  // load). Yet its outcome comes first.
+  const fs::path flag = dir_ / "others_finished";
   const std::vector<ProcessJob> jobs = {
       shell("i=0; while [ ! -e " + flag.string() + " ] && [ $i -lt 500 ]; do sleep 0.02; i=$((i+1)); done; exit 3", "a"),
       shell("exit 0", "b"),
@@ -54,7 +55,7 @@ TEST_F(ProcessPoolTest, OutcomesComeInJobOrderWithTheirExitCodes) {
       [&](std::size_t i, const ProcessOutcome& o) {
         finished.push_back(i);
         EXPECT_GE(o.wall_s, 0.0);
-        if (i == 2) std::ofstream(flag) << "done\n";
+        if (finished.size() == 2) std::ofstream(flag) << "done\n";
       });
   ASSERT_EQ(outcomes.size(), 3u);
   EXPECT_EQ(outcomes[0].exit_code, 3);
