@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <thread>
+#include <utility>
 
 #include "planner/solvers/ipopt_solver.hpp"
 #include "planner/solvers/slsqp_solver.hpp"
@@ -15,6 +16,7 @@
 namespace {
 
 using inlane::NlpProblem;
+using inlane::SolveResult;
 using inlane::SparsityPattern;
 
 constexpr double kHs071Optimum = 17.0140173;
@@ -180,21 +182,30 @@ class Hs071BesideABusyThread : public Hs071 {
   const std::atomic<double>& busy_cpu_s_;
 };
 
-TEST(IpoptAdapter, CpuTimeCapCountsOnlyTheSolvingThread) {
+// Solves Hs071BesideABusyThread with `solve` while a thread beside it spins; also
+// returns the CPU time that thread spent meanwhile.
+template <class Solve>
+std::pair<SolveResult, double> solve_beside_a_busy_thread(Solve solve) {
   std::atomic<bool> stop{false};
   std::atomic<double> busy_cpu_s{0.0};
   std::thread busy([&] {
     while (!stop.load()) busy_cpu_s.store(inlane::thread_cpu_s());
   });
   const Hs071BesideABusyThread problem(busy_cpu_s);
-  inlane::IpoptSettings settings;
-  settings.max_cpu_s = 0.05;
-  const auto solved = inlane::solve_ipopt(problem, settings);
+  SolveResult solved = solve(problem);
   stop = true;
   busy.join();
+  return {std::move(solved), busy_cpu_s.load()};
+}
+
+TEST(IpoptAdapter, CpuTimeCapCountsOnlyTheSolvingThread) {
+  inlane::IpoptSettings settings;
+  settings.max_cpu_s = 0.05;
+  const auto [solved, busy_cpu_s] =
+      solve_beside_a_busy_thread([&](const NlpProblem& p) { return inlane::solve_ipopt(p, settings); });
   ASSERT_TRUE(solved.success) << solved.status;
   EXPECT_NEAR(solved.objective, kHs071Optimum, 1e-5);
-  EXPECT_GT(busy_cpu_s.load(), 0.07);  // the process spent more than the cap meanwhile
+  EXPECT_GT(busy_cpu_s, 0.07);  // the process spent more than the cap meanwhile
 }
 
 
@@ -220,20 +231,13 @@ TEST(SlsqpAdapter, CpuTimeCapStopsASolveThatSpendsIt) {
 // As Ipopt's: the cap counts the solving thread's CPU time, neither the threads beside it
 // nor the wall clock (NLopt's maxtime, which a loaded machine runs out of).
 TEST(SlsqpAdapter, CpuTimeCapCountsOnlyTheSolvingThread) {
-  std::atomic<bool> stop{false};
-  std::atomic<double> busy_cpu_s{0.0};
-  std::thread busy([&] {
-    while (!stop.load()) busy_cpu_s.store(inlane::thread_cpu_s());
-  });
-  const Hs071BesideABusyThread problem(busy_cpu_s);
   inlane::SlsqpSettings settings;
   settings.max_cpu_s = 0.05;
-  const auto solved = inlane::solve_slsqp(problem, settings);
-  stop = true;
-  busy.join();
+  const auto [solved, busy_cpu_s] =
+      solve_beside_a_busy_thread([&](const NlpProblem& p) { return inlane::solve_slsqp(p, settings); });
   ASSERT_TRUE(solved.success) << solved.status;
   EXPECT_NEAR(solved.objective, kHs071Optimum, 1e-4);
-  EXPECT_GT(busy_cpu_s.load(), 0.07);
+  EXPECT_GT(busy_cpu_s, 0.07);
 }
 
 TEST(SlsqpAdapter, WallClockLimitWhenAsked) {
