@@ -221,16 +221,19 @@ TEST(StagewiseSolver, SoftenedCasesRestoredConvergeToIpoptsObjective) {
 // orders of magnitude) is retried cold from the same states within the budget left.
 TEST(StagewiseSolver, FailedWarmStartIsRetriedCold) {
   int retried = 0;
-  for (std::uint64_t seed : {3u, 4u, 5u, 7u, 8u}) {
+  // Multipliers of 1e9 mislead the warm start into a failed line search (1e6 did so
+  // while the step was refined: 1 of 39 seeds fails without refinement).
+  const double big = 1e9;
+  for (std::uint64_t seed : {2u, 4u, 5u, 7u, 12u}) {
     const auto c = random_case(seed);
     if (c.definition.soft) continue;
     const SpeedProblem problem(c.definition);
     SolveResult warm;
     warm.x.assign(problem.num_variables(), 0.0);
     problem.initial_point(warm.x.data());
-    warm.lambda.assign(problem.num_constraints(), 1e6);
-    warm.z_lower.assign(problem.num_variables(), 1e6);
-    warm.z_upper.assign(problem.num_variables(), 1e6);
+    warm.lambda.assign(problem.num_constraints(), big);
+    warm.z_lower.assign(problem.num_variables(), big);
+    warm.z_upper.assign(problem.num_variables(), big);
     StagewiseSettings settings = SpeedPlannerSettings::default_stagewise_warm();
     settings.max_iterations = 60;
     settings.restoration = false;  // (the restoration phase rescues these warm starts: the retry is tested)

@@ -33,7 +33,14 @@ BandedLdlt::BandedLdlt(int size, int half_bandwidth, std::vector<int> first_colu
   d_.assign(size, 0.0), dinv_.assign(size, 0.0), work_.assign(half_bandwidth + 1, 0.0);
 }
 
-void BandedLdlt::set_zero() { std::fill(a_.begin(), a_.end(), 0.0); }
+// Only the envelope: add() never touches the entries before a row's first column.
+void BandedLdlt::set_zero() {
+  const int w = b_ + 1;
+  for (int i = 0; i < n_; ++i) {
+    double* row = a_.data() + static_cast<size_t>(i) * w - i + b_;
+    std::fill(row + first_[i], row + i + 1, 0.0);
+  }
+}
 
 // Row-oriented (left-looking): row i of L from rows first(i)..i-1 already done. The
 // products skipped outside the envelope are exact zeros, so the factor is bitwise the

@@ -14,8 +14,8 @@ constexpr double kDeltaWDecrease = 1.0 / 3.0, kDeltaWGrow = 8.0, kDeltaWGrowFirs
 constexpr double kDeltaC = 1e-8;
 // Every equality row is factored with at least this on its -D diagonal, so that the
 // system is quasi-definite in any order (an equality row pinned by earlier ones meets a
-// zero pivot otherwise, e.g. the first continuity rows with the start state fixed); the
-// iterative refinement then solves the system without it.
+// zero pivot otherwise, e.g. the first continuity rows with the start state fixed); see
+// solve_step().
 constexpr double kDeltaCFactor = 1e-9;
 // Two equations give a row slack's step, equal in exact arithmetic: the row's
 // linearisation (ds = J dx + (g - s) - dc dy) and the slack's stationarity (ds = (dy -
@@ -166,24 +166,14 @@ static void reduced_rhs(StagewiseWork& w) {
   }
 }
 
-// Solve with iterative refinement against the matrix without kDeltaCFactor.
-static void solve_refined(StagewiseWork& w) {
+// The step solves the system with kDeltaCFactor on the equality rows. Iterative
+// refinement against the matrix without it (two more solves and products, a sixth of
+// an iteration) changed neither the iteration counts of speed_bench nor the agreement
+// with Ipopt on 2000 random problems: the Newton step is inexact by 1e-9 |dy| in the
+// rows' linearisation, and the stopping test measures the rows themselves.
+static void solve_step(StagewiseWork& w) {
   std::copy(w.rhs.begin(), w.rhs.end(), w.sol.begin());
   w.kkt.solve(w.sol.data());
-  for (int step = 0; step < 2; ++step) {
-    w.kkt.multiply(w.sol.data(), w.res.data());
-    for (int r = 0; r < w.m; ++r)
-      if (w.is_eq[r]) w.res[w.order.row_position[r]] += kDeltaCFactor * w.sol[w.order.row_position[r]];
-    double norm = 0.0, rhs_norm = 0.0;
-    for (size_t k = 0; k < w.res.size(); ++k) {
-      w.res[k] = w.rhs[k] - w.res[k];
-      norm = std::max(norm, std::abs(w.res[k]));
-      rhs_norm = std::max(rhs_norm, std::abs(w.rhs[k]));
-    }
-    if (norm <= 1e-12 * std::max(1.0, rhs_norm)) break;
-    w.kkt.solve(w.res.data());
-    for (size_t k = 0; k < w.res.size(); ++k) w.sol[k] += w.res[k];
-  }
 }
 
 void StagewiseWork::constraint_residuals() {
@@ -193,7 +183,7 @@ void StagewiseWork::constraint_residuals() {
 
 void StagewiseWork::direction() {
   reduced_rhs(*this);
-  solve_refined(*this);
+  solve_step(*this);
   const std::vector<int>& vp = order.variable_position;
   const SparsityPattern& jp = nlp->jacobian_pattern();
   for (int j = 0; j < n; ++j) d.x[j] = fixed[j] ? 0.0 : sol[vp[j]];

@@ -111,7 +111,7 @@ StagewiseWork::StagewiseWork(const NlpProblem& problem, const std::vector<int>& 
   xt.assign(n, 0.0), st.assign(ni, 0.0), gt.assign(m, 0.0);
   grad.assign(n, 0.0), g.assign(m, 0.0), jac.assign(jp.nonzeros(), 0.0);
   hes.assign(nlp->hessian_pattern().nonzeros(), 0.0), grad_lagrangian.assign(n, 0.0);
-  rhs.assign(order.size, 0.0), sol.assign(order.size, 0.0), res.assign(order.size, 0.0);
+  rhs.assign(order.size, 0.0), sol.assign(order.size, 0.0);
   for (auto* v : {&sigma_s, &r_s}) v->assign(ni, 0.0);
 }
 

@@ -6,8 +6,8 @@
 //     [W + Sx + dw I, J^T; J, -D] (Sx: bound barrier terms, D: dc on equalities, the
 //     inverse slack barrier term on inequalities), ordered stage by stage
 //     (kkt_ordering.hpp) so that it is banded, and factored by a banded LDL^T without
-//     pivoting in O(N b^2) (quasi-definite: the equality rows carry a 1e-9 that
-//     iterative refinement removes); negative pivots give the inertia, and dw grows
+//     pivoting in O(N b^2) (quasi-definite: the equality rows carry a 1e-9, which
+//     leaves the step inexact by 1e-9 |dy|); negative pivots give the inertia, and dw grows
 //     (Ipopt's rule) until it is right;
 //   - fraction-to-boundary; an l1 merit function with Armijo backtracking, or Ipopt's
 //     filter line search; Ipopt's second-order correction; the LOQO-adaptive or the

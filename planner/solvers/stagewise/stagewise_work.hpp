@@ -53,7 +53,7 @@ struct StagewiseWork {
   double f = 0.0;
   std::vector<double> grad, g, jac, hes, grad_lagrangian;
   // Newton system pieces.
-  std::vector<double> rhs, sol, res, sigma_s, r_s;
+  std::vector<double> rhs, sol, sigma_s, r_s;
   // The rows' residuals the step is to remove: c(x) for equalities, g(x) - s for
   // inequalities; a second-order correction replaces them (stagewise_solver.cpp).
   std::vector<double> c_resid;
