@@ -25,6 +25,11 @@ constexpr double kFeasibleTolerance = 1e-6;
 // An iteration budget counted in Ipopt iterations allows the stagewise solver this many
 // of its own per Ipopt iteration (one costs about a tenth: speed_bench).
 constexpr int kStagewiseIterationsPerIpoptIteration = 4;
+// ... and SLSQP one objective evaluation (with its line search and dense QP, about an
+// Ipopt iteration: speed_bench, 81 points cold, 28 evaluations in 31 ms against Ipopt's
+// 25 iterations in 18 ms). Unbounded, SLSQP on a softened replan took 2.4 s (braunschweig
+// sport) and 1-3 s in fleets.
+constexpr int kSlsqpEvaluationsPerIpoptIteration = 1;
 
 // The previous plan's constant-jerk motion at time t; beyond its end the last speed is
 // held.
@@ -303,6 +308,9 @@ class SpeedPlanner::Solve {
     SlsqpSettings slsqp = settings_.slsqp;
     if (budgeted_ && timed())
       slsqp.max_time_s = slsqp.max_time_s > 0.0 ? std::min(slsqp.max_time_s, budget_left_s()) : budget_left_s();
+    if (budgeted_ && settings_.replan_budget_iterations > 0)
+      slsqp.max_evaluations = std::min(slsqp.max_evaluations,
+                                       kSlsqpEvaluationsPerIpoptIteration * settings_.replan_budget_iterations);
     const SolveResult r = solve_slsqp(condensed, slsqp);
     result_.solve_ms += r.solve_ms;
     if (solved(r)) finish(problem, condensed.full_point(r.x.data()), Rung::Slsqp, r.iterations);

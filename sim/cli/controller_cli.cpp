@@ -127,8 +127,9 @@ void add_controller_options(po::options_description& desc, ControllerCli& cli) {
       ("replan-iterations", po::value<int>(&run.planning.replan_iterations)->default_value(15),
        "Ipopt iterations a step's replan may take (0: no limit); then the plan is Ipopt's "
        "current iterate if it keeps every limit, else the previous plan replayed, else "
-       "(softened) the least-violating of those and braking, else Ipopt solves on "
-       "(reproducible, unlike --replan-budget)")
+       "(softened) the least-violating of those and braking, else Ipopt solves on; "
+       "the stagewise solver gets 4 of its iterations per Ipopt iteration, SLSQP one "
+       "evaluation (reproducible, unlike --replan-budget)")
       ("replan-budget", po::value<double>(&run.planning.replan_budget_ms)->default_value(0.0, "0"),
        "wall-clock budget of a step's planning, ms (0: none), with the same fallbacks")
       ("knot-spacing", po::value<double>(&run.guide_line.knot_spacing_m)->default_value(8.0, "8"),

@@ -186,5 +186,30 @@ TEST(SpeedReplanBudget, SoftenedReplanOutOfTimeBrakesWhenThatBreaksTheLimitsLeas
   EXPECT_LE(w.v_below_zero, kTol) << w.describe();
 }
 
+// SLSQP, the rung behind the interior points, keeps the iteration budget too (one
+// evaluation per Ipopt iteration): out of it the replan brakes, and says why; without a
+// budget the same replan is SLSQP's plan, which needs more evaluations than that.
+TEST(SpeedReplanBudget, SlsqpKeepsTheIterationBudget) {
+  constexpr int kBudget = 4;
+  const auto replan_with_budget = [](int budget) {
+    auto in = sport_cruise({0.0, 15.0, 0.0});
+    SpeedPlanner planner(fixtures::smoothed_uturn());
+    const PlanResult first = planner.plan(in);
+    EXPECT_EQ(first.status, PlanStatus::Optimal) << first.message;
+    planner.settings().use_ipopt = false;  // SLSQP is the only solver
+    planner.settings().replan_budget_iterations = budget;
+    in.start = after_one_step(first);
+    in.start.v += 0.3;  // off the previous plan
+    return planner.replan(in, kDt);
+  };
+  const PlanResult free_run = replan_with_budget(0);
+  ASSERT_EQ(free_run.rung, Rung::Slsqp) << free_run.message;
+  ASSERT_GT(free_run.iterations, kBudget);
+  const PlanResult r = replan_with_budget(kBudget);
+  EXPECT_EQ(r.rung, Rung::Braking) << r.message;
+  EXPECT_NE(r.message.find("slsqp: "), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("after " + std::to_string(kBudget) + " iterations"), std::string::npos) << r.message;
+}
+
 }  // namespace
 }  // namespace inlane
