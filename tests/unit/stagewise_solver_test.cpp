@@ -128,12 +128,13 @@ constexpr double kIpoptViolation = 1e-5;
 // Softened (200-case run), then the hard ones of the 10 000-case run
 // (stagewise_compare_bench: every hard failure and every differing objective).
 // Then the softened failures left after this session's fixes (2000-case run, commit
-// 64ec6e4: the start needs more than the watchdog, Ipopt restores).
+// 64ec6e4: the start needs more than the watchdog, Ipopt restores). Last, 3082: softened,
+// out of iterations since the step is no longer refined (10 000-case run at 85d8b27).
 constexpr RegressionCase kStagewiseFailed[] = {
     {17, 81},   {26, 81},   {27, 81},   {35, 81},   {38, 81},   {39, 81},   {42, 81},   {50, 81},
     {61, 81},   {82, 81},   {85, 81},   {93, 81},   {1230, 41}, {1384, 81}, {3150, 41}, {3748, 81},
     {5111, 81}, {5520, 41}, {5738, 81}, {7322, 81}, {383, 81},  {533, 81},  {575, 81},  {832, 81},
-    {1064, 81}, {1180, 81}, {1235, 81}, {1340, 81}, {1403, 81}};
+    {1064, 81}, {1180, 81}, {1235, 81}, {1340, 81}, {1403, 81}, {3082, 81}};
 // Softened cases that failed before (the 200-case run: the row slack's step from the
 // row, the dual residual stalling at gaps of 1e-12; 5372: the filter creeping with
 // steps of 1e-3 until a watchdog; 268: the lagging slacks of inactive rows) and must
