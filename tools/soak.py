@@ -6,6 +6,8 @@ growth and planning-time drift.
 
     tools/soak.py --out runs/soak                      # one hour on osm-town (README)
     tools/soak.py --duration 120 --out runs/soak-short # the 2-minute smoke version
+    tools/soak.py --period 3 --planner-options "--solver stagewise" --out runs/soak-sw
+    tools/soak.py --planner-options "--controller sumo" ...  # the same traffic, SUMO drives
 
 It writes OUT/traffic.rou.xml (randomTrips, seeded: the scenario's own traffic ends at
 900 s, so a soak generates its own for the whole duration, one car a second as the
@@ -14,10 +16,13 @@ so that planner-driven vehicles keep departing all along), samples the process's
 (/proc/PID/status VmRSS) every few wall seconds together with the simulated time it
 has reached (the newest steps.csv row), and writes OUT/report.json and OUT/report.md:
 the exit code, steps and files with NaN or inf, collisions (SUMO's collision output)
-with a planner-driven vehicle in them, RSS per simulated minute and its growth over the
+and teleports (SUMO's warnings) with a planner-driven vehicle in them, RSS and SUMO's
+vehicles in the net (its summary output) per simulated minute, the RSS growth over the
 last 30 minutes (a least-squares line through those samples, end against start), and
-the planning time p50/p99 (steps.csv solve_ms of planner-commanded steps) in the first
-and last 10 minutes. Exit 0 when every check passes, 1 when one fails, 2 on bad usage.
+the planning time p50/p99 of planner-commanded steps in the first and last 10 minutes,
+in the planning thread's CPU time (steps.csv solve_cpu_ms: on a shared machine wall time
+measures the load, not the planner) and in wall time (solve_ms). Exit 0 when every
+check passes, 1 when one fails, 2 on bad usage.
 """
 import argparse
 import csv
@@ -25,6 +30,8 @@ import glob
 import json
 import math
 import os
+import re
+import shlex
 import subprocess
 import sys
 import time
@@ -116,9 +123,10 @@ def fit_growth_percent(points):
 
 
 def scan_outputs(run_dir, duration):
-    """NaN/inf cells and planning times of every vehicle's steps.csv."""
+    """NaN/inf cells and planning times of every vehicle's steps.csv: per window
+    (first, last) the lists of solve_ms (wall) and solve_cpu_ms (CPU)."""
     bad_cells, files, rows = [], 0, 0
-    first, last = [], []
+    first, last = {"wall": [], "cpu": []}, {"wall": [], "cpu": []}
     driven_seconds = set()  # whole simulated seconds with a planner-driven vehicle in them
     window = min(600.0, duration / 3.0)
     for path in sorted(glob.glob(os.path.join(run_dir, "vehicles", "*", "steps.csv"))):
@@ -143,12 +151,14 @@ def scan_outputs(run_dir, duration):
                     pass
                 try:
                     t, ms = float(row["t"]), float(row["solve_ms"])
+                    cpu_ms = float(row.get("solve_cpu_ms") or "nan")
                 except ValueError:
                     continue
-                if t < window:
-                    first.append(ms)
-                elif t >= duration - window:
-                    last.append(ms)
+                target = first if t < window else last if t >= duration - window else None
+                if target is not None:
+                    target["wall"].append(ms)
+                    if math.isfinite(cpu_ms):
+                        target["cpu"].append(cpu_ms)
     return bad_cells, files, rows, first, last, window, len(driven_seconds)
 
 
@@ -173,11 +183,46 @@ def collisions_with(path, ids):
     return total, found
 
 
+def teleports_of(path, ids):
+    """SUMO's teleports (its warnings), all and those of the given ids."""
+    if not os.path.exists(path):
+        return None, []
+    total, found = 0, []
+    pattern = re.compile(r"Teleporting vehicle '([^']*)'; (.*)")
+    with open(path, errors="replace") as f:
+        for line in f:
+            m = pattern.search(line)
+            if m:
+                total += 1
+                if m.group(1) in ids:
+                    found.append(f"{m.group(1)}: {m.group(2).strip()}")
+    return total, found
+
+
+def sumo_summary(path):
+    """SUMO's summary output: {t: (running, waiting, inserted)} at each period."""
+    out = {}
+    if not os.path.exists(path):
+        return out
+    try:
+        for _, el in ET.iterparse(path):
+            if el.tag == "step":
+                out[float(el.get("time"))] = (int(el.get("running")), int(el.get("waiting")), int(el.get("inserted")))
+                el.clear()
+    except ET.ParseError:
+        pass  # a run cut short leaves the file open: what it has so far
+    return out
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--scenario", default="osm-town", choices=sorted(SCENARIOS))
     p.add_argument("--duration", type=float, default=3600.0, help="simulated seconds")
     p.add_argument("--penetration", type=float, default=0.02)
+    p.add_argument("--period", type=float, default=None,
+                   help="seconds between departures of the random traffic (default: the scenario's)")
+    p.add_argument("--planner-options", default="",
+                   help="more options of inlane sim, e.g. \"--solver stagewise\" or \"--controller sumo\"")
     p.add_argument("--seed", type=int, default=42)
     p.add_argument("--inlane", default=os.path.join(ROOT, "build", "sim", "inlane"))
     p.add_argument("--sample-s", type=float, default=5.0, help="wall seconds between RSS samples")
@@ -192,6 +237,14 @@ def main():
     if not (0 < args.penetration <= 1):
         print("soak.py: --penetration: expected a share in (0, 1]", file=sys.stderr)
         return 2
+    if args.period is not None and not (args.period > 0 and math.isfinite(args.period)):
+        print("soak.py: --period: expected seconds > 0", file=sys.stderr)
+        return 2
+    try:
+        planner_options = shlex.split(args.planner_options)
+    except ValueError as e:
+        print(f"soak.py: --planner-options: {e}", file=sys.stderr)
+        return 2
     if not os.access(args.inlane, os.X_OK):
         print(f"soak.py: --inlane: '{args.inlane}' is not an executable (build first)", file=sys.stderr)
         return 2
@@ -201,6 +254,7 @@ def main():
         return analyse(args, out, read_samples(out), None, None, None)
     os.makedirs(out, exist_ok=True)
     config, net, kept_routes, period = SCENARIOS[args.scenario]
+    period = args.period if args.period is not None else period
     traffic = os.path.join(out, "traffic.rou.xml")
     generate_traffic(os.path.join(ROOT, net), traffic, args.duration, period, args.seed)
     routes = ",".join([os.path.join(ROOT, r) for r in kept_routes] + [traffic])
@@ -208,7 +262,10 @@ def main():
     collisions_xml = os.path.join(out, "collisions.xml")
     cmd = [args.inlane, "sim", "--config", os.path.join(ROOT, config), "--ego", "", "--penetration",
            str(args.penetration), "--seed", str(args.seed), "--end", str(args.duration), "--out", run_dir,
-           "--", "--route-files", routes, "--collision-output", collisions_xml]
+           *planner_options,
+           "--", "--route-files", routes, "--collision-output", collisions_xml,
+           "--summary-output", os.path.join(out, "sumo-summary.xml"), "--summary-output.period", "60",
+           "--error-log", os.path.join(out, "sumo-warnings.log")]
     started = time.time()
     with open(os.path.join(out, "inlane.log"), "w") as log:
         proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT)
@@ -226,6 +283,10 @@ def main():
         for w, t, r in samples:
             f.write(f"{w:.1f},{t:.1f},{r}\n")
     return analyse(args, out, samples, cmd, rc, wall)
+
+
+def period_used(args):
+    return args.period if args.period is not None else SCENARIOS[args.scenario][3]
 
 
 def read_samples(out):
@@ -252,17 +313,23 @@ def analyse(args, out, samples, cmd, rc, wall):
         rc = earlier.get("exit_code", 0)
         wall = earlier.get("wall_s", samples[-1][0] if samples else 0.0)
 
-    # RSS at each simulated minute: the first sample at or after it.
+    # RSS at each simulated minute: the first sample at or after it; with SUMO's
+    # vehicles running in the net then (its summary output each 60 s).
+    net = sumo_summary(os.path.join(out, "sumo-summary.xml"))
     per_minute = []
     for minute in range(int(args.duration // 60) + 1):
         later = [(t, r) for _, t, r in samples if t >= minute * 60.0]
         if later:
-            per_minute.append((minute * 60.0, later[0][1]))
-    tail = [(t, r) for t, r in per_minute if t >= args.duration - 1800.0]
+            counts = net.get(minute * 60.0)
+            per_minute.append((minute * 60.0, later[0][1], counts[0] if counts else None))
+    tail = [(t, r) for t, r, _ in per_minute if t >= args.duration - 1800.0]
     growth = fit_growth_percent(tail)
     bad_cells, files, rows, first, last, window, driven_s = scan_outputs(run_dir, args.duration)
     ids = controlled_ids(run_dir)
     total_collisions, ours = collisions_with(collisions_xml, ids)
+    total_teleports, our_teleports = teleports_of(os.path.join(out, "sumo-warnings.log"), ids)
+    inserted = max((c[2] for c in net.values()), default=None)
+    running = [c[0] for c in net.values()]
     summary = {}
     try:
         with open(os.path.join(run_dir, "summary.json")) as f:
@@ -270,10 +337,11 @@ def analyse(args, out, samples, cmd, rc, wall):
     except (OSError, ValueError) as e:
         summary = {"error": str(e)}
 
-    p99_first, p99_last = percentile(first, 0.99), percentile(last, 0.99)
+    p99_first, p99_last = percentile(first["cpu"], 0.99), percentile(last["cpu"], 0.99)
     report = {
         "command": cmd[0] if len(cmd) == 1 else " ".join(f"'{c}'" if (not c or " " in c) else c for c in cmd),
         "scenario": args.scenario, "duration_s": args.duration, "penetration": args.penetration,
+        "period_s": period_used(args), "planner_options": args.planner_options,
         "seed": args.seed, "wall_s": round(wall, 1), "exit_code": rc,
         "crashed": rc < 0 or rc >= 128, "run_complete": summary.get("complete"),
         "reason": summary.get("reason"),
@@ -282,14 +350,24 @@ def analyse(args, out, samples, cmd, rc, wall):
         "nan_or_inf_cells": len(bad_cells), "nan_examples": bad_cells[:5],
         "collisions_total": total_collisions, "collisions_planner_driven": len(ours),
         "collision_examples": ours[:5],
-        "rss_kb_per_minute": per_minute,
+        "teleports_total": total_teleports, "teleports_planner_driven": len(our_teleports),
+        "teleport_examples": our_teleports[:5],
+        "vehicles_inserted": inserted,
+        "vehicles_in_net_max": max(running, default=None),
+        "rss_kb_per_minute": [[t, r] for t, r, _ in per_minute],
+        "minutes": [{"t": t, "rss_kb": r, "vehicles_in_net": n} for t, r, n in per_minute],
         "rss_growth_last_30min_percent": None if growth is None else round(growth[0], 3),
+        "rss_slope_last_30min_kb_per_min": None if growth is None else round(growth[1] * 60.0, 2),
         "rss_kb_first": per_minute[0][1] if per_minute else None,
         "rss_kb_last": per_minute[-1][1] if per_minute else None,
         "window_s": window,
-        "plan_steps_first": len(first), "plan_steps_last": len(last),
-        "plan_ms_p50_first": percentile(first, 0.5), "plan_ms_p50_last": percentile(last, 0.5),
-        "plan_ms_p99_first": p99_first, "plan_ms_p99_last": p99_last,
+        "plan_steps_first": len(first["wall"]), "plan_steps_last": len(last["wall"]),
+        "plan_cpu_ms_p50_first": percentile(first["cpu"], 0.5), "plan_cpu_ms_p50_last": percentile(last["cpu"], 0.5),
+        "plan_cpu_ms_p99_first": p99_first, "plan_cpu_ms_p99_last": p99_last,
+        "plan_cpu_ms_p99_last_over_first": None if not (p99_first and p99_last) else round(p99_last / p99_first, 3),
+        "plan_wall_ms_p50_first": percentile(first["wall"], 0.5), "plan_wall_ms_p50_last": percentile(last["wall"], 0.5),
+        "plan_wall_ms_p99_first": percentile(first["wall"], 0.99),
+        "plan_wall_ms_p99_last": percentile(last["wall"], 0.99),
         "machine": os.uname().nodename + f", {os.cpu_count()} cores, load {os.getloadavg()[0]:.1f} at the end",
     }
     checks = {
@@ -297,7 +375,12 @@ def analyse(args, out, samples, cmd, rc, wall):
         "run complete": summary.get("complete") is True,
         "no NaN/inf": not bad_cells,
         "no collision of a planner-driven vehicle": total_collisions is not None and not ours,
+        "no teleport of a planner-driven vehicle": total_teleports is not None and not our_teleports,
         "RSS growth over the last 30 min < 1 %": growth is not None and growth[0] < 1.0,
+        # "unchanged": the last window's CPU p99 within 20 % of the first's, either way
+        "planning p99 (CPU) last 10 min within 20 % of the first 10 min":
+            report["plan_cpu_ms_p99_last_over_first"] is not None
+            and abs(report["plan_cpu_ms_p99_last_over_first"] - 1.0) <= 0.2,
     }
     report["checks"] = checks
     with open(os.path.join(out, "report.json"), "w") as f:
@@ -307,16 +390,24 @@ def analyse(args, out, samples, cmd, rc, wall):
         f.write(f"    {report['command']}\n\n")
         for key in ("wall_s", "exit_code", "run_complete", "reason", "controlled_vehicles",
                     "seconds_with_a_planner_driven_vehicle", "steps_rows",
-                    "nan_or_inf_cells", "collisions_total", "collisions_planner_driven", "rss_kb_first",
-                    "rss_kb_last", "rss_growth_last_30min_percent", "plan_ms_p50_first", "plan_ms_p50_last",
-                    "plan_ms_p99_first", "plan_ms_p99_last", "machine"):
+                    "nan_or_inf_cells", "collisions_total", "collisions_planner_driven", "collision_examples",
+                    "teleports_total", "teleports_planner_driven", "teleport_examples", "vehicles_inserted",
+                    "vehicles_in_net_max", "rss_kb_first", "rss_kb_last", "rss_growth_last_30min_percent",
+                    "rss_slope_last_30min_kb_per_min", "plan_steps_first", "plan_steps_last",
+                    "plan_cpu_ms_p50_first", "plan_cpu_ms_p50_last", "plan_cpu_ms_p99_first",
+                    "plan_cpu_ms_p99_last", "plan_cpu_ms_p99_last_over_first", "plan_wall_ms_p50_first",
+                    "plan_wall_ms_p50_last", "plan_wall_ms_p99_first", "plan_wall_ms_p99_last", "machine"):
             f.write(f"- {key}: {report[key]}\n")
         f.write("\n")
         for name, ok in checks.items():
             f.write(f"- [{'x' if ok else ' '}] {name}\n")
+        f.write("\n| sim t [s] | RSS [kB] | vehicles in the net |\n|---|---|---|\n")
+        for t, r, n in per_minute:
+            f.write(f"| {t:.0f} | {r} | {'' if n is None else n} |\n")
     print(json.dumps({k: report[k] for k in ("exit_code", "run_complete", "controlled_vehicles", "nan_or_inf_cells",
                                              "collisions_planner_driven", "rss_growth_last_30min_percent",
-                                             "plan_ms_p99_first", "plan_ms_p99_last", "wall_s")}))
+                                             "teleports_planner_driven", "vehicles_inserted",
+                                             "plan_cpu_ms_p99_first", "plan_cpu_ms_p99_last", "wall_s")}))
     return 0 if all(checks.values()) else 1
 
 

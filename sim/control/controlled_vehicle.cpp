@@ -80,6 +80,20 @@ void ControlledVehicle::end(bool complete, const std::string& reason) {
   summary_.reason = reason;
 }
 
+void ControlledVehicle::release() {
+  if (!done_ || !driver_) return;
+  driver_.reset();
+  steps_csv_.reset();
+  artifacts_.reset();
+  pending_.reset();
+  shared_plan_.reset();
+  plan_end_s_ = -1.0;  // planned_path(): none
+  guide_ = GuideLineTracker(options_.guide, phase_one_builder(options_.phase_one), lanes_.lookup());
+  assessor_ = NeighbourRelationAssessor(options_.relations, lanes_.link_priority_function());
+  envelope_ = SpeedEnvelope();
+  metrics_.freeze();
+}
+
 void ControlledVehicle::step(double t_s, const SharedPlans* plans) {
   if (!sense(t_s)) return;
   plan(plans);

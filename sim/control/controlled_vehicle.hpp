@@ -68,6 +68,12 @@ class ControlledVehicle {
   const std::optional<SharedPlan>& shared_plan() const { return shared_plan_; }
   // Ends it (no-op when already done).
   void end(bool complete, const std::string& reason);
+  // Once done: frees what only a driving vehicle needs (the driver and its solver, the
+  // guide line, the relations' lanes, the open output files, the per-step planning
+  // times) and keeps what its summary and outputs still need (summary, metrics, stall
+  // log), so that a fleet's memory follows the vehicles in the net, not all that ever
+  // drove. No-op before done; main thread only, outside sense/plan/act.
+  void release();
 
   const std::string& id() const { return options_.id; }
   bool departed() const { return departed_; }

@@ -112,6 +112,7 @@ class Controller::Impl {
     plan_all(driving);
     for (sim::ControlledVehicle* vehicle : driving) vehicle->act(last_time_s_);
     publish_plans();
+    for (auto& vehicle : vehicles_) vehicle->release();  // those done by now
     for (size_t i = 0; i < vehicles_.size(); ++i)
       if (fleet_[i].vtype.empty() && vehicles_[i]->departed()) note_departure(i);
     if (traffic_) traffic_->step(last_time_s_, controlled_);

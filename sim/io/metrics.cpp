@@ -6,25 +6,7 @@
 namespace inlane::sim {
 namespace {
 
-double max_abs(const std::vector<double>& values) {
-  double m = 0.0;
-  for (double v : values) m = std::max(m, std::abs(v));
-  return m;
-}
-
-double rms(const std::vector<double>& values) {
-  if (values.empty()) return 0.0;
-  double sum = 0.0;
-  for (double v : values) sum += v * v;
-  return std::sqrt(sum / static_cast<double>(values.size()));
-}
-
-// Time with |value| above limit, one step per row.
-double seconds_over(const std::vector<double>& values, double limit, double step_s) {
-  int over = 0;
-  for (double value : values) over += std::abs(value) > limit ? 1 : 0;
-  return over * step_s;
-}
+double rms(double sum_squares, int n) { return n > 0 ? std::sqrt(sum_squares / static_cast<double>(n)) : 0.0; }
 
 }  // namespace
 
@@ -46,16 +28,30 @@ double percentile(std::vector<double> values, double q) {
 MetricsAccumulator::MetricsAccumulator(double ac_limit_mps2, double step_s)
     : ac_limit_mps2_(ac_limit_mps2), step_s_(step_s) {}
 
+void MetricsAccumulator::Running::add(double value, double limit) {
+  max_abs = std::max(max_abs, std::abs(value));
+  sum_squares += value * value;
+  over += std::abs(value) > limit ? 1 : 0;
+}
+
 StepRow MetricsAccumulator::add(StepRow row) {
-  row.jerk = a_.empty() ? 0.0 : (row.a - a_.back()) / step_s_;
+  row.jerk = steps_ == 0 ? 0.0 : (row.a - last_a_) / step_s_;
   row.ac = row.v * row.v * row.kappa;
   row.ac_lane = row.v * row.v * row.kappa_lane;
-  if (a_.empty()) first_t_ = row.t;
+  if (steps_ == 0) {
+    first_t_ = row.t;
+    max_a_ = min_a_ = row.a;
+  }
+  // As std::max_element / std::min_element: the first extreme, NaN never taken.
+  if (max_a_ < row.a) max_a_ = row.a;
+  if (row.a < min_a_) min_a_ = row.a;
   last_t_ = row.t;
-  a_.push_back(row.a);
-  jerk_.push_back(row.jerk);
-  ac_.push_back(row.ac);
-  ac_lane_.push_back(row.ac_lane);
+  last_a_ = row.a;
+  ++steps_;
+  a_.add(row.a, ac_limit_mps2_);
+  jerk_.add(row.jerk, ac_limit_mps2_);
+  ac_.add(row.ac, ac_limit_mps2_);
+  ac_lane_.add(row.ac_lane, ac_limit_mps2_);
   if (row.rung != "sumo") {
     solve_ms_.push_back(row.solve_ms);
     solve_cpu_ms_.push_back(row.solve_cpu_ms);
@@ -66,26 +62,33 @@ StepRow MetricsAccumulator::add(StepRow row) {
   return row;
 }
 
+void MetricsAccumulator::freeze() {
+  if (frozen_) return;
+  frozen_ = summary();
+  for (std::vector<double>* times : {&solve_ms_, &solve_cpu_ms_, &solver_ms_}) std::vector<double>().swap(*times);
+}
+
 RunMetrics MetricsAccumulator::summary() const {
+  if (frozen_) return *frozen_;
   RunMetrics m;
-  m.steps = steps();
+  m.steps = steps_;
   // Rows are taken at the end of each step: the first row already covers one step.
-  m.travel_time_s = a_.empty() ? 0.0 : last_t_ - first_t_ + step_s_;
+  m.travel_time_s = steps_ == 0 ? 0.0 : last_t_ - first_t_ + step_s_;
   m.distance_m = distance_m_;
-  m.max_abs_a = max_abs(a_);
-  m.rms_a = rms(a_);
-  if (!a_.empty()) {
-    m.max_a = *std::max_element(a_.begin(), a_.end());
-    m.min_a = *std::min_element(a_.begin(), a_.end());
+  m.max_abs_a = a_.max_abs;
+  m.rms_a = rms(a_.sum_squares, steps_);
+  if (steps_ > 0) {
+    m.max_a = max_a_;
+    m.min_a = min_a_;
   }
-  m.max_abs_jerk = max_abs(jerk_);
-  m.rms_jerk = rms(jerk_);
-  m.max_abs_ac = max_abs(ac_);
-  m.rms_ac = rms(ac_);
-  m.seconds_over_ac = seconds_over(ac_, ac_limit_mps2_, step_s_);
-  m.max_abs_ac_lane = max_abs(ac_lane_);
-  m.rms_ac_lane = rms(ac_lane_);
-  m.seconds_over_ac_lane = seconds_over(ac_lane_, ac_limit_mps2_, step_s_);
+  m.max_abs_jerk = jerk_.max_abs;
+  m.rms_jerk = rms(jerk_.sum_squares, steps_);
+  m.max_abs_ac = ac_.max_abs;
+  m.rms_ac = rms(ac_.sum_squares, steps_);
+  m.seconds_over_ac = ac_.over * step_s_;
+  m.max_abs_ac_lane = ac_lane_.max_abs;
+  m.rms_ac_lane = rms(ac_lane_.sum_squares, steps_);
+  m.seconds_over_ac_lane = ac_lane_.over * step_s_;
   m.min_gap_m = min_gap_;
   m.min_ttc_s = min_ttc_;
   m.rung_counts = rung_counts_;

@@ -56,13 +56,30 @@ class MetricsAccumulator {
   void add_distance(double metres) { distance_m_ += metres; }
 
   RunMetrics summary() const;
-  int steps() const { return static_cast<int>(a_.size()); }
+  int steps() const { return steps_; }
+  // No row follows (the vehicle is done): the summary is kept and the planning times
+  // kept for its percentiles are freed, so that a long fleet run does not hold every
+  // step of the vehicles that left (summary() returns the same as before).
+  void freeze();
 
  private:
+  // Running max |x|, sum of x^2 and steps over a limit of one per-row value: the same
+  // figures, in the same order of operations, as from a list of every row's value.
+  struct Running {
+    double max_abs = 0.0;
+    double sum_squares = 0.0;
+    int over = 0;
+    void add(double value, double limit);
+  };
   double ac_limit_mps2_;
   double step_s_;
   double distance_m_ = 0.0;
-  std::vector<double> a_, jerk_, ac_, ac_lane_, solve_ms_, solve_cpu_ms_, solver_ms_;
+  int steps_ = 0;
+  double last_a_ = 0.0;
+  double max_a_ = 0.0, min_a_ = 0.0;  // once steps_ > 0
+  Running a_, jerk_, ac_, ac_lane_;
+  std::vector<double> solve_ms_, solve_cpu_ms_, solver_ms_;  // planned steps, for percentiles
+  std::optional<RunMetrics> frozen_;
   std::optional<double> min_gap_, min_ttc_;
   std::map<std::string, int> rung_counts_;
   std::map<std::string, int> status_counts_;

@@ -90,6 +90,9 @@ void TrafficObserver::step(double t_s, const std::set<std::string>& controlled) 
   }
   for (const auto& c : libsumo::Simulation::getCollisions())
     collision_pairs_.emplace(std::minmax(c.collider, c.victim), controlled.count(c.collider) + controlled.count(c.victim) > 0);
+  // An id never comes back once it arrived: its vType and length are not needed any
+  // more (the table keeps its row), so the map follows the vehicles in the net.
+  for (const std::string& id : libsumo::Simulation::getArrivedIDList()) seen_.erase(id);
 }
 
 int TrafficObserver::controlled_collisions() const {

@@ -95,6 +95,40 @@ TEST(Metrics, PlanningCpuTimeIsSummarisedApartFromTheWallTime) {
   EXPECT_GT(s.solve_ms_p99, 1.0);  // the wall time's p99 carries the preempted step
 }
 
+// A vehicle that left keeps its summary, not its steps (MetricsAccumulator::freeze): the
+// same figures, bit for bit, as before it was frozen, and as from every row's value.
+TEST(Metrics, FrozenSummaryIsTheSameAsBefore) {
+  MetricsAccumulator m(2.0, 0.1);
+  const double as[] = {-0.3, 1.7, -2.2, 0.4, 1.7, -2.2, 0.9};
+  double sum_a2 = 0.0;
+  for (int i = 0; i < 7; ++i) {
+    StepRow r = row(0.1 * (i + 1), 8.0 + i, as[i], 0.01 * (i - 3), i == 3 ? "sumo" : "stagewise", 1.0 + i);
+    r.solve_cpu_ms = 0.5 * i;
+    r.kappa_lane = 0.02 * (3 - i);
+    m.add(r);
+    m.add_solver_ms(0.25 * i);
+    sum_a2 += as[i] * as[i];
+  }
+  const RunMetrics before = m.summary();
+  m.freeze();
+  const RunMetrics after = m.summary();
+  EXPECT_EQ(m.steps(), 7);
+  EXPECT_EQ(before.steps, after.steps);
+  EXPECT_EQ(before.max_a, 1.7);
+  EXPECT_EQ(before.min_a, -2.2);
+  EXPECT_EQ(before.rms_a, std::sqrt(sum_a2 / 7.0));  // the same order of operations
+  for (auto field : {&RunMetrics::travel_time_s, &RunMetrics::max_abs_a, &RunMetrics::rms_a, &RunMetrics::max_a,
+                     &RunMetrics::min_a, &RunMetrics::max_abs_jerk, &RunMetrics::rms_jerk, &RunMetrics::max_abs_ac,
+                     &RunMetrics::rms_ac, &RunMetrics::seconds_over_ac, &RunMetrics::max_abs_ac_lane,
+                     &RunMetrics::rms_ac_lane, &RunMetrics::seconds_over_ac_lane, &RunMetrics::solve_ms_p50,
+                     &RunMetrics::solve_ms_p99, &RunMetrics::solve_ms_max, &RunMetrics::solve_cpu_ms_p50,
+                     &RunMetrics::solve_cpu_ms_p99, &RunMetrics::solver_ms_p50, &RunMetrics::solver_ms_p99})
+    EXPECT_EQ(before.*field, after.*field);
+  EXPECT_GT(after.solve_ms_p99, 0.0);
+  EXPECT_GT(after.solver_ms_p99, 0.0);
+  EXPECT_EQ(before.rung_counts, after.rung_counts);
+}
+
 TEST(Metrics, BaselineStepsDoNotCountAsSolves) {
   MetricsAccumulator m(2.0, 0.1);
   m.add(row(0.1, 10.0, 0.0, 0.0, "sumo", 0.0));
