@@ -94,6 +94,39 @@ TEST(ControllerApi, CallersLoopDrivesTheEgoWithThePlanner) {
   libsumo::Simulation::close();
 }
 
+// A vehicle that arrived frees what only driving needs (ControlledVehicle::release): its
+// summary, taken the step it ended, stays the same until finish(), and it draws no path.
+TEST(ControllerApi, AnArrivedVehicleKeepsItsSummaryUntilTheEnd) {
+  start_uturn();
+  inlane::Controller controller(inlane::ControllerOptions{});
+  for (int i = 0; i < 600 && controller.vehicle("ego")->status != inlane::VehicleStatus::Done; ++i) {
+    libsumo::Simulation::step();
+    controller.step();
+  }
+  const auto ego = controller.vehicle("ego");
+  ASSERT_EQ(ego->status, inlane::VehicleStatus::Done);
+  ASSERT_TRUE(ego->complete) << ego->reason;
+  ASSERT_TRUE(ego->last);
+  EXPECT_TRUE(ego->last->planned_path.empty());
+  const inlane::VehicleSummary at_arrival = controller.summary().vehicles.at(0);
+  EXPECT_GT(at_arrival.steps, 100);
+  EXPECT_GT(at_arrival.solve_ms_p99, 0.0);
+  for (int i = 0; i < 10; ++i) {
+    libsumo::Simulation::step();
+    controller.step();
+  }
+  const inlane::VehicleSummary at_end = controller.finish().vehicles.at(0);
+  EXPECT_EQ(at_end.steps, at_arrival.steps);
+  EXPECT_EQ(at_end.distance_m, at_arrival.distance_m);
+  EXPECT_EQ(at_end.max_abs_ac, at_arrival.max_abs_ac);
+  EXPECT_EQ(at_end.rms_jerk, at_arrival.rms_jerk);
+  EXPECT_EQ(at_end.solve_ms_p50, at_arrival.solve_ms_p50);
+  EXPECT_EQ(at_end.solve_ms_p99, at_arrival.solve_ms_p99);
+  EXPECT_EQ(at_end.solver_ms_p99, at_arrival.solver_ms_p99);
+  EXPECT_EQ(at_end.rung_counts, at_arrival.rung_counts);
+  libsumo::Simulation::close();
+}
+
 TEST(ControllerApi, AVehicleThatNeverDepartsEndsIncomplete) {
   start_uturn();
   inlane::ControllerOptions options;
