@@ -127,6 +127,7 @@ def scan_outputs(run_dir, duration):
     (first, last) the lists of solve_ms (wall) and solve_cpu_ms (CPU)."""
     bad_cells, files, rows = [], 0, 0
     first, last = {"wall": [], "cpu": []}, {"wall": [], "cpu": []}
+    per_window = {}  # window index -> CPU times, for the drift across the whole run
     driven_seconds = set()  # whole simulated seconds with a planner-driven vehicle in them
     window = min(600.0, duration / 3.0)
     for path in sorted(glob.glob(os.path.join(run_dir, "vehicles", "*", "steps.csv"))):
@@ -154,12 +155,16 @@ def scan_outputs(run_dir, duration):
                     cpu_ms = float(row.get("solve_cpu_ms") or "nan")
                 except ValueError:
                     continue
+                if math.isfinite(cpu_ms):
+                    # the end time's own step belongs to the last window
+                    per_window.setdefault(min(int(t // window), max(0, math.ceil(duration / window) - 1)),
+                                          []).append(cpu_ms)
                 target = first if t < window else last if t >= duration - window else None
                 if target is not None:
                     target["wall"].append(ms)
                     if math.isfinite(cpu_ms):
                         target["cpu"].append(cpu_ms)
-    return bad_cells, files, rows, first, last, window, len(driven_seconds)
+    return bad_cells, files, rows, first, last, window, len(driven_seconds), per_window
 
 
 def controlled_ids(run_dir):
@@ -324,7 +329,7 @@ def analyse(args, out, samples, cmd, rc, wall):
             per_minute.append((minute * 60.0, later[0][1], counts[0] if counts else None))
     tail = [(t, r) for t, r, _ in per_minute if t >= args.duration - 1800.0]
     growth = fit_growth_percent(tail)
-    bad_cells, files, rows, first, last, window, driven_s = scan_outputs(run_dir, args.duration)
+    bad_cells, files, rows, first, last, window, driven_s, per_window = scan_outputs(run_dir, args.duration)
     ids = controlled_ids(run_dir)
     total_collisions, ours = collisions_with(collisions_xml, ids)
     total_teleports, our_teleports = teleports_of(os.path.join(out, "sumo-warnings.log"), ids)
@@ -368,6 +373,8 @@ def analyse(args, out, samples, cmd, rc, wall):
         "plan_wall_ms_p50_first": percentile(first["wall"], 0.5), "plan_wall_ms_p50_last": percentile(last["wall"], 0.5),
         "plan_wall_ms_p99_first": percentile(first["wall"], 0.99),
         "plan_wall_ms_p99_last": percentile(last["wall"], 0.99),
+        "plan_cpu_ms_p99_per_window": [[k * window, len(v), round(percentile(v, 0.99), 3)]
+                                       for k, v in sorted(per_window.items())],
         "machine": os.uname().nodename + f", {os.cpu_count()} cores, load {os.getloadavg()[0]:.1f} at the end",
     }
     checks = {
@@ -377,10 +384,11 @@ def analyse(args, out, samples, cmd, rc, wall):
         "no collision of a planner-driven vehicle": total_collisions is not None and not ours,
         "no teleport of a planner-driven vehicle": total_teleports is not None and not our_teleports,
         "RSS growth over the last 30 min < 1 %": growth is not None and growth[0] < 1.0,
-        # "unchanged": the last window's CPU p99 within 20 % of the first's, either way
-        "planning p99 (CPU) last 10 min within 20 % of the first 10 min":
+        # No drift: the last window's CPU p99 at most 20 % above the first's (lower is no
+        # drift either: the first minutes carry the scenario's prefill burst).
+        "planning p99 (CPU) last 10 min <= 1.2 x first 10 min":
             report["plan_cpu_ms_p99_last_over_first"] is not None
-            and abs(report["plan_cpu_ms_p99_last_over_first"] - 1.0) <= 0.2,
+            and report["plan_cpu_ms_p99_last_over_first"] <= 1.2,
     }
     report["checks"] = checks
     with open(os.path.join(out, "report.json"), "w") as f:
@@ -401,6 +409,9 @@ def analyse(args, out, samples, cmd, rc, wall):
         f.write("\n")
         for name, ok in checks.items():
             f.write(f"- [{'x' if ok else ' '}] {name}\n")
+        f.write("\n| window from [s] | planned steps | planning p99 CPU [ms] |\n|---|---|---|\n")
+        for t0, n, p99 in report["plan_cpu_ms_p99_per_window"]:
+            f.write(f"| {t0:.0f} | {n} | {p99} |\n")
         f.write("\n| sim t [s] | RSS [kB] | vehicles in the net |\n|---|---|---|\n")
         for t, r, n in per_minute:
             f.write(f"| {t:.0f} | {r} | {'' if n is None else n} |\n")

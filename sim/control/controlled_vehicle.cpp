@@ -179,7 +179,7 @@ bool ControlledVehicle::present(double t) {
     return false;
   }
   if (presence == EgoPresence::Arrived) {
-    const bool at_end = reader_.on_last_route_edge();
+    const bool at_end = reader_.arrival_at_route_end(summary_.step_s);
     end(at_end, at_end ? "ego arrived at the end of its route" : "ego left the simulation before the end of its route");
     return false;
   }

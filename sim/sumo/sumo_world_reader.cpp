@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "sim/control/sim_faults.hpp"
 #include "sim/sumo/lane_relation.hpp"
@@ -90,6 +91,12 @@ const char* to_string(EgoPresence presence) {
 SumoWorldReader::SumoWorldReader(std::string ego_id, const WorldReaderOptions& options, LaneCache& lanes)
     : ego_id_(std::move(ego_id)), options_(options), lanes_(lanes) {}
 
+bool SumoWorldReader::arrival_at_route_end(double step_s) const {
+  if (on_last_route_edge()) return true;
+  // The step's travel with a margin (SUMO's acceleration, the lane position's rounding).
+  return last_to_route_end_m_ <= last_speed_mps_ * step_s + 1.0;
+}
+
 EgoPresence SumoWorldReader::update_presence() {
   try {
     if (!departed_) {
@@ -168,6 +175,10 @@ WorldSnapshot SumoWorldReader::read() {
     for (size_t i = 0; i < e.route_edges_ahead.size() && i < 3; ++i) ego_edges.push_back(e.route_edges_ahead[i]);
     last_route_index_ = e.route_index;
     last_route_size_ = e.route_size;
+    last_speed_mps_ = e.speed_mps;
+    last_to_route_end_m_ = std::numeric_limits<double>::infinity();
+    if (e.route_edges_ahead.size() == 1 && !e.lane_id.empty())
+      last_to_route_end_m_ = lanes_.get(e.lane_id).length_m - e.lane_pos_m + lanes_.get(e.route_edges_ahead[0] + "_0").length_m;
 
     for (const auto& [id, vars] : ls::Vehicle::getContextSubscriptionResults(ego_id_)) {
       if (id == ego_id_) continue;

@@ -11,3 +11,16 @@ add_test(NAME bad_inputs
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_LIST_DIR}/bad_inputs.py $<TARGET_FILE:inlane>
                  ${CMAKE_CURRENT_BINARY_DIR}/reliability/bad_inputs --summary ${CMAKE_CURRENT_BINARY_DIR}/reliability/bad_inputs.md)
 set_tests_properties(bad_inputs PROPERTIES LABELS "cli;reliability" TIMEOUT 900)
+
+# A route that ends on a 0.2 m edge (the soak's soak189): the ego arrives at the end of
+# its route within the step it enters that edge, and the run is complete (it was "left
+# the simulation before the end of its route" with SUMO driving, exit 1).
+foreach(controller sumo planner)
+  set(out_dir ${CMAKE_CURRENT_BINARY_DIR}/reliability/short_last_edge-${controller})
+  add_test(NAME short_last_edge_${controller}
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/smoke/check_summary.py ${out_dir}
+                   -- $<TARGET_FILE:inlane> sim --config ${CMAKE_CURRENT_LIST_DIR}/short_last_edge/short_last_edge.sumocfg
+                      --controller ${controller} --out ${out_dir} -- --seed 42)
+  set_tests_properties(short_last_edge_${controller} PROPERTIES
+      LABELS "smoke;reliability" TIMEOUT 300 ENVIRONMENT SUMO_HOME=/usr/share/sumo)
+endforeach()
