@@ -24,3 +24,7 @@ foreach(controller sumo planner)
   set_tests_properties(short_last_edge_${controller} PROPERTIES
       LABELS "smoke;reliability" TIMEOUT 300 ENVIRONMENT SUMO_HOME=/usr/share/sumo)
 endforeach()
+
+# tools/soak.py's report from made-up run files (the hour itself is not in ctest).
+add_test(NAME soak_report COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_LIST_DIR}/soak_report_test.py)
+set_tests_properties(soak_report PROPERTIES LABELS "unit;reliability" TIMEOUT 60)
