@@ -171,7 +171,36 @@ def controlled_ids(run_dir):
     return {os.path.basename(p) for p in glob.glob(os.path.join(run_dir, "vehicles", "*"))}
 
 
-def collisions_with(path, ids):
+def controlled_windows(run_dir):
+    """id -> (first t, last t) of its steps.csv rows: when inlane had it (after a
+    teleport SUMO drives it on, and its later collisions and teleports are SUMO's)."""
+    out = {}
+    for vid in controlled_ids(run_dir):
+        times = []
+        try:
+            with open(os.path.join(run_dir, "vehicles", vid, "steps.csv")) as f:
+                for line in f:
+                    try:
+                        times.append(float(line.split(",", 1)[0]))
+                    except ValueError:
+                        continue
+        except OSError:
+            pass
+        if times:
+            out[vid] = (times[0], times[-1])
+    return out
+
+
+def while_controlled(windows, vid, t):
+    """vid is planner-driven at SUMO time t (one step of slack either side); no windows
+    given: every id counts."""
+    if windows is None:
+        return True
+    w = windows.get(vid)
+    return w is not None and w[0] - 0.1 <= t <= w[1] + 0.1
+
+
+def collisions_with(path, ids, windows=None):
     if not os.path.exists(path):
         return None, []
     found = []
@@ -183,12 +212,13 @@ def collisions_with(path, ids):
     for c in root.iter("collision"):
         total += 1
         pair = (c.get("collider"), c.get("victim"))
-        if pair[0] in ids or pair[1] in ids:
+        t = float(c.get("time", "nan"))
+        if any(v in ids and while_controlled(windows, v, t) for v in pair):
             found.append(f"t={c.get('time')} {pair[0]} -> {pair[1]} ({c.get('type')}, {c.get('lane')} at {c.get('pos')} m)")
     return total, found
 
 
-def teleports_of(path, ids):
+def teleports_of(path, ids, windows=None):
     """SUMO's teleports (its warnings), all and those of the given ids."""
     if not os.path.exists(path):
         return None, []
@@ -199,7 +229,9 @@ def teleports_of(path, ids):
             m = pattern.search(line)
             if m:
                 total += 1
-                if m.group(1) in ids:
+                at = re.search(r"time=([0-9.]+)", m.group(2))
+                t = float(at.group(1).rstrip(".")) if at else float("nan")
+                if m.group(1) in ids and while_controlled(windows, m.group(1), t):
                     found.append(f"{m.group(1)}: {m.group(2).strip()}")
     return total, found
 
@@ -331,8 +363,11 @@ def analyse(args, out, samples, cmd, rc, wall):
     growth = fit_growth_percent(tail)
     bad_cells, files, rows, first, last, window, driven_s, per_window = scan_outputs(run_dir, args.duration)
     ids = controlled_ids(run_dir)
-    total_collisions, ours = collisions_with(collisions_xml, ids)
-    total_teleports, our_teleports = teleports_of(os.path.join(out, "sumo-warnings.log"), ids)
+    windows = controlled_windows(run_dir)
+    total_collisions, ours = collisions_with(collisions_xml, ids, windows)
+    total_teleports, our_teleports = teleports_of(os.path.join(out, "sumo-warnings.log"), ids, windows)
+    _, ours_any_time = collisions_with(collisions_xml, ids)  # with those after SUMO took over
+    _, our_teleports_any_time = teleports_of(os.path.join(out, "sumo-warnings.log"), ids)
     inserted = max((c[2] for c in net.values()), default=None)
     running = [c[0] for c in net.values()]
     summary = {}
@@ -355,7 +390,9 @@ def analyse(args, out, samples, cmd, rc, wall):
         "nan_or_inf_cells": len(bad_cells), "nan_examples": bad_cells[:5],
         "collisions_total": total_collisions, "collisions_planner_driven": len(ours),
         "collision_examples": ours[:5],
+        "collisions_of_these_ids_any_time": len(ours_any_time),
         "teleports_total": total_teleports, "teleports_planner_driven": len(our_teleports),
+        "teleports_of_these_ids_any_time": len(our_teleports_any_time),
         "teleport_examples": our_teleports[:5],
         "vehicles_inserted": inserted,
         "vehicles_in_net_max": max(running, default=None),
@@ -399,7 +436,8 @@ def analyse(args, out, samples, cmd, rc, wall):
         for key in ("wall_s", "exit_code", "run_complete", "reason", "controlled_vehicles",
                     "seconds_with_a_planner_driven_vehicle", "steps_rows",
                     "nan_or_inf_cells", "collisions_total", "collisions_planner_driven", "collision_examples",
-                    "teleports_total", "teleports_planner_driven", "teleport_examples", "vehicles_inserted",
+                    "collisions_of_these_ids_any_time", "teleports_total", "teleports_planner_driven",
+                    "teleport_examples", "teleports_of_these_ids_any_time", "vehicles_inserted",
                     "vehicles_in_net_max", "rss_kb_first", "rss_kb_last", "rss_growth_last_30min_percent",
                     "rss_slope_last_30min_kb_per_min", "plan_steps_first", "plan_steps_last",
                     "plan_cpu_ms_p50_first", "plan_cpu_ms_p50_last", "plan_cpu_ms_p99_first",

@@ -57,6 +57,20 @@ with tempfile.TemporaryDirectory() as d:
     check("windows of the whole run (the end's step in the last)", sorted(per_window) == [0, 1, 2])
     check("baseline steps are no planning", sum(len(v) for v in per_window.values()) == 1200)
 
+    # After its control ended (steps.csv 0.5-600.5 s) a vehicle is SUMO's: not counted.
+    windows = soak.controlled_windows(run)
+    check("control window from steps.csv", windows == {"soak2": (0.5, 600.5)})
+    with open(os.path.join(d, "late.log"), "w") as f:
+        f.write("Warning: Teleporting vehicle 'soak2'; waited too long (jam), lane='c_0', time=10.00.\n"
+                "Warning: Teleporting vehicle 'soak2'; waited too long (jam), lane='c_0', time=700.00.\n")
+    total, ours = soak.teleports_of(os.path.join(d, "late.log"), {"soak2"}, windows)
+    check("teleports while planner-driven only", total == 2 and len(ours) == 1 and "time=10.00" in ours[0])
+    with open(os.path.join(d, "late.xml"), "w") as f:
+        f.write('<collisions><collision time="650.0" type="collision" lane="x_0" pos="3" collider="a" victim="soak2"/>'
+                '</collisions>')
+    check("collisions while planner-driven only",
+          soak.collisions_with(os.path.join(d, "late.xml"), {"soak2"}, windows) == (1, []))
+
 growth, slope = soak.fit_growth_percent([(0.0, 100.0), (60.0, 100.5), (120.0, 101.0)])
 check("RSS line growth", abs(growth - 1.0) < 1e-12 and abs(slope - 1.0 / 120.0) < 1e-12)
 check("flat RSS", soak.fit_growth_percent([(0.0, 5.0), (60.0, 5.0)])[0] == 0.0)
