@@ -17,6 +17,16 @@ bool stands_inside(const std::vector<TrajectoryPoint>& plan, const JunctionSpan&
   });
 }
 
+bool blocked_inside(const std::vector<double>& s_max, const std::vector<int>& s_max_obstacle,
+                    const std::vector<bool>& standing, const JunctionSpan& span, double ego_length_m) {
+  for (size_t i = 0; i < s_max.size() && i < s_max_obstacle.size(); ++i) {
+    const int j = s_max_obstacle[i];
+    if (j < 0 || static_cast<size_t>(j) >= standing.size() || !standing[j]) continue;
+    if (s_max[i] > span.entry_s && s_max[i] - ego_length_m < span.exit_s) return true;
+  }
+  return false;
+}
+
 bool can_wait_before(const JunctionSpan& span, double s0_m, double v0_mps, const KeepClearOptions& options) {
   const double room = span.entry_s - options.stop_margin_m - s0_m;
   return room >= 0.0 && v0_mps * v0_mps <= 2.0 * options.wait_decel_mps2 * room;

@@ -22,6 +22,7 @@ struct KeepClearOptions {
   double standing_speed_mps = 0.5;  // slower than this inside the junction counts as standing in it
   double wait_decel_mps2 = 2.0;     // the ego waits only if this braking stops it before the line
   double stop_margin_m = 0.2;       // it waits this far before the stop line
+  double standing_travel_m = 1.0;   // a neighbour predicted to move less within the horizon stands
   // near_intersection: lost speed weighs at least 0.1 (comfort 0.007, sport 1). Town
   // comfort, seed 42: 0 collisions, 194.8 s (330 s before); sport's weight made comfort
   // sport-like near every junction (RMS jerk on scurve-traffic 0.10 before, 0.58 at 1,
@@ -41,6 +42,16 @@ bool near_intersection(const std::optional<JunctionSpan>& span, const LaneInfo* 
 // the front past the stop line and the rear not yet out of the junction.
 bool stands_inside(const std::vector<TrajectoryPoint>& plan, const JunctionSpan& span, double ego_length_m,
                    double standing_speed_mps);
+
+// Whether a standing vehicle bounds the ego's front (path-time graph s_max) to a point
+// inside `span`: it stands in the junction in the ego's path (a U-turner at its internal
+// wait point: a10kw 21432419, osm-town 1560223636), and the ego would end up standing
+// inside behind it, on its foes' lanes; the U-turner waits for the ego there (SUMO's
+// internal junction sees a car on its foe lane), and the two wait for each other.
+// standing[j]: obstacle j does not move within the horizon. A moving leader through the
+// junction is followed as before.
+bool blocked_inside(const std::vector<double>& s_max, const std::vector<int>& s_max_obstacle,
+                    const std::vector<bool>& standing, const JunctionSpan& span, double ego_length_m);
 
 // Whether braking at wait_decel stops the front before the waiting line.
 bool can_wait_before(const JunctionSpan& span, double s0_m, double v0_mps, const KeepClearOptions& options);

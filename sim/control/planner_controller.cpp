@@ -13,6 +13,8 @@
 #include "planner/speed/braking_profile.hpp"
 #include "sim/control/keep_clear.hpp"
 #include "sim/sumo/neighbour_relations.hpp"
+#include <cstdio>
+#include <cstdlib>
 #include "sim/sumo/right_of_way.hpp"
 #include "sim/io/run_artifacts.hpp"
 
@@ -245,16 +247,25 @@ ControlOutput PlannerController::brake_without_line(const ControlInput& input,
 }
 
 PlanResult PlannerController::plan_keeping_clear(const SpeedPlannerInput& in, double elapsed_s,
-                                                 const ControlInput& input, ControlOutput& out) {
+                                                 const ControlInput& input, bool vehicle_inside,
+                                                 ControlOutput& out) {
   const auto solve = [&](const SpeedPlannerInput& problem) {
     return have_plan_ ? planner_->replan(problem, elapsed_s) : planner_->plan(problem);
   };
   const std::optional<JunctionSpan> span = input.relations ? input.relations->ego_junction : std::nullopt;
-  const KeepClearOptions& keep = options_.keep_clear;
+  KeepClearOptions keep = options_.keep_clear;
+  // Standing behind a car in the junction would be standing in its foes' path (and the
+  // U-turner at its wait point waits for the ego): waiting before the junction is worth
+  // the ego's full braking then, where a queue's wait is worth only a comfortable one.
+  if (vehicle_inside) keep.wait_decel_mps2 = std::max(keep.wait_decel_mps2, -limits_.a_min_mps2);
+  if (std::getenv("INLANE_DEBUG_ID")) std::fprintf(stderr, "KC t=%.1f span=%d inside=%d entry=%.2f exit=%.2f can=%d\n", input.world.time_s, (int)span.has_value(), (int)vehicle_inside, span ? span->entry_s : 0.0, span ? span->exit_s : 0.0, span ? (int)can_wait_before(*span, in.start.s, in.start.v, keep) : -1);  // DEBUG-TEMP
   if (!keep.enabled || !span || !can_wait_before(*span, in.start.s, in.start.v, keep)) return solve(in);
   SpeedPlanner::WarmMemory before = planner_->warm_memory();
   PlanResult plan = solve(in);
-  if (!stands_inside(plan.trajectory, *span, input.world.ego.length_m, keep.standing_speed_mps)) return plan;
+  // Behind a car standing inside, the plan may still creep at the horizon's end: it
+  // ends up standing there all the same.
+  if (!vehicle_inside && !stands_inside(plan.trajectory, *span, input.world.ego.length_m, keep.standing_speed_mps))
+    return plan;
   SpeedPlanner::WarmMemory tried = planner_->warm_memory();
   planner_->restore_warm_memory(std::move(before));
   SpeedPlannerInput held = in;
@@ -330,6 +341,23 @@ ControlOutput PlannerController::control(const ControlInput& input) {
                                                     in.start.s, in.start.v, predictions, grid, pt);
   in.s_min = graph.s_min;
   in.s_max = graph.s_max;
+  if (std::getenv("INLANE_DEBUG_ID")) {  // DEBUG-TEMP
+    const std::string want = std::getenv("INLANE_DEBUG_ID");
+    for (size_t i = 0; i < input.world.neighbours.size(); ++i) {
+      const auto& n = input.world.neighbours[i];
+      if (n.id != want) continue;
+      const NeighbourAssessment* a = input.relations ? &input.relations->neighbours[i] : nullptr;
+      std::fprintf(stderr, "DBG t=%.1f ego_s=%.2f v=%.2f lane=%s pos=%.2f | %s lane=%s pos=%.2f v=%.2f rel=%s row=%d meet=%.2f egomeet=%.2f win=[%.1f,%.1f]\n",
+                   input.world.time_s, in.start.s, in.start.v, input.world.ego.lane_id.c_str(), input.world.ego.lane_pos_m,
+                   n.id.c_str(), n.lane_id.c_str(), n.lane_pos_m, n.speed_mps, a ? to_string(a->lanes.relation) : "-",
+                   a ? (int)a->right_of_way : -1, a ? a->meet_distance_m : 0, a ? a->ego_meet_distance_m : 0,
+                   a ? a->block_from_s : 0, a ? a->block_to_s : 0);
+      for (size_t j = 0; j < predictions.size(); ++j)
+        if (predictions[j].id == want)
+          std::fprintf(stderr, "    dec=%s reason=%s first=%d\n", to_string(graph.decisions[j].decision),
+                       to_string(graph.decisions[j].reason), graph.decisions[j].first_blocked_index);
+    }
+  }
   // Pass-ahead lower bounds make the car speed up to clear a vehicle that will enter
   // behind it; in SUMO that vehicle yields (right of way, its own car following), and a
   // lower bound that a later obstacle's upper bound contradicts forces a least-violation
@@ -364,7 +392,16 @@ ControlOutput PlannerController::control(const ControlInput& input) {
     const double used_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     planner_->settings().replan_budget_ms = std::max(options_.replan_budget_ms - used_ms, 1.0);
   }
-  plan = plan_keeping_clear(in, elapsed, input, out);
+  std::vector<bool> standing(predictions.size());
+  for (size_t j = 0; j < predictions.size(); ++j) {
+    const auto& poses = predictions[j].poses;
+    standing[j] = !poses.empty() && std::hypot(poses.back().x - poses.front().x, poses.back().y - poses.front().y) <
+                                        options_.keep_clear.standing_travel_m;
+  }
+  const bool vehicle_inside = input.relations && input.relations->ego_junction &&
+                              blocked_inside(graph.s_max, graph.s_max_obstacle, standing,
+                                             *input.relations->ego_junction, ego.length_m);
+  plan = plan_keeping_clear(in, elapsed, input, vehicle_inside, out);
   have_plan_ = !plan.trajectory.empty();
   last_plan_time_s_ = input.world.time_s;
 

@@ -109,8 +109,10 @@ class PlannerController final : public Controller {
   std::optional<double> stop_target(const ControlInput& input);
   // Phase II for `in`; again with the stop line as a bound when that plan would stand
   // inside the next junction (keep_clear.hpp); names the junction in out.held_by then.
+  // vehicle_inside: a vehicle bounds the ego's front inside the next junction
+  // (blocked_inside); the ego then waits before it braking up to its full limit.
   PlanResult plan_keeping_clear(const SpeedPlannerInput& in, double elapsed_s, const ControlInput& input,
-                                ControlOutput& out);
+                                bool vehicle_inside, ControlOutput& out);
   void ensure_planner(const ControlInput& input, const std::optional<double>& stop_s);
   // No guide line covers the ego (a failed build): the braking profile's next speed.
   ControlOutput brake_without_line(const ControlInput& input, std::chrono::steady_clock::time_point start,
