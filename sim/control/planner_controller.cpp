@@ -13,8 +13,6 @@
 #include "planner/speed/braking_profile.hpp"
 #include "sim/control/keep_clear.hpp"
 #include "sim/sumo/neighbour_relations.hpp"
-#include <cstdio>
-#include <cstdlib>
 #include "sim/sumo/right_of_way.hpp"
 #include "sim/io/run_artifacts.hpp"
 
@@ -258,7 +256,6 @@ PlanResult PlannerController::plan_keeping_clear(const SpeedPlannerInput& in, do
   // U-turner at its wait point waits for the ego): waiting before the junction is worth
   // the ego's full braking then, where a queue's wait is worth only a comfortable one.
   if (vehicle_inside) keep.wait_decel_mps2 = std::max(keep.wait_decel_mps2, -limits_.a_min_mps2);
-  if (std::getenv("INLANE_DEBUG_ID")) std::fprintf(stderr, "KC t=%.1f span=%d inside=%d entry=%.2f exit=%.2f can=%d\n", input.world.time_s, (int)span.has_value(), (int)vehicle_inside, span ? span->entry_s : 0.0, span ? span->exit_s : 0.0, span ? (int)can_wait_before(*span, in.start.s, in.start.v, keep) : -1);  // DEBUG-TEMP
   if (!keep.enabled || !span || !can_wait_before(*span, in.start.s, in.start.v, keep)) return solve(in);
   SpeedPlanner::WarmMemory before = planner_->warm_memory();
   PlanResult plan = solve(in);
@@ -341,23 +338,6 @@ ControlOutput PlannerController::control(const ControlInput& input) {
                                                     in.start.s, in.start.v, predictions, grid, pt);
   in.s_min = graph.s_min;
   in.s_max = graph.s_max;
-  if (std::getenv("INLANE_DEBUG_ID")) {  // DEBUG-TEMP
-    const std::string want = std::getenv("INLANE_DEBUG_ID");
-    for (size_t i = 0; i < input.world.neighbours.size(); ++i) {
-      const auto& n = input.world.neighbours[i];
-      if (n.id != want) continue;
-      const NeighbourAssessment* a = input.relations ? &input.relations->neighbours[i] : nullptr;
-      std::fprintf(stderr, "DBG t=%.1f ego_s=%.2f v=%.2f lane=%s pos=%.2f | %s lane=%s pos=%.2f v=%.2f rel=%s row=%d meet=%.2f egomeet=%.2f win=[%.1f,%.1f]\n",
-                   input.world.time_s, in.start.s, in.start.v, input.world.ego.lane_id.c_str(), input.world.ego.lane_pos_m,
-                   n.id.c_str(), n.lane_id.c_str(), n.lane_pos_m, n.speed_mps, a ? to_string(a->lanes.relation) : "-",
-                   a ? (int)a->right_of_way : -1, a ? a->meet_distance_m : 0, a ? a->ego_meet_distance_m : 0,
-                   a ? a->block_from_s : 0, a ? a->block_to_s : 0);
-      for (size_t j = 0; j < predictions.size(); ++j)
-        if (predictions[j].id == want)
-          std::fprintf(stderr, "    dec=%s reason=%s first=%d\n", to_string(graph.decisions[j].decision),
-                       to_string(graph.decisions[j].reason), graph.decisions[j].first_blocked_index);
-    }
-  }
   // Pass-ahead lower bounds make the car speed up to clear a vehicle that will enter
   // behind it; in SUMO that vehicle yields (right of way, its own car following), and a
   // lower bound that a later obstacle's upper bound contradicts forces a least-violation
@@ -410,6 +390,9 @@ ControlOutput PlannerController::control(const ControlInput& input) {
   out.status = to_string(plan.status);
   out.past_budget = plan.past_budget;
   out.speed_mps = std::max(0.0, plan_at(plan.trajectory, input.step_s).v);
+  if (!plan.trajectory.empty() && out.speed_mps < options_.rest_speed_mps &&
+      plan_at(plan.trajectory, options_.rest_window_s).s - plan.trajectory.front().s < options_.rest_travel_m)
+    out.speed_mps = 0.0;  // at rest: no creep (rest_travel_m)
   // Planning ends here; the snapshot files below are the run's output, not planning.
   out.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   out.solve_cpu_ms = 1000.0 * (thread_cpu_s() - cpu_start_s);

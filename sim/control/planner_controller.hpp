@@ -77,6 +77,18 @@ struct PlannerControllerOptions {
   double start_free_road_m = 1.0;
   double start_ref_speed_weight = 1.0;
   double start_release_mps = 2.0;
+  // A plan that comes to rest creeps towards its bound at mm/s to dm/s for many
+  // seconds; SUMO takes any speed above 0.001 m/s for a car that will pass its next link
+  // (its junction model registers a request), so a U-turner waiting at its wait point
+  // for the ego waited for an ego that crept 2 m before the junction, waiting for it
+  // (osm-town 1560223636, tests/reliability/junction_uturn/uturn_blocker: 25 s). A plan
+  // that moves the front less than rest_travel_m within rest_window_s is sent as speed
+  // 0 once it is slower than rest_speed_mps (a start from rest at the jerk limit covers
+  // 5 m in 2 s; the next plan starts from this one's acceleration, so a slow start is
+  // only delayed; the step to 0 is at most 1 m/s^2 for one step).
+  double rest_window_s = 2.0;
+  double rest_travel_m = 0.5;
+  double rest_speed_mps = 0.1;
   // Never stand inside the next junction while the ego can still wait before it
   // (sim/control/keep_clear.hpp).
   KeepClearOptions keep_clear;
