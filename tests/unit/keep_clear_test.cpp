@@ -38,6 +38,20 @@ TEST(KeepClear, TheEgoWaitsOnlyWhereItCanStopGentlyBeforeTheLine) {
   EXPECT_FALSE(can_wait_before(kSpan, 100.5, 0.0, options));   // already past it
 }
 
+TEST(KeepClear, AStandingCarInTheJunctionBlocksItAMovingLeaderDoesNot) {
+  // Obstacle 0 stands, obstacle 1 moves; s_max[i] is where the ego's front may go.
+  const std::vector<bool> standing = {true, false};
+  const auto bounds = [](double s) { return std::vector<double>{kNlpInfinity, s, s}; };
+  const std::vector<int> by_standing = {-1, 0, 0};
+  const std::vector<int> by_moving = {-1, 1, 1};
+  EXPECT_TRUE(blocked_inside(bounds(108.0), by_standing, standing, kSpan, kLength));   // front held mid-junction
+  EXPECT_TRUE(blocked_inside(bounds(123.0), by_standing, standing, kSpan, kLength));   // rear would stay inside
+  EXPECT_FALSE(blocked_inside(bounds(95.0), by_standing, standing, kSpan, kLength));   // held before the line
+  EXPECT_FALSE(blocked_inside(bounds(126.0), by_standing, standing, kSpan, kLength));  // room behind the junction
+  EXPECT_FALSE(blocked_inside(bounds(108.0), by_moving, standing, kSpan, kLength));    // a leader through it
+  EXPECT_FALSE(blocked_inside(bounds(108.0), {-1, 2, 2}, standing, kSpan, kLength));   // index out of range
+}
+
 TEST(KeepClear, HoldingCapsTheUpperBoundAtTheLineAndKeepsTheBoundsOrdered) {
   SpeedPlannerInput in;
   in.horizon_s = 1.0;

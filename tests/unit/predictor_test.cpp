@@ -65,16 +65,49 @@ TEST(Predictor, FollowsBendsOfThePath) {
   PredictorOptions options;
   options.horizon_s = 1.0;
   options.dt_s = 1.0;
-  // 10 m east, then north: after 1 s at 12 m/s the front is 2 m up the second leg and
-  // the centre exactly at the corner.
+  // 10 m east, then north. The body lies on the chord from the back to the front (SUMO's
+  // box and angle): after 1 s at 12 m/s the front is 2 m up the second leg, the back
+  // 2 m before the corner, and the centre half a length behind the front on that chord.
   const Polyline path({{0, 0}, {10, 0}, {10, 50}});
   const auto p = predict_along_path(car(12.0, 0.0), path, PathEnd::Holds, options);
   ASSERT_EQ(p.poses.size(), 2u);
-  EXPECT_NEAR(p.poses[1].x, 10.0, 1e-9);
-  EXPECT_NEAR(p.poses[1].y, 0.0, 1e-9);
+  EXPECT_NEAR(p.poses[1].x, 10.0 - std::sqrt(2.0), 1e-9);
+  EXPECT_NEAR(p.poses[1].y, 2.0 - std::sqrt(2.0), 1e-9);
+  EXPECT_NEAR(p.poses[1].heading, M_PI / 4, 1e-9);
+  // Front 4 m up the second leg: the back at the corner, the whole body on the leg.
   const auto q = predict_along_path(car(14.0, 0.0), path, PathEnd::Holds, options);
+  EXPECT_NEAR(q.poses[1].x, 10.0, 1e-9);
   EXPECT_NEAR(q.poses[1].y, 2.0, 1e-9);
   EXPECT_NEAR(q.poses[1].heading, M_PI / 2, 1e-9);
+}
+
+TEST(Predictor, AUTurnerStandsOnItsChordNotAlongItsFrontsHeading) {
+  // osm-town 1560223636: a U-turner stands at its wait point, its front 2.24 m into a
+  // turn whose lane now heads west; its back is still on the eastbound lane it came
+  // from, 3 m to the south. SUMO's angle is that of the chord from back to front (here
+  // north-west, 135 deg), and its box lies on that chord: the prediction must too, not
+  // straight east of the front along the turn's last heading.
+  VehicleState u = car(0.0, 0.0);
+  u.length_m = 5.0;
+  u.heading_rad = 3.0 * M_PI / 4.0;
+  const Polyline turn({{0, 0}, {-0.1, 0}, {-20, 0}});  // from its front on: westwards
+  PredictorOptions options;
+  options.horizon_s = 2.0;
+  options.dt_s = 1.0;
+  const auto p = predict_along_path(u, turn, PathEnd::Holds, options);
+  ASSERT_EQ(p.poses.size(), 3u);
+  for (const auto& pose : p.poses) {  // standing: the same pose throughout
+    EXPECT_NEAR(pose.x, 2.5 * std::sqrt(0.5), 1e-9);
+    EXPECT_NEAR(pose.y, -2.5 * std::sqrt(0.5), 1e-9);
+    EXPECT_NEAR(pose.heading, 3.0 * M_PI / 4.0, 1e-9);
+  }
+  // Moving off, the back swings from where it is towards the path's start.
+  u.speed_mps = 2.5;
+  const auto q = predict_along_path(u, turn, PathEnd::Holds, options);
+  const Point2 back_now{5.0 * std::sqrt(0.5), -5.0 * std::sqrt(0.5)};
+  const Point2 back{0.5 * back_now.x, 0.5 * back_now.y};  // front 2.5 m on: half way
+  const Point2 front{-2.5, 0.0};
+  EXPECT_NEAR(q.poses[1].heading, std::atan2(front.y - back.y, front.x - back.x), 1e-9);
 }
 
 TEST(Predictor, LeavesTheSceneWhereItsRouteEnds) {

@@ -1,0 +1,11 @@
+# Fleet safety at junctions and merges (issue 14; README "Fleets").
+# A U-turner standing at its internal wait point with its body across the ego's left turn
+# (osm-town 1560223636, tests/reliability/junction_uturn/uturn_blocker.rou.xml; the same
+# defect as a10kw's 21432419, where town45 stands from t = 155 s): the planner-driven ego
+# bounds its plan by it, waits before the junction at rest, and turns after it: no
+# collision record with it in SUMO's collision output, and it arrives (before the fix:
+# 13 records from t = 13.6 s, at 4 m/s).
+add_test(NAME smoke_junction_blocker
+         COMMAND ${CMAKE_COMMAND} -E env SUMO_HOME=/usr/share/sumo
+                 sh -c "$<TARGET_FILE:inlane> sim --config ${PROJECT_SOURCE_DIR}/tests/reliability/junction_uturn/uturn_blocker.sumocfg --out ${CMAKE_BINARY_DIR}/smoke/junction-blocker -- --seed 42 --no-warnings true --collision-output ${CMAKE_BINARY_DIR}/smoke/junction-blocker-collisions.xml >/dev/null && /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/check_vehicle.py ${CMAKE_BINARY_DIR}/smoke/junction-blocker ${CMAKE_BINARY_DIR}/smoke/junction-blocker-collisions.xml ego --arrived")
+set_tests_properties(smoke_junction_blocker PROPERTIES LABELS "smoke;fleet" TIMEOUT 300 PASS_REGULAR_EXPRESSION "vehicles ok")
