@@ -1,6 +1,7 @@
 #include "sim/io/stall_log.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "sim/io/atomic_file.hpp"
@@ -25,6 +26,14 @@ bool foe_holds_at_junction(const NeighbourRelations& relations, const WorldSnaps
     const bool inside = !n.lane_id.empty() && n.lane_id[0] == ':';
     if (a.right_of_way == RightOfWay::Unknown && v < kStallSpeedMps && !inside) continue;
     if (a.meet_distance_m <= std::max(kStallExcuseRangeM, kFoeLookaheadS * v)) return true;
+    // A foe with priority also holds the ego while it arrives before the ego, from rest,
+    // could clear the conflict and leave it the lookahead's gap: SUMO's junction model
+    // kept a10kw's town27 at rest (4.7 m before its merge) for town26, 17 m and 5.8 s
+    // away at 2.9 m/s, even when the plan went (the plan then commanded 1-2 m/s).
+    if (a.right_of_way == RightOfWay::Obstacle && v >= kStallSpeedMps && a.ego_meet_distance_m >= 0.0) {
+      const double clear_s = std::sqrt(2.0 * (a.ego_meet_distance_m + world.ego.length_m) / kClearAccelMps2);
+      if (a.meet_distance_m <= v * (kFoeLookaheadS + clear_s)) return true;
+    }
   }
   return false;
 }

@@ -3,7 +3,9 @@
 // when the ego stands (v < 0.1 m/s) with nothing that SUMO's rules make it wait for:
 // no leader within 10 m on its lanes (SUMO's getLeader, or a car merging into them that
 // is nearer the merge point than the ego), no red or yellow light within 10 m, no <stop>
-// within 10 m, no foe with priority in (or about to enter) the junction it waits at. A
+// within 10 m, no foe with priority in (or about to enter) the junction it waits at (a
+// priority foe arriving before the ego could clear the conflict from rest with 3 s to
+// spare is about to enter). A
 // neighbour that merges or crosses behind the ego (LaneRelation::Behind: it waits for the
 // ego) is no reason.
 // Stalls shorter than 1 s are not counted (a start from rest passes 0.1 m/s that late).
@@ -20,6 +22,9 @@ constexpr double kStallSpeedMps = 0.1;
 constexpr double kStallExcuseRangeM = 10.0;  // a leader, light, stop or junction this near
 constexpr double kMinStallS = 1.0;
 constexpr double kFoeLookaheadS = 3.0;  // a priority foe this many seconds from the conflict
+// ... plus the time the ego needs from rest to clear the conflict at this acceleration
+// (the planner's gentle pass-ahead acceleration, PathTimeOptions::pass_ahead_accel_mps2).
+constexpr double kClearAccelMps2 = 1.0;
 
 // Why the ego may stand this step (empty: nothing, it is stalled if it stands).
 // ego_s: its front on the guide line (relations.yield_line_s is in the same s).

@@ -9,3 +9,12 @@ add_test(NAME smoke_junction_blocker
          COMMAND ${CMAKE_COMMAND} -E env SUMO_HOME=/usr/share/sumo
                  sh -c "$<TARGET_FILE:inlane> sim --config ${PROJECT_SOURCE_DIR}/tests/reliability/junction_uturn/uturn_blocker.sumocfg --out ${CMAKE_BINARY_DIR}/smoke/junction-blocker -- --seed 42 --no-warnings true --collision-output ${CMAKE_BINARY_DIR}/smoke/junction-blocker-collisions.xml >/dev/null && /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/check_vehicle.py ${CMAKE_BINARY_DIR}/smoke/junction-blocker ${CMAKE_BINARY_DIR}/smoke/junction-blocker-collisions.xml ego --arrived")
 set_tests_properties(smoke_junction_blocker PROPERTIES LABELS "smoke;fleet" TIMEOUT 300 PASS_REGULAR_EXPRESSION "vehicles ok")
+# Waiting at a merge for a slow car with priority (a10kw: town27, 4.7 m before its merge,
+# for town26, 17 m and 5.8 s away at 2.9 m/s, t = 93.6-95.8 s): SUMO's junction model
+# holds the ego there too (a plan that went was kept at rest), so it is no stall
+# (sim/io/stall_log.hpp: a priority foe arriving before the ego could clear the merge
+# from rest). Before: 2.3 stalled seconds, "town26 merge enters_ahead".
+add_test(NAME smoke_merge_priority_wait
+         COMMAND ${CMAKE_COMMAND} -E env SUMO_HOME=/usr/share/sumo
+                 sh -c "$<TARGET_FILE:inlane> sim --config ${PROJECT_SOURCE_DIR}/routes/a10kw.sumocfg --ego town26,town27 --end 100 --out ${CMAKE_BINARY_DIR}/smoke/merge-wait -- --seed 42 --no-warnings true --collision-output ${CMAKE_BINARY_DIR}/smoke/merge-wait-collisions.xml >/dev/null && /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/check_vehicle.py ${CMAKE_BINARY_DIR}/smoke/merge-wait ${CMAKE_BINARY_DIR}/smoke/merge-wait-collisions.xml town26,town27")
+set_tests_properties(smoke_merge_priority_wait PROPERTIES LABELS "smoke;fleet" TIMEOUT 300 PASS_REGULAR_EXPRESSION "vehicles ok")

@@ -93,6 +93,22 @@ TEST(StandReason, AFoeWithPriorityAtTheJunctionExcusesWaiting) {
   EXPECT_EQ(ego.reason(), "");
 }
 
+TEST(StandReason, ASlowFoeWithPriorityHoldsTheEgoUntilItCouldClearTheMergeFirst) {
+  // a10kw town27 (t = 93.6 s): 4.65 m before the merge, town26 with priority 16.9 m from
+  // it at 2.93 m/s (5.8 s). From rest at 1 m/s^2 the ego needs 4.4 s to have its rear past
+  // the merge; with the 3 s lookahead that is 7.4 s: SUMO's junction model held it there.
+  StandingEgo ego;
+  NeighbourAssessment& foe = ego.add(LaneRelation::Merge, 16.9, 4.65, 2.93, "major_0");
+  foe.right_of_way = RightOfWay::Obstacle;
+  ego.world.ego.length_m = 5.0;
+  EXPECT_EQ(ego.reason(), "junction_foe");
+  foe.meet_distance_m = 25.0;  // 8.5 s away: time to go
+  EXPECT_EQ(ego.reason(), "");
+  foe.meet_distance_m = 16.9;
+  foe.right_of_way = RightOfWay::Unknown;  // no priority known: only the 10 m / 3 s rule
+  EXPECT_EQ(ego.reason(), "");
+}
+
 TEST(StandReason, AFoeStandingAtItsOwnLinkWithoutPriorityIsNoReason) {
   // Equal priorities (or none known): standing before its link it does not take the
   // junction from the ego; if SUMO's junction model holds the ego for it, sumo_held says so.
