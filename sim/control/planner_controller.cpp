@@ -61,6 +61,17 @@ void describe_holder(const PathTimeGraph& graph, const std::optional<double>& st
   }
 }
 
+// Per prediction: it moves less than travel_m over the horizon (it stands).
+std::vector<bool> standing_vehicles(const std::vector<PredictedVehicle>& predictions, double travel_m) {
+  std::vector<bool> out(predictions.size());
+  for (size_t j = 0; j < predictions.size(); ++j) {
+    const auto& poses = predictions[j].poses;
+    out[j] = !poses.empty() &&
+             std::hypot(poses.back().x - poses.front().x, poses.back().y - poses.front().y) < travel_m;
+  }
+  return out;
+}
+
 }  // namespace
 
 PlannerController::PlannerController(PlannerControllerOptions options)
@@ -372,14 +383,9 @@ ControlOutput PlannerController::control(const ControlInput& input) {
     const double used_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     planner_->settings().replan_budget_ms = std::max(options_.replan_budget_ms - used_ms, 1.0);
   }
-  std::vector<bool> standing(predictions.size());
-  for (size_t j = 0; j < predictions.size(); ++j) {
-    const auto& poses = predictions[j].poses;
-    standing[j] = !poses.empty() && std::hypot(poses.back().x - poses.front().x, poses.back().y - poses.front().y) <
-                                        options_.keep_clear.standing_travel_m;
-  }
   const bool vehicle_inside = input.relations && input.relations->ego_junction &&
-                              blocked_inside(graph.s_max, graph.s_max_obstacle, standing,
+                              blocked_inside(graph.s_max, graph.s_max_obstacle,
+                                             standing_vehicles(predictions, options_.keep_clear.standing_travel_m),
                                              *input.relations->ego_junction, ego.length_m);
   plan = plan_keeping_clear(in, elapsed, input, vehicle_inside, out);
   have_plan_ = !plan.trajectory.empty();
