@@ -396,9 +396,11 @@ ControlOutput PlannerController::control(const ControlInput& input) {
   out.status = to_string(plan.status);
   out.past_budget = plan.past_budget;
   out.speed_mps = std::max(0.0, plan_at(plan.trajectory, input.step_s).v);
-  if (!plan.trajectory.empty() && out.speed_mps < options_.rest_speed_mps &&
-      plan_at(plan.trajectory, options_.rest_window_s).s - plan.trajectory.front().s < options_.rest_travel_m)
-    out.speed_mps = 0.0;  // at rest: no creep (rest_travel_m)
+  if (!plan.trajectory.empty() && out.speed_mps < options_.rest_speed_mps) {
+    const TrajectoryPoint later = plan_at(plan.trajectory, options_.rest_window_s);
+    if (later.v < options_.rest_speed_mps && later.s - plan.trajectory.front().s < options_.rest_travel_m)
+      out.speed_mps = 0.0;  // at rest: no creep (rest_travel_m)
+  }
   // Planning ends here; the snapshot files below are the run's output, not planning.
   out.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   out.solve_cpu_ms = 1000.0 * (thread_cpu_s() - cpu_start_s);

@@ -82,10 +82,11 @@ struct PlannerControllerOptions {
   // (its junction model registers a request), so a U-turner waiting at its wait point
   // for the ego waited for an ego that crept 2 m before the junction, waiting for it
   // (osm-town 1560223636, tests/reliability/junction_uturn/uturn_blocker: 25 s). A plan
-  // that moves the front less than rest_travel_m within rest_window_s is sent as speed
-  // 0 once it is slower than rest_speed_mps (a start from rest at the jerk limit covers
-  // 5 m in 2 s; the next plan starts from this one's acceleration, so a slow start is
-  // only delayed; the step to 0 is at most 1 m/s^2 for one step).
+  // that moves the front less than rest_travel_m within rest_window_s and is slower
+  // than rest_speed_mps now and at the window's end is sent as speed 0 (a start from
+  // rest at the jerk limit covers 5 m in 2 s; a dip to 0.07 m/s that speeds up again
+  // within the window is no rest: a10kw's ego behind pre194 at t = 62.3 s, which stood
+  // 1 s when it was; the step to 0 is at most 1 m/s^2 for one step).
   double rest_window_s = 2.0;
   double rest_travel_m = 0.5;
   double rest_speed_mps = 0.1;
