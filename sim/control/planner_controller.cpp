@@ -61,6 +61,17 @@ void describe_holder(const PathTimeGraph& graph, const std::optional<double>& st
   }
 }
 
+// Per prediction: it moves less than travel_m over the horizon (it stands).
+std::vector<bool> standing_vehicles(const std::vector<PredictedVehicle>& predictions, double travel_m) {
+  std::vector<bool> out(predictions.size());
+  for (size_t j = 0; j < predictions.size(); ++j) {
+    const auto& poses = predictions[j].poses;
+    out[j] = !poses.empty() &&
+             std::hypot(poses.back().x - poses.front().x, poses.back().y - poses.front().y) < travel_m;
+  }
+  return out;
+}
+
 }  // namespace
 
 PlannerController::PlannerController(PlannerControllerOptions options)
@@ -245,16 +256,24 @@ ControlOutput PlannerController::brake_without_line(const ControlInput& input,
 }
 
 PlanResult PlannerController::plan_keeping_clear(const SpeedPlannerInput& in, double elapsed_s,
-                                                 const ControlInput& input, ControlOutput& out) {
+                                                 const ControlInput& input, bool vehicle_inside,
+                                                 ControlOutput& out) {
   const auto solve = [&](const SpeedPlannerInput& problem) {
     return have_plan_ ? planner_->replan(problem, elapsed_s) : planner_->plan(problem);
   };
   const std::optional<JunctionSpan> span = input.relations ? input.relations->ego_junction : std::nullopt;
-  const KeepClearOptions& keep = options_.keep_clear;
+  KeepClearOptions keep = options_.keep_clear;
+  // Standing behind a car in the junction would be standing in its foes' path (and the
+  // U-turner at its wait point waits for the ego): waiting before the junction is worth
+  // the ego's full braking then, where a queue's wait is worth only a comfortable one.
+  if (vehicle_inside) keep.wait_decel_mps2 = std::max(keep.wait_decel_mps2, -limits_.a_min_mps2);
   if (!keep.enabled || !span || !can_wait_before(*span, in.start.s, in.start.v, keep)) return solve(in);
   SpeedPlanner::WarmMemory before = planner_->warm_memory();
   PlanResult plan = solve(in);
-  if (!stands_inside(plan.trajectory, *span, input.world.ego.length_m, keep.standing_speed_mps)) return plan;
+  // Behind a car standing inside, the plan may still creep at the horizon's end: it
+  // ends up standing there all the same.
+  if (!vehicle_inside && !stands_inside(plan.trajectory, *span, input.world.ego.length_m, keep.standing_speed_mps))
+    return plan;
   SpeedPlanner::WarmMemory tried = planner_->warm_memory();
   planner_->restore_warm_memory(std::move(before));
   SpeedPlannerInput held = in;
@@ -364,7 +383,11 @@ ControlOutput PlannerController::control(const ControlInput& input) {
     const double used_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     planner_->settings().replan_budget_ms = std::max(options_.replan_budget_ms - used_ms, 1.0);
   }
-  plan = plan_keeping_clear(in, elapsed, input, out);
+  const bool vehicle_inside = input.relations && input.relations->ego_junction &&
+                              blocked_inside(graph.s_max, graph.s_max_obstacle,
+                                             standing_vehicles(predictions, options_.keep_clear.standing_travel_m),
+                                             *input.relations->ego_junction, ego.length_m);
+  plan = plan_keeping_clear(in, elapsed, input, vehicle_inside, out);
   have_plan_ = !plan.trajectory.empty();
   last_plan_time_s_ = input.world.time_s;
 
@@ -373,6 +396,11 @@ ControlOutput PlannerController::control(const ControlInput& input) {
   out.status = to_string(plan.status);
   out.past_budget = plan.past_budget;
   out.speed_mps = std::max(0.0, plan_at(plan.trajectory, input.step_s).v);
+  if (!plan.trajectory.empty() && out.speed_mps < options_.rest_speed_mps) {
+    const TrajectoryPoint later = plan_at(plan.trajectory, options_.rest_window_s);
+    if (later.v < options_.rest_speed_mps && later.s - plan.trajectory.front().s < options_.rest_travel_m)
+      out.speed_mps = 0.0;  // at rest: no creep (rest_travel_m)
+  }
   // Planning ends here; the snapshot files below are the run's output, not planning.
   out.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   out.solve_cpu_ms = 1000.0 * (thread_cpu_s() - cpu_start_s);

@@ -77,6 +77,19 @@ struct PlannerControllerOptions {
   double start_free_road_m = 1.0;
   double start_ref_speed_weight = 1.0;
   double start_release_mps = 2.0;
+  // A plan that comes to rest creeps towards its bound at mm/s to dm/s for many
+  // seconds; SUMO takes any speed above 0.001 m/s for a car that will pass its next link
+  // (its junction model registers a request), so a U-turner waiting at its wait point
+  // for the ego waited for an ego that crept 2 m before the junction, waiting for it
+  // (osm-town 1560223636, tests/reliability/junction_uturn/uturn_blocker: 25 s). A plan
+  // that moves the front less than rest_travel_m within rest_window_s and is slower
+  // than rest_speed_mps now and at the window's end is sent as speed 0 (a start from
+  // rest at the jerk limit covers 5 m in 2 s; a dip to 0.07 m/s that speeds up again
+  // within the window is no rest: a10kw's ego behind pre194 at t = 62.3 s, which stood
+  // 1 s when it was; the step to 0 is at most 1 m/s^2 for one step).
+  double rest_window_s = 2.0;
+  double rest_travel_m = 0.5;
+  double rest_speed_mps = 0.1;
   // Never stand inside the next junction while the ego can still wait before it
   // (sim/control/keep_clear.hpp).
   KeepClearOptions keep_clear;
@@ -109,8 +122,10 @@ class PlannerController final : public Controller {
   std::optional<double> stop_target(const ControlInput& input);
   // Phase II for `in`; again with the stop line as a bound when that plan would stand
   // inside the next junction (keep_clear.hpp); names the junction in out.held_by then.
+  // vehicle_inside: a vehicle bounds the ego's front inside the next junction
+  // (blocked_inside); the ego then waits before it braking up to its full limit.
   PlanResult plan_keeping_clear(const SpeedPlannerInput& in, double elapsed_s, const ControlInput& input,
-                                ControlOutput& out);
+                                bool vehicle_inside, ControlOutput& out);
   void ensure_planner(const ControlInput& input, const std::optional<double>& stop_s);
   // No guide line covers the ego (a failed build): the braking profile's next speed.
   ControlOutput brake_without_line(const ControlInput& input, std::chrono::steady_clock::time_point start,
