@@ -5,8 +5,10 @@
 # 2 m beside it):
 #  - topology_<name>_<controller>: the ego arrives, 0 stalled seconds, no collisions;
 #  - topology_<name>_geometry_only: with --lane-relations false (footprints alone) the
-#    planner stands there for good: the check must report the stall (the scenario really
-#    tests the relation, and the stall accounting catches it).
+#    planner is held there for good: the check must report the stall or, where the ego
+#    creeps on behind the phantom (overpass, since bodies lie on SUMO's back-to-front
+#    chord: 143 m in 40 s against 299 m), the distance short of the 250 m every other
+#    variant covers (the scenario really tests the relation).
 find_program(INLANE_NETCONVERT netconvert PATHS /usr/bin)
 if(NOT INLANE_NETCONVERT)
   return()
@@ -34,14 +36,14 @@ foreach(net overpass parallel)
     endif()
     add_test(NAME topology_${net}_${variant}
              COMMAND ${INLANE_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_summary.py
-                     --end 40 --max-stalled 0 --no-collisions ${out_dir}
+                     --end 40 --max-stalled 0 --min-distance 250 --no-collisions ${out_dir}
                      -- $<TARGET_FILE:inlane> sim --config ${config} --controller ${controller} ${extra}
                         --end 40 --out ${out_dir} -- --seed ${INLANE_SUMO_SEED})
     set_tests_properties(topology_${net}_${variant} PROPERTIES
         LABELS smoke TIMEOUT 300 FIXTURES_REQUIRED topology_net_${net}
         ENVIRONMENT SUMO_HOME=/usr/share/sumo)
     if(variant STREQUAL "geometry_only")
-      set_tests_properties(topology_${net}_${variant} PROPERTIES PASS_REGULAR_EXPRESSION "the ego stalled for")
+      set_tests_properties(topology_${net}_${variant} PROPERTIES PASS_REGULAR_EXPRESSION "the ego stalled for|distance_m = [0-9.]+, expected >= 250")
     endif()
   endforeach()
 endforeach()
