@@ -5,6 +5,8 @@
 // says it converged, and flagged (NotConverged with a message) when it did not.
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <optional>
 #include <vector>
 
@@ -15,7 +17,7 @@
 namespace {
 
 constexpr int kMaxPoints = 40;   // Phase I costs milliseconds per knot set: keep executions fast
-constexpr int kMaxKnots = 60;
+constexpr int kMaxKnots = 40;  // SLSQP's windows (25 knots) still reached
 
 std::vector<inlane::Point2> fuzz_points(FuzzedDataProvider& data) {
   const int n = data.ConsumeIntegralInRange<int>(0, kMaxPoints);
@@ -69,12 +71,31 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* bytes, std::size_t siz
 
   inlane::SmootherSettings settings;
   settings.max_deviation_m = data.ConsumeBool() ? 0.1 : inlane::fuzz::number(data, 0.001, 2.0);
-  const int solver = data.ConsumeIntegralInRange<int>(0, 2);
+  // Ipopt first in one execution of eight and SLSQP in one (a solve costs 60-400 ms
+  // without sanitizers on these knots, 1-2 s under ASan, against 1-5 ms for the stagewise
+  // solver: tests/fuzz/README.md); both are also the rungs behind a failed first solve.
+  const int pick = data.ConsumeIntegralInRange<int>(0, 7);
+  const int solver = pick == 0 ? 0 : pick == 1 ? 2 : 1;
   settings.solver = solver == 0 ? inlane::SmootherSolver::Ipopt
                     : solver == 1 ? inlane::SmootherSolver::Stagewise
                                   : inlane::SmootherSolver::Slsqp;
+  // Iteration caps that keep a failing execution under ~0.2 s (the defaults allow 200 +
+  // 500 Ipopt iterations and 2 000 SLSQP evaluations): what they stop is flagged
+  // NotConverged or falls back, both checked below.
+  settings.ipopt.max_iterations = 60;
+  if (settings.ipopt_retry) settings.ipopt_retry->max_iterations = 100;
+  settings.stagewise.max_iterations = 60;
+  settings.slsqp.max_evaluations = 100;
   const bool valid = inlane::validate_smoother_input(knots, settings).empty();
   const inlane::SmoothResult r = inlane::smooth_guide_line(knots, settings);
+  static const bool trace = std::getenv("INLANE_FUZZ_TRACE") != nullptr;
+  if (trace) {
+    std::fprintf(stderr, "trace knots=%zu solver=%d valid=%d status=%s solve_ms=%.2f attempts:", knots.size(), solver,
+                 valid, inlane::to_string(r.status), r.solve_ms);
+    for (const inlane::SolveAttempt& a : r.attempts)
+      std::fprintf(stderr, " %s/%d/%.1fms", a.status.c_str(), a.iterations, a.solve_ms);
+    std::fprintf(stderr, "\n");
+  }
   INLANE_FUZZ_CHECK(valid == (r.status != inlane::SmoothStatus::ErrorInvalidInput), "validate and smooth disagree: %s",
                     r.message.c_str());
   if (!valid) return 0;

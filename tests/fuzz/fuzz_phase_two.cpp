@@ -22,6 +22,17 @@ using inlane::fuzz::number;
 using inlane::fuzz::plain;
 namespace lines = inlane::test_lines;
 
+// Bounds that keep an execution in milliseconds under ASan (tests/fuzz/README.md): the
+// closed loop's grid (8 s at 0.1 s); SLSQP, first or behind Ipopt, only on short grids (its
+// condensed problem is dense: 180 ms to 2.5 s at 81 points, one iteration of its
+// least-squares subproblem costing seconds, which no evaluation cap bounds); and
+// the closed loop's iteration cap per replan (15): an infeasible start otherwise costs 100
+// iterations of the stagewise solver and Ipopt (1 s under ASan) before the braking rung.
+constexpr int kMaxPoints = 81;
+constexpr int kMaxSlsqpPoints = 21;
+constexpr int kMaxIterations = 15;
+constexpr int kMaxSlsqpEvaluations = 100;
+
 const std::vector<inlane::GuideLine>& roads() {
   static const std::vector<inlane::GuideLine> all = [] {
     std::vector<inlane::GuideLine> r;
@@ -56,10 +67,11 @@ std::vector<double> fuzz_bounds(FuzzedDataProvider& data, int n, double s0, bool
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* bytes, std::size_t size) {
   FuzzedDataProvider data(bytes, size);
   const inlane::GuideLine& line = roads()[data.ConsumeIntegralInRange<std::size_t>(0, roads().size() - 1)];
-  inlane::SpeedPlannerSettings settings;
-  const int first = data.ConsumeIntegralInRange<int>(0, 2);
-  settings.use_stagewise = first == 1;
-  settings.use_ipopt = first != 2;
+  // The first rung: Ipopt in one execution of eight (under ASan its solve at 81 points costs
+  // ~30 ms CPU, mostly its own setup and MUMPS; it is also the rung behind a failed
+  // stagewise solve), SLSQP in two (on short grids), the stagewise solver in the rest.
+  const int pick = data.ConsumeIntegralInRange<int>(0, 7);
+  const int first = pick == 0 ? 0 : pick <= 5 ? 1 : 2;
   inlane::SpeedPlannerInput in;
   in.limits.v_max_mps = number(data, 1.0, 40.0);
   in.limits.a_min_mps2 = number(data, -8.0, -0.5);
@@ -74,7 +86,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* bytes, std::size_t siz
   in.v_ref_mps = number(data, 0.0, 35.0);
   in.dt_s = data.ConsumeBool() ? 0.1 : number(data, 0.05, 0.5);
   in.horizon_s = data.ConsumeBool() ? 8.0 : number(data, 0.0, 12.0);
-  if (in.num_points() > 241) return 0;  // keep executions in milliseconds
+  if (in.num_points() > kMaxPoints) return 0;
   if (data.ConsumeIntegralInRange<int>(0, 3) == 0) {
     in.task = inlane::SpeedTask::Stop;
     in.stop_s = in.start.s + number(data, -5.0, 150.0);
@@ -83,9 +95,23 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* bytes, std::size_t siz
   in.s_max = fuzz_bounds(data, n, in.start.s, true);
   in.s_min = fuzz_bounds(data, n, in.start.s, false);
 
+  inlane::SpeedPlannerSettings settings;
+  const bool slsqp_first = first == 2 && n <= kMaxSlsqpPoints;
+  settings.use_stagewise = first == 1 || (first == 2 && !slsqp_first);
+  settings.use_ipopt = !slsqp_first;
+  settings.use_slsqp = n <= kMaxSlsqpPoints;
+  settings.ipopt.max_iterations = kMaxIterations;
+  settings.stagewise.max_iterations = kMaxIterations;
+  settings.slsqp.max_evaluations = kMaxSlsqpEvaluations;
+
   inlane::SpeedPlanner planner(line, settings);
   const bool valid = planner.validate_input(in).empty();
   const inlane::PlanResult plan = planner.plan(in);
+  static const bool trace = std::getenv("INLANE_FUZZ_TRACE") != nullptr;
+  if (trace)
+    std::fprintf(stderr, "trace n=%d first=%d valid=%d status=%s rung=%s it=%d total_ms=%.2f solve_ms=%.2f | %s\n", n, first,
+                 valid, inlane::to_string(plan.status), inlane::to_string(plan.rung), plan.iterations, plan.total_ms,
+                 plan.solve_ms, plan.message.c_str());
   if (!valid) {
     INLANE_FUZZ_CHECK(plan.status == inlane::PlanStatus::InvalidInput && plan.trajectory.empty(),
                       "refused input planned: status %s", inlane::to_string(plan.status));
