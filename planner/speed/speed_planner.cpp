@@ -10,6 +10,8 @@ namespace inlane {
 namespace {
 
 constexpr int kMaxPoints = 20001;
+// The shortest grid step validate_input takes (planning grids are 0.01-1 s).
+constexpr double kMinDt = 1e-3;
 
 bool finite(double x) { return std::isfinite(x); }
 
@@ -182,7 +184,9 @@ std::string SpeedPlanner::validate_input(const SpeedPlannerInput& in) const {
     out << "stop_s must be at most " << kMaxLimitMagnitude << " in magnitude, got " << in.stop_s;
   else if (!finite(in.v_ref_mps) || huge(in.v_ref_mps)) out << "v_ref_mps must be finite and at most " << kMaxLimitMagnitude;
   else if (in.start.v < 0.0) out << "start.v must be >= 0, got " << in.start.v;
-  else if (!finite(in.dt_s) || in.dt_s <= 0.0) out << "dt_s must be finite and > 0, got " << in.dt_s;
+  // A grid step of a denormal (1e-310, fuzz_phase_two) squares to 0 and inverts to inf:
+  // NaN in the Jacobian, and MUMPS (Ipopt's linear solver) then reads out of bounds.
+  else if (!finite(in.dt_s) || !(in.dt_s >= kMinDt)) out << "dt_s must be finite and >= " << kMinDt << " s, got " << in.dt_s;
   else if (!finite(in.horizon_s) || in.horizon_s < in.dt_s) out << "horizon_s must be finite and >= dt_s, got " << in.horizon_s;
   else if (n > kMaxPoints) out << "horizon_s / dt_s gives more than " << kMaxPoints << " grid points";
   else if (!finite(in.v_ref_mps) || in.v_ref_mps < 0.0) out << "v_ref_mps must be finite and >= 0, got " << in.v_ref_mps;

@@ -106,16 +106,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* bytes, std::size_t siz
 
   inlane::SpeedPlanner planner(line, settings);
   const bool valid = planner.validate_input(in).empty();
-  const inlane::PlanResult plan = planner.plan(in);
   static const bool trace = std::getenv("INLANE_FUZZ_TRACE") != nullptr;
+  if (trace)
+    std::fprintf(stderr, "trace limits v %g a [%g, %g] jerk [%g, %g] ac %g start (%g, %g, %g) dt %g horizon %g v_ref %g "
+                 "weights jerk %g ref %g task %d stop %g bounds %zu/%zu\n",
+                 in.limits.v_max_mps, in.limits.a_min_mps2, in.limits.a_max_mps2, in.limits.jerk_min_mps3,
+                 in.limits.jerk_max_mps3, in.limits.ac_max_mps2, in.start.s, in.start.v, in.start.a, in.dt_s, in.horizon_s,
+                 in.v_ref_mps, in.weights.jerk, in.weights.ref_speed, static_cast<int>(in.task), in.stop_s, in.s_min.size(),
+                 in.s_max.size());
+  const inlane::PlanResult plan = planner.plan(in);
   if (trace)
     std::fprintf(stderr, "trace n=%d first=%d valid=%d status=%s rung=%s it=%d total_ms=%.2f solve_ms=%.2f | %s\n", n, first,
                  valid, inlane::to_string(plan.status), inlane::to_string(plan.rung), plan.iterations, plan.total_ms,
                  plan.solve_ms, plan.message.c_str());
-  if (trace)
-    std::fprintf(stderr, "trace limits v %g a [%g, %g] jerk [%g, %g] ac %g start (%g, %g, %g) dt %g horizon %g\n",
-                 in.limits.v_max_mps, in.limits.a_min_mps2, in.limits.a_max_mps2, in.limits.jerk_min_mps3,
-                 in.limits.jerk_max_mps3, in.limits.ac_max_mps2, in.start.s, in.start.v, in.start.a, in.dt_s, in.horizon_s);
   if (!valid) {
     INLANE_FUZZ_CHECK(plan.status == inlane::PlanStatus::InvalidInput && plan.trajectory.empty(),
                       "refused input planned: status %s", inlane::to_string(plan.status));

@@ -60,6 +60,30 @@ TEST(SpeedPlanner, ValidateInputNamesTheField) {
   EXPECT_NE(r.message.find("s_min[0]"), std::string::npos);
 }
 
+// fuzz_phase_two: dt = horizon = 1e-310 (a denormal) with every other input at 1e-310
+// made Ipopt's initial multipliers hand MUMPS a NaN matrix, and MUMPS read out of bounds
+// (SEGV). Grid steps under 1 ms are refused; the shortest accepted grid with the same
+// denormal limits, start and weights plans a finite trajectory.
+TEST(SpeedPlanner, DenormalGridStepIsRefusedAndTheShortestAcceptedOnePlans) {
+  SpeedPlanner planner(fixtures::smoothed_uturn());
+  SpeedPlannerInput in = cruise(1e-310, {1e-310, 1e-310, 1e-310});
+  in.dt_s = 1e-310;
+  in.limits.ac_max_mps2 = 1e-310;
+  in.v_ref_mps = 1e-310;
+  in.weights.jerk = in.weights.ref_speed = 1e-310;
+  in.task = SpeedTask::Stop;
+  in.stop_s = 2e-310;
+  EXPECT_NE(planner.validate_input(in).find("dt_s must be finite and >= 0.001"), std::string::npos);
+  EXPECT_EQ(planner.plan(in).status, PlanStatus::InvalidInput);
+  in.dt_s = in.horizon_s = 1e-3;
+  ASSERT_EQ(planner.validate_input(in), "");
+  const PlanResult r = planner.plan(in);
+  ASSERT_TRUE(r.ok()) << r.message;
+  ASSERT_EQ(r.trajectory.size(), 2u);
+  for (const TrajectoryPoint& p : r.trajectory)
+    EXPECT_TRUE(std::isfinite(p.s) && std::isfinite(p.v) && std::isfinite(p.a) && std::isfinite(p.jerk));
+}
+
 TEST(SpeedPlanner, PlanningOnTheLaneEnvelopeKeepsTheLimitOnTheLanes) {
   // The lane (as SUMO draws it) turns at 0.12 1/m from s = 55 m to 70 m, sharper and
   // earlier than the smoothed line: planned on the envelope, |v^2 kappa_lane| <= ac_max
