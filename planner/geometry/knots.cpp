@@ -62,6 +62,11 @@ std::vector<double> arc_lengths(const std::vector<Point2>& p) {
   return s;
 }
 
+// x as an index within [lo, hi] (NaN: lo), clamped while still a double.
+int grid_index(double x, int lo, int hi) {
+  return std::isnan(x) ? lo : static_cast<int>(std::clamp(x, static_cast<double>(lo), static_cast<double>(hi)));
+}
+
 // Knots along p[first..last] (excluding the last point) with local spacing
 // h(s) = clamp(max_turn / kappa_w(s), min_spacing, spacing), kappa_w the largest |kappa|
 // of the polyline within spacing / 2: the density 1/h is integrated on a fine grid and
@@ -77,8 +82,10 @@ void resample_by_curvature(const std::vector<Point2>& p, const std::vector<doubl
   std::vector<double> kappa(cells + 1, 0.0);
   const double reach = 0.5 * spacing;
   for (const CurvatureSpan& c : curvature) {
-    const int lo = std::max(0, static_cast<int>(std::ceil((c.s_begin_m - reach - s[first]) / g)));
-    const int hi = std::min(cells, static_cast<int>(std::floor((c.s_end_m + reach - s[first]) / g)));
+    // Clamped before the cast: a span 1e20 m off this piece overflowed int (UBSan,
+    // fuzz_phase_one's corpus replayed under ASan + UBSan).
+    const int lo = grid_index(std::ceil((c.s_begin_m - reach - s[first]) / g), 0, cells + 1);
+    const int hi = grid_index(std::floor((c.s_end_m + reach - s[first]) / g), -1, cells);
     for (int j = lo; j <= hi; ++j) kappa[j] = std::max(kappa[j], std::abs(c.kappa));
   }
   const auto density = [&](int j) {
