@@ -40,6 +40,8 @@ import xml.etree.ElementTree as ET
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 SUMO_HOME = os.environ.get("SUMO_HOME", "/usr/share/sumo")
+# randomTrips and duarouter need it too (unset, duarouter fails to read the trips).
+os.environ["SUMO_HOME"] = SUMO_HOME
 
 SCENARIOS = {
     # config, net, route files kept from the config (the ego's file and the prefill)
