@@ -26,9 +26,9 @@ constexpr double kFeasibleTolerance = 1e-6;
 // of its own per Ipopt iteration (one costs about a tenth: speed_bench).
 constexpr int kStagewiseIterationsPerIpoptIteration = 4;
 // ... and SLSQP one objective evaluation (with its line search and dense QP, about an
-// Ipopt iteration: speed_bench, 81 points cold, 28 evaluations in 31 ms against Ipopt's
-// 25 iterations in 18 ms). Unbounded, SLSQP on a softened replan took 2.4 s (braunschweig
-// sport) and 1-3 s in fleets.
+// Ipopt iteration: speed_bench BM_(Ipopt|Slsqp)Cold/81, SLSQP 28 evaluations in 30 ms,
+// Ipopt 11 iterations in 12 ms). Unbounded, SLSQP on a softened replan took 2.4 s
+// (braunschweig sport) and 1-3 s in fleets.
 constexpr int kSlsqpEvaluationsPerIpoptIteration = 1;
 
 // The previous plan's constant-jerk motion at time t; beyond its end the last speed is
