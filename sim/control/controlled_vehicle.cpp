@@ -128,7 +128,7 @@ void ControlledVehicle::plan(const SharedPlans* plans) {
     const double relations_cpu_ms = 1000.0 * (thread_cpu_s() - relations_cpu_start_s);
     RunArtifacts* artifacts = artifacts_ ? &*artifacts_ : nullptr;
     ControlInput input{step.world, guide_, envelope_, step.rebuilt, summary_.step_s, artifacts, lanes_.lookup(),
-                       &step.relations, plans};
+                       &step.relations, plans, guide_.curvature_changed()};
     step.command = driver_->control(input);
     // The relations are the first part of a planning step (the baseline does not plan).
     if (step.command.speed_mps) {
@@ -201,14 +201,16 @@ bool ControlledVehicle::update_guide_line(const EgoState& ego) {
   // A failed build keeps the last line or brakes (guide_line_tracker.hpp): the summary says so.
   summary_.guide_line_failures = guide_.failed_builds();
   summary_.guide_line_error = guide_.last_build_error();
-  if (!rebuilt) return false;
+  if (!rebuilt && !guide_.curvature_changed()) return false;
   SpeedEnvelopeOptions envelope_options;
   envelope_options.decel_mps2 = options_.envelope_decel_mps2;
   envelope_ = SpeedEnvelope(guide_.planning_curvature(), guide_.line().length(), options_.limits,
                             guide_.speed_limit_zones(), envelope_options);
+  summary_.guide_line_ms_max = guide_.max_build_ms();
+  if (!rebuilt) return false;  // the same line, planned for a waiting rebuild's bends too
   if (artifacts_) artifacts_->write_guide_line(guide_.line(), guide_.route_offset_m(), guide_.lanes().path.points());
   summary_.guide_line_builds = guide_.builds();
-  summary_.guide_line_ms_max = guide_.max_build_ms();
+  summary_.guide_line_deferred = guide_.deferred_adoptions();
   return true;
 }
 

@@ -28,6 +28,8 @@ struct ControlInput {
   const NeighbourRelations* relations = nullptr;
   // The plans of the other controlled vehicles, as of the last step (null: none shared).
   const SharedPlans* plans = nullptr;
+  // guide.planning_curvature() changed on the same line (a deferred rebuild's bends).
+  bool curvature_changed = false;
 };
 
 struct ControlOutput {

@@ -125,6 +125,10 @@ ControllerSettings controller_settings(const inlane::ControllerOptions& options)
   const double v_top = limits.v_max_mps;
   vehicle.guide.lookahead_m =
       v_top * options.horizon_s + v_top * v_top / (2.0 * vehicle.envelope_decel_mps2) + 20.0;
+  // A rebuild that continues the line waits until the ego can keep a_c,max on it.
+  vehicle.guide.defer_limits = limits;
+  vehicle.guide.defer_horizon_s = options.horizon_s;
+  vehicle.guide.defer_dt_s = options.planning.dt_s;
   vehicle.relations.predictor = planner.predictor;
   vehicle.relations.ego_max_speed_mps = limits.v_max_mps;
   vehicle.relations.horizon_s = options.horizon_s;

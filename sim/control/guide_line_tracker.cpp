@@ -8,6 +8,7 @@
 #include "planner/geometry/knots.hpp"
 #include "planner/geometry/lane_jogs.hpp"
 #include "planner/solvers/fault_injection.hpp"
+#include "sim/control/insertion_check.hpp"
 
 namespace inlane::sim {
 namespace {
@@ -21,6 +22,13 @@ constexpr double kCoverLateral_m = 2.0;
 // The stand-in line when no build ever succeeded: straight along the ego's heading.
 constexpr double kStubBehind_m = 5.0;
 constexpr double kStubLength_m = 50.0;
+// A deferred rebuild's bends count from a braking distance ahead of the ego (at this
+// deceleration, below the envelope's 2 m/s^2 for the jerk-limited ramp-up), plus a
+// reaction distance and a margin; sampled this finely.
+constexpr double kDeferBrake_mps2 = 1.5;
+constexpr double kDeferReaction_s = 1.0;
+constexpr double kDeferMargin_m = 10.0;
+constexpr double kDeferSample_m = 0.5;
 // The lanes' curvature in path arc length, each lane's whole shape simplified alone
 // (planner/geometry/lane_curvature.hpp), so that a lane reads the same in every build whatever
 // part of it the path starts with; the first lane's part behind the path start lies at
@@ -96,35 +104,65 @@ std::vector<Point2> phase_one_polyline(const LaneSequence& lanes, const LaneLook
   return bridge_jogs(rounded_path(lanes, lookup), [&](double s) { return lanes.speed_limit_at(s); }).points;
 }
 
+// The lanes' curvature spans (path arc length) in the line's arc length (span ends
+// projected onto the line).
+std::vector<CurvatureSpan> lane_curvature_on_line(const LaneSequence& lanes_, const GuideLine& line_,
+                                                  const std::vector<CurvatureSpan>& lane_curvature_) {
+  std::vector<CurvatureSpan> out;
+  out.reserve(lane_curvature_.size());
+  // Spans tile the path: each boundary is projected once, hinted by the last one (guide
+  // and path arc lengths drift apart along a curvy road).
+  double offset_m = 0.0;  // line s - path s at the last boundary
+  double last_path_s = -1.0, last_line_s = 0.0;
+  const double path_length = lanes_.path.length();
+  const auto to_line = [&](double path_s) {
+    // Off the path (the first lane's part behind its start, or past its end) arc lengths
+    // go on one to one; projecting the clamped end point would only find the line's end,
+    // and a wrong offset there would misplace every span after it.
+    if (path_s <= 0.0) return path_s;
+    if (path_s >= path_length) return line_.length() + (path_s - path_length);
+    if (path_s == last_path_s) return last_line_s;
+    const Point2 p = lanes_.path.point_at(path_s);
+    last_line_s = line_.project(p.x, p.y, std::max(0.0, path_s + offset_m)).s;
+    last_path_s = path_s;
+    offset_m = last_line_s - path_s;
+    return last_line_s;
+  };
+  for (const CurvatureSpan& span : lane_curvature_) {
+    const double begin = to_line(span.s_begin_m);
+    out.push_back({begin, std::max(begin, to_line(span.s_end_m)), span.kappa});
+  }
+  return out;
+}
+
 }  // namespace
 
 GuideLineTracker::GuideLineTracker(const GuideLineTrackerOptions& options, GuideLineBuilder builder,
                                    LaneLookup lanes)
     : options_(options), builder_(std::move(builder)), lookup_(std::move(lanes)) {}
 
-bool GuideLineTracker::needs_rebuild(const EgoState& ego, const LaneChain& chain) const {
-  if (line_.empty()) return true;
+GuideLineTracker::Due GuideLineTracker::rebuild_due(const EgoState& ego, const LaneChain& chain) const {
+  if (line_.empty()) return Due::Lanes;
   const std::string& lane = chain.lane_ids.front();
   const int index = lanes_.index_of(lane, ego_lane_index_);
-  if (index < 0) return true;  // lane change, reroute, or we drove off the line's lanes
+  if (index < 0) return Due::Lanes;  // lane change, reroute, or we drove off the line's lanes
   // The lanes ahead must still be the line's lanes (overlap compared).
   for (size_t k = 0; k < chain.lane_ids.size() && index + k < lanes_.lanes.size(); ++k)
-    if (chain.lane_ids[k] != lanes_.lanes[index + k].lane_id) return true;
+    if (chain.lane_ids[k] != lanes_.lanes[index + k].lane_id) return Due::Lanes;
   const auto path_s = lanes_.s_at(lane, ego.lane_pos_m, index);
   const double remaining = lanes_.length() - path_s.value_or(0.0);
-  if (remaining >= options_.lookahead_m) return false;
+  if (remaining >= options_.lookahead_m) return Due::No;
   // Short of road ahead: worth rebuilding only if the lanes go on beyond the line.
   double chain_length = 0.0;
   for (const auto& id : chain.lane_ids) chain_length += lookup_(id).length_m;
-  return chain_length - ego.lane_pos_m > remaining + 1.0;
+  return chain_length - ego.lane_pos_m > remaining + 1.0 ? Due::Road : Due::No;
 }
 
-void GuideLineTracker::rebuild(const EgoState& ego, const LaneChain& chain) {
+GuideLineTracker::Build GuideLineTracker::build(const EgoState& ego, const LaneChain& chain) const {
   if (fault::enabled() && fault::active(fault::Kind::GuideFail)) {  // test-only (INLANE_FAULT)
     fault::note(fault::Kind::GuideFail);
     throw std::runtime_error("injected fault: guide-line build failed");
   }
-  const auto start = std::chrono::steady_clock::now();
   const LineStart from = line_start(ego, chain);
   const double start_pos = from.lane_pos_m;
   const double wanted = from.to_ego_m + options_.lookahead_m + options_.extension_m;
@@ -166,27 +204,36 @@ void GuideLineTracker::rebuild(const EgoState& ego, const LaneChain& chain) {
     if (std::hypot(g.x - p0.x, g.y - p0.y) < kContinuationTolerance_m && f.s > 0.0 && f.s < line_.length())
       start_pose = SmootherStartPose{g.x, g.y, g.theta, g.kappa, g.dkappa};
   }
-  GuideLine line;
+  Build next;
   {
     const fault::SolverFaultsSuspended phase_one;  // injected solver faults are Phase II's
-    line = builder_(polyline, start_pose);
+    next.line = builder_(polyline, start_pose);
   }
   if (!line_.empty() && !stub_) {
     // The new line starts on the old one (or near it): continue its route distance.
-    const GuidePoint p = line.evaluate(0.0);
-    route_offset_m_ += line_.project(p.x, p.y, hint_s).s;
+    const GuidePoint p = next.line.evaluate(0.0);
+    next.route_step_m = line_.project(p.x, p.y, hint_s).s;
   }
-  lanes_ = std::move(lanes);
-  line_ = std::move(line);
+  next.lanes = std::move(lanes);
+  next.road_ends = road_ends;
+  next.lane_curvature = lane_curvature_of(next.lanes, lookup_, road_ends);
+  next.planning = std::make_shared<const CurvatureEnvelope>(
+      curvature_of(next.line), next.line.length(),
+      lane_curvature_on_line(next.lanes, next.line, next.lane_curvature), options_.lane_envelope);
+  return next;
+}
+
+void GuideLineTracker::adopt(Build&& next) {
+  if (!line_.empty() && !stub_) route_offset_m_ += next.route_step_m;
+  lanes_ = std::move(next.lanes);
+  line_ = std::move(next.line);
   stub_ = false;
-  road_ends_ = road_ends;
-  lane_curvature_ = lane_curvature_of(lanes_, lookup_, road_ends_);
-  planning_curvature_ = std::make_shared<const CurvatureEnvelope>(curvature_of(line_), line_.length(),
-                                                                  lane_curvature_on_line(), options_.lane_envelope);
+  road_ends_ = next.road_ends;
+  lane_curvature_ = std::move(next.lane_curvature);
+  planning_curvature_ = std::move(next.planning);
+  pending_.reset();
   ego_lane_index_ = 0;
   ++builds_;
-  last_build_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  max_build_ms_ = std::max(max_build_ms_, last_build_ms_);
 }
 
 GuideLineTracker::LineStart GuideLineTracker::line_start(const EgoState& ego, const LaneChain& chain) const {
@@ -233,12 +280,19 @@ bool GuideLineTracker::update(const EgoState& ego) {
     if (best.complete || best.lane_ids.size() > chain.lane_ids.size()) chain = std::move(best);
   }
   bool rebuilt = false;
+  curvature_changed_ = false;
   // The fault asks for a build at its start time, as a reroute would (test-only).
   if (fault::enabled() && fault::active(fault::Kind::GuideFail) && fault::take_event(fault::Kind::GuideFail))
     build_wanted_ = true;
-  if (build_wanted_ || stub_ || needs_rebuild(ego, chain)) {
+  const Due due = build_wanted_ || stub_ ? Due::Lanes : rebuild_due(ego, chain);
+  if (due != Due::Road) pending_.reset();  // other lanes (or none due): a waiting line is moot
+  if (due == Due::Road && options_.defer_limits) {
+    rebuilt = continue_line(ego, chain);
+  } else if (due != Due::No) {
     try {
+      const auto start = std::chrono::steady_clock::now();
       rebuild(ego, chain);
+      note_build_time(start);
       rebuilt = true;
       build_wanted_ = false;
     } catch (const std::exception& e) {
@@ -269,6 +323,65 @@ bool GuideLineTracker::update(const EgoState& ego) {
   return rebuilt;
 }
 
+bool GuideLineTracker::continue_line(const EgoState& ego, const LaneChain& chain) {
+  const bool fresh = !pending_;
+  if (fresh) {
+    try {
+      const auto start = std::chrono::steady_clock::now();
+      pending_ = build(ego, chain);
+      note_build_time(start);
+    } catch (const std::exception& e) {
+      build_failed(ego, e.what());  // the next step retries at once, as any failed build
+      return false;
+    }
+  }
+  const auto path_s = lanes_.s_at(chain.lane_ids.front(), ego.lane_pos_m, ego_lane_index_);
+  const double remaining = lanes_.length() - path_s.value_or(0.0);
+  if (remaining < options_.lookahead_m - options_.max_defer_m || pending_drivable(ego)) {
+    if (!fresh) ++deferred_adoptions_;
+    adopt(std::move(*pending_));
+    build_wanted_ = false;
+    return true;
+  }
+  if (fresh) plan_for_pending(ego);
+  return false;
+}
+
+bool GuideLineTracker::pending_drivable(const EgoState& ego) const {
+  const SpeedLimits& limits = *options_.defer_limits;
+  const FrenetPoint f = pending_->line.project(ego.x, ego.y, std::max(0.0, ego_s_ - pending_->route_step_m));
+  const MotionState state{f.s, std::max(0.0, ego.speed_mps),
+                          std::clamp(ego.accel_mps2, limits.a_min_mps2, limits.a_max_mps2)};
+  return lateral_excess_when_braking(state, limits, curvature_function(pending_->planning), options_.defer_horizon_s,
+                                     options_.defer_dt_s) <= 0.0;
+}
+
+void GuideLineTracker::plan_for_pending(const EgoState& ego) {
+  // The new line's bends from where the ego can still brake for them on: nearer, what
+  // the new line reads otherwise than the old one is passed on the old line (and the
+  // new one taken after it), and a bound there would be one the ego cannot keep.
+  const double v = std::max(0.0, ego.speed_mps);
+  const double from = std::max(0.0, ego_s_ - pending_->route_step_m) + v * v / (2.0 * kDeferBrake_mps2) +
+                      v * kDeferReaction_s + kDeferMargin_m;
+  std::vector<CurvatureSpan> spans = lane_curvature_on_line(lanes_, line_, lane_curvature_);
+  const CurvatureFunction next = curvature_function(pending_->planning);
+  const double length = pending_->line.length();
+  for (double s = from; s < length; s += kDeferSample_m) {
+    const double e = std::min(length, s + kDeferSample_m);
+    const double kappa =
+        std::max({std::abs(next(s).kappa), std::abs(next(0.5 * (s + e)).kappa), std::abs(next(e).kappa)});
+    spans.push_back({s + pending_->route_step_m, e + pending_->route_step_m, kappa});
+  }
+  planning_curvature_ =
+      std::make_shared<const CurvatureEnvelope>(curvature_of(line_), line_.length(), spans, options_.lane_envelope);
+  curvature_changed_ = true;
+}
+
+void GuideLineTracker::note_build_time(std::chrono::steady_clock::time_point start) {
+  last_build_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  max_build_ms_ = std::max(max_build_ms_, last_build_ms_);
+}
+
 void GuideLineTracker::build_failed(const EgoState& ego, const std::string& error) {
   ++failed_builds_;
   last_build_error_ = error;
@@ -287,34 +400,6 @@ void GuideLineTracker::build_failed(const EgoState& ego, const std::string& erro
 double GuideLineTracker::line_s_of_path_s(double path_s) const {
   const Point2 p = lanes_.path.point_at(path_s);
   return line_.project(p.x, p.y, path_s).s;
-}
-
-std::vector<CurvatureSpan> GuideLineTracker::lane_curvature_on_line() const {
-  std::vector<CurvatureSpan> out;
-  out.reserve(lane_curvature_.size());
-  // Spans tile the path: each boundary is projected once, hinted by the last one (guide
-  // and path arc lengths drift apart along a curvy road).
-  double offset_m = 0.0;  // line s - path s at the last boundary
-  double last_path_s = -1.0, last_line_s = 0.0;
-  const double path_length = lanes_.path.length();
-  const auto to_line = [&](double path_s) {
-    // Off the path (the first lane's part behind its start, or past its end) arc lengths
-    // go on one to one; projecting the clamped end point would only find the line's end,
-    // and a wrong offset there would misplace every span after it.
-    if (path_s <= 0.0) return path_s;
-    if (path_s >= path_length) return line_.length() + (path_s - path_length);
-    if (path_s == last_path_s) return last_line_s;
-    const Point2 p = lanes_.path.point_at(path_s);
-    last_line_s = line_.project(p.x, p.y, std::max(0.0, path_s + offset_m)).s;
-    last_path_s = path_s;
-    offset_m = last_line_s - path_s;
-    return last_line_s;
-  };
-  for (const CurvatureSpan& span : lane_curvature_) {
-    const double begin = to_line(span.s_begin_m);
-    out.push_back({begin, std::max(begin, to_line(span.s_end_m)), span.kappa});
-  }
-  return out;
 }
 
 CurvatureFunction GuideLineTracker::planning_curvature() const {

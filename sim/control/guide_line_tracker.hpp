@@ -2,6 +2,7 @@
 // The guide line the ego drives on: Phase I over the lanes ahead, built once per lane
 // sequence and reused until the sequence changes (lane change, reroute) or the ego
 // nears its end. Both controllers use the same tracker, so metrics use the same line.
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -33,6 +34,19 @@ struct GuideLineTrackerOptions {
   // Phase II's curvature: the envelope of the guide line's and the lanes' (see
   // planning_curvature()).
   CurvatureEnvelopeOptions lane_envelope;
+  // A rebuild that only continues the line (the ego nears its end on the same lanes) is
+  // adopted once the ego can keep the lateral limit on the new line by braking from its
+  // state (limits.ac_max_mps2 over horizon_s, as insertion_check.hpp judges it); until
+  // then the ego drives the old line and plans for the new line's bends ahead too. A new
+  // line reads the same lanes a little differently, most near its free start around the
+  // ego (a10kw pre149 at P = 1: kappa 0.0184 against 0.0127 under the ego at 11.4 m/s,
+  // 2.41 m/s^2), so it is taken once the ego is past such a stretch or slow enough for it.
+  // Adopted regardless once the old line has less than lookahead_m - max_defer_m ahead.
+  // No limits: adopted at once.
+  std::optional<SpeedLimits> defer_limits;
+  double defer_horizon_s = 8.0;
+  double defer_dt_s = 0.1;
+  double max_defer_m = 150.0;
 };
 
 // Phase I: a centre-line polyline (dense or sparse) to a smoothed guide line, its first
@@ -51,6 +65,12 @@ class GuideLineTracker {
   // or, before any line was built, a short straight stub ahead of the ego stands in
   // (covers_ego() false); the build is retried every step until it succeeds.
   bool update(const EgoState& ego);
+  // planning_curvature() changed this step on the same line (a deferred rebuild's bends
+  // joined it): a planner built on it must be made anew, its plans stay valid in s.
+  bool curvature_changed() const { return curvature_changed_; }
+  // A continuing rebuild waits for the ego (GuideLineTrackerOptions::defer_limits).
+  bool deferring() const { return pending_.has_value(); }
+  int deferred_adoptions() const { return deferred_adoptions_; }
 
   bool ready() const { return !line_.empty(); }
   // The line can be planned on at the ego this step: built (not the stub), the ego's
@@ -102,14 +122,34 @@ class GuideLineTracker {
     int old_index = 0;                  // lane_ids.front()'s index in lanes_ (search hint)
   };
   LineStart line_start(const EgoState& ego, const LaneChain& chain) const;
-  bool needs_rebuild(const EgoState& ego, const LaneChain& chain) const;
-  void rebuild(const EgoState& ego, const LaneChain& chain);
+  // Why a rebuild is due: none, the ego's lanes are not the line's (lane change, reroute,
+  // off the line), or the line's end is near on the same lanes.
+  enum class Due { No, Lanes, Road };
+  Due rebuild_due(const EgoState& ego, const LaneChain& chain) const;
+  // A built line, not yet the tracker's.
+  struct Build {
+    LaneSequence lanes;
+    GuideLine line;
+    bool road_ends = false;
+    double route_step_m = 0.0;  // old line's s of the new line's start (0 without an old line)
+    std::vector<CurvatureSpan> lane_curvature;
+    std::shared_ptr<const CurvatureEnvelope> planning;
+  };
+  Build build(const EgoState& ego, const LaneChain& chain) const;  // throws when Phase I fails
+  void adopt(Build&& next);
+  void rebuild(const EgoState& ego, const LaneChain& chain) { adopt(build(ego, chain)); }
+  // Deferred rebuilds (GuideLineTrackerOptions::defer_limits): true when the ego keeps
+  // the limit on pending_ by braking from its state; and the old line's planning curvature
+  // raised by pending_'s bends from a braking distance ahead of the ego on.
+  bool pending_drivable(const EgoState& ego) const;
+  void plan_for_pending(const EgoState& ego);
+  // Deferred or continuing rebuild of this step (true when a line was adopted).
+  bool continue_line(const EgoState& ego, const LaneChain& chain);
+  void note_build_time(std::chrono::steady_clock::time_point start);
   // A failed build: counted, kept for retry; the stub when there is no line at all.
   void build_failed(const EgoState& ego, const std::string& error);
   // Polyline arc length -> guide-line arc length, by projection.
   double line_s_of_path_s(double path_s) const;
-  // lane_curvature_ in line() arc length (span ends projected onto the line).
-  std::vector<CurvatureSpan> lane_curvature_on_line() const;
 
   GuideLineTrackerOptions options_;
   GuideLineBuilder builder_;
@@ -132,6 +172,9 @@ class GuideLineTracker {
   bool covers_ego_ = true;
   double last_build_ms_ = 0.0;
   double max_build_ms_ = 0.0;
+  std::optional<Build> pending_;  // a continuing rebuild waiting for the ego
+  bool curvature_changed_ = false;
+  int deferred_adoptions_ = 0;
 };
 
 }  // namespace inlane::sim

@@ -214,7 +214,7 @@ void PlannerController::ensure_planner(const ControlInput& input, const std::opt
   const bool same_stop = stop_s.has_value() == planner_stop_s_.has_value() &&
                          (!stop_s || std::abs(*stop_s - *planner_stop_s_) < 0.5);
   if (input.line_rebuilt || !projector_) projector_.emplace(input.guide.line());
-  if (planner_ && !input.line_rebuilt && same_stop) return;
+  if (planner_ && !input.line_rebuilt && !input.curvature_changed && same_stop) return;
   std::vector<SpeedLimitZone> zones = input.guide.speed_limit_zones();
   // Phase II widens zones by one step's travel at top speed; the slow zone starts that far
   // beyond the stop so the car is not made to crawl the last metres (the Stop task and

@@ -23,6 +23,8 @@ struct RunSummary {
   int collisions = 0;          // SUMO collisions involving the ego
   int sumo_clipped_steps = 0;  // planner steps where SUMO drove a different speed than commanded
   int guide_line_builds = 0;   // Phase I runs (once per lane sequence)
+  // Continuing rebuilds taken later than due, once the ego could keep a_c,max on them.
+  int guide_line_deferred = 0;
   double guide_line_ms_max = 0.0;
   // Builds that failed (the last line kept, or braking: guide_line_tracker.hpp) and the
   // last one's message.

@@ -395,4 +395,119 @@ TEST(GuideLineTracker, ALaneChangeLineReadsACoarseBendAsTheOldLineDid) {
 }
 
 }  // namespace
+
+// A continuing rebuild whose new line reads the road under the ego sharper than the old
+// one (a10kw pre149 at P = 1: kappa 0.0184 against 0.0127 at 11.4 m/s, 2.41 m/s^2) waits
+// while the ego could not keep a_c,max on it, plans for its bends ahead meanwhile, and is
+// taken once the ego is past that stretch; a slow ego takes it at once.
+namespace {
+// Phase I, with a 2 m bump of the polyline around x = bump_x from the second build on
+// (|kappa| up to 0.025 at bump_x and bump_x +- 20 m).
+GuideLineBuilder bumped_after_first(int& builds, double bump_x) {
+  return [&builds, bump_x](const std::vector<Point2>& polyline, const std::optional<SmootherStartPose>& start) {
+    if (++builds == 1) return phase_one_builder()(polyline, start);
+    std::vector<Point2> out;
+    for (size_t i = 0; i + 1 < polyline.size(); ++i) {  // densify, so the bump is drawn
+      const Point2 a = polyline[i], b = polyline[i + 1];
+      const int n = std::max(1, static_cast<int>(std::hypot(b.x - a.x, b.y - a.y) / 2.0));
+      for (int k = 0; k < n; ++k) out.push_back({a.x + (b.x - a.x) * k / n, a.y + (b.y - a.y) * k / n});
+    }
+    out.push_back(polyline.back());
+    for (Point2& p : out)
+      if (p.y < 1.0 && std::abs(p.x - bump_x) < 20.0) p.y += 2.0 * std::pow(std::cos(M_PI * (p.x - bump_x) / 40.0), 2);
+    return phase_one_builder()(out, start);
+  };
+}
+
+GuideLineTrackerOptions deferring() {
+  GuideLineTrackerOptions options = short_lookahead();
+  SpeedLimits limits;
+  limits.ac_max_mps2 = 2.0;
+  options.defer_limits = limits;
+  options.max_defer_m = 100.0;
+  return options;
+}
+
+EgoState moving(EgoState e, double v) {
+  e.speed_mps = v;
+  return e;
+}
+
+double max_kappa(const CurvatureFunction& kappa, double from, double to) {
+  double out = 0.0;
+  for (double s = from; s <= to; s += 0.25) out = std::max(out, std::abs(kappa(s).kappa));
+  return out;
+}
+}  // namespace
+
+TEST(GuideLineTracker, AContinuingRebuildSharperUnderTheEgoWaitsUntilTheEgoIsPastIt) {
+  TwoLaneRoad road;
+  int builds = 0;
+  // The first line (from x = 0) is due for its rebuild at x = 111, 7 m before the bump.
+  GuideLineTracker tracker(deferring(), bumped_after_first(builds, 118.0), road.lookup());
+  ASSERT_TRUE(tracker.update(moving(ego_at("r_0", 10.0, 0.0), 15.0)));
+  double due_x = -1.0, adopted_x = -1.0;
+  for (double x = 12.0; x <= 200.0 && adopted_x < 0.0; x += 1.5) {
+    const double route_s_before = tracker.route_offset_m() + tracker.ego_s();
+    const bool rebuilt = tracker.update(moving(ego_at("r_0", x, 0.0), 15.0));
+    if (builds == 2 && due_x < 0.0) {
+      due_x = x;
+      EXPECT_FALSE(rebuilt) << "the new line is not drivable at 15 m/s under the ego";
+      EXPECT_TRUE(tracker.deferring());
+      EXPECT_TRUE(tracker.curvature_changed());
+      // The old line is kept; its planning curvature now holds the road's bend at
+      // x = 300 (the new line's, beyond the old one's end) and not the bump near the ego.
+      EXPECT_LT(max_kappa(tracker.planning_curvature(), tracker.ego_s(), tracker.ego_s() + 20.0), 0.002);
+    }
+    if (rebuilt) {
+      adopted_x = x;
+      // Taken past the bump, where 15 m/s keeps a_c,max on the new line.
+      EXPECT_GT(x, 118.0 + 20.0);
+      EXPECT_LE(15.0 * 15.0 * max_kappa(tracker.planning_curvature(), tracker.ego_s(), tracker.ego_s() + 50.0), 2.0);
+      EXPECT_NEAR(tracker.route_offset_m() + tracker.ego_s() - route_s_before, 1.5, 0.2);
+    } else if (due_x >= 0.0) {
+      EXPECT_TRUE(tracker.deferring()) << x;
+      EXPECT_EQ(tracker.builds(), 1);
+    }
+  }
+  ASSERT_GE(due_x, 0.0);
+  EXPECT_LT(due_x, 118.0);
+  ASSERT_GE(adopted_x, 0.0);
+  EXPECT_EQ(builds, 2) << "the waiting line is built once";
+  EXPECT_EQ(tracker.builds(), 2);
+  EXPECT_EQ(tracker.deferred_adoptions(), 1);
+  EXPECT_FALSE(tracker.deferring());
+}
+
+TEST(GuideLineTracker, ASlowEgoTakesAContinuingRebuildAtOnce) {
+  TwoLaneRoad road;
+  int builds = 0;
+  GuideLineTracker tracker(deferring(), bumped_after_first(builds, 118.0), road.lookup());
+  tracker.update(moving(ego_at("r_0", 10.0, 0.0), 2.0));
+  for (double x = 12.0; x <= 150.0 && builds < 2; x += 1.5) tracker.update(moving(ego_at("r_0", x, 0.0), 2.0));
+  EXPECT_EQ(builds, 2);
+  EXPECT_EQ(tracker.builds(), 2);
+  EXPECT_FALSE(tracker.deferring());
+  EXPECT_EQ(tracker.deferred_adoptions(), 0);
+}
+
+TEST(GuideLineTracker, AWaitingRebuildIsTakenWhenTheOldLineRunsShort) {
+  TwoLaneRoad road;
+  int builds = 0;
+  GuideLineTrackerOptions options = deferring();
+  options.max_defer_m = 10.0;  // at most 10 m past due
+  // The bump 14 m past the due point (x = 111): the ego at 15 m/s is not past it 10 m on.
+  GuideLineTracker tracker(options, bumped_after_first(builds, 125.0), road.lookup());
+  tracker.update(moving(ego_at("r_0", 10.0, 0.0), 15.0));
+  double due_x = -1.0;
+  for (double x = 12.0; x <= 200.0; x += 1.0) {
+    const bool rebuilt = tracker.update(moving(ego_at("r_0", x, 0.0), 15.0));
+    if (builds == 2 && due_x < 0.0) due_x = x;
+    if (rebuilt) {
+      EXPECT_NEAR(x - due_x, 10.0, 1.5);
+      break;
+    }
+  }
+  EXPECT_EQ(tracker.builds(), 2);
+}
 }  // namespace inlane::sim
