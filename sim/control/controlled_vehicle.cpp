@@ -54,7 +54,8 @@ ControlledVehicle::ControlledVehicle(ControlledVehicleOptions options, std::uniq
       reader_(options_.id, options_.reader, lanes),
       guide_(options_.guide, phase_one_builder(options_.phase_one), lanes.lookup()),
       assessor_(options_.relations, lanes.link_priority_function()),
-      metrics_(options_.limits.ac_max_mps2, step_s) {
+      metrics_(options_.limits.ac_max_mps2, step_s),
+      lane_change_guard_(options_.lane_change, lanes.lookup()) {
   summary_.ego_id = options_.id;
   summary_.step_s = step_s;
   if (!options_.out_dir.empty()) {
@@ -91,6 +92,7 @@ void ControlledVehicle::release() {
   guide_ = GuideLineTracker(options_.guide, phase_one_builder(options_.phase_one), lanes_.lookup());
   assessor_ = NeighbourRelationAssessor(options_.relations, lanes_.link_priority_function());
   envelope_ = SpeedEnvelope();
+  lane_change_guard_ = LaneChangeGuard(options_.lane_change, lanes_.lookup());
   metrics_.freeze();
 }
 
@@ -156,6 +158,7 @@ void ControlledVehicle::act(double t) {
     summary_.predictions += command.predicted_neighbours;
     summary_.shared_plan_predictions += command.shared_plans_used;
     if (command.speed_mps) libsumo::Vehicle::setSpeed(options_.id, *command.speed_mps);
+    guard_lane_changes(world.ego, command.speed_mps);
     last_command_ = command.speed_mps;
     plan_end_s_ = command.plan_end_s;
     if (command.speed_mps && !command.trajectory.empty() && guide_.ready())
@@ -164,6 +167,22 @@ void ControlledVehicle::act(double t) {
   } catch (const std::exception& e) {
     end(false, e.what());
   }
+}
+
+void ControlledVehicle::guard_lane_changes(const EgoState& ego, const std::optional<double>& command) {
+  bool hold = false;
+  if (command) {
+    // SUMO changes lanes after moving, at about the commanded speed.
+    EgoState next = ego;
+    next.speed_mps = std::max(ego.speed_mps, *command);
+    hold = lane_change_guard_.assess(next).any();
+  }
+  if (hold) summary_.lane_changes_held_s += summary_.step_s;
+  if (hold == lane_changes_held_) return;
+  if (!lane_change_mode_) lane_change_mode_ = libsumo::Vehicle::getLaneChangeMode(options_.id);
+  libsumo::Vehicle::setLaneChangeMode(options_.id,
+                                      hold ? LaneChangeGuard::held_mode(*lane_change_mode_) : *lane_change_mode_);
+  lane_changes_held_ = hold;
 }
 
 bool ControlledVehicle::present(double t) {

@@ -11,6 +11,7 @@
 #include "planner/speed/speed_envelope.hpp"
 #include "sim/control/controller.hpp"
 #include "sim/control/guide_line_tracker.hpp"
+#include "sim/control/lane_change_guard.hpp"
 #include "sim/control/phase_one_builder.hpp"
 #include "sim/control/shared_plans.hpp"
 #include "sim/io/metrics.hpp"
@@ -31,6 +32,7 @@ struct ControlledVehicleOptions {
   PhaseOneOptions phase_one;
   NeighbourRelationOptions relations;
   SpeedLimits limits;  // the envelope's, and a_c,max of the metrics
+  LaneChangeGuardOptions lane_change;  // holds SUMO's non-strategic changes into too tight a lane
   double envelope_decel_mps2 = 2.0;
   double depart_timeout_s = 300.0;  // SUMO seconds after start_time_s
   std::string out_dir;              // empty: no files
@@ -99,6 +101,9 @@ class ControlledVehicle {
   void record(double t_s, const WorldSnapshot& world, const NeighbourRelations& relations,
               const ControlOutput& command, const std::optional<double>& previous_command);
   void write_summary_marker();
+  // While the planner drives: SUMO's non-strategic lane changes off while a neighbour
+  // lane's bend ahead is beyond the car's braking (lane_change_guard.hpp), on otherwise.
+  void guard_lane_changes(const EgoState& ego, const std::optional<double>& command);
   // The settled maxima and time inserted over the limit (RunSummary).
   void note_settling(const StepRow& row, const MotionState& state);
   // What plan() hands to act().
@@ -122,6 +127,9 @@ class ControlledVehicle {
   NeighbourRelationAssessor assessor_;
   SpeedEnvelope envelope_;
   MetricsAccumulator metrics_;
+  LaneChangeGuard lane_change_guard_;
+  std::optional<int> lane_change_mode_;  // the vehicle's own laneChangeMode (read once)
+  bool lane_changes_held_ = false;
   StallLog stall_log_;
   double neighbours_total_ = 0.0;
   double dropped_total_ = 0.0;

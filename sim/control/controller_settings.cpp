@@ -129,6 +129,9 @@ ControllerSettings controller_settings(const inlane::ControllerOptions& options)
   vehicle.guide.defer_limits = limits;
   vehicle.guide.defer_horizon_s = options.horizon_s;
   vehicle.guide.defer_dt_s = options.planning.dt_s;
+  vehicle.lane_change.limits = limits;
+  vehicle.lane_change.horizon_s = options.horizon_s;
+  vehicle.lane_change.dt_s = options.planning.dt_s;
   vehicle.relations.predictor = planner.predictor;
   vehicle.relations.ego_max_speed_mps = limits.v_max_mps;
   vehicle.relations.horizon_s = options.horizon_s;

@@ -25,6 +25,8 @@ struct RunSummary {
   int guide_line_builds = 0;   // Phase I runs (once per lane sequence)
   // Continuing rebuilds taken later than due, once the ego could keep a_c,max on them.
   int guide_line_deferred = 0;
+  // Time SUMO's non-strategic lane changes were held (a neighbour lane too tight ahead).
+  double lane_changes_held_s = 0.0;
   double guide_line_ms_max = 0.0;
   // Builds that failed (the last line kept, or braking: guide_line_tracker.hpp) and the
   // last one's message.

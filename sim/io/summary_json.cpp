@@ -68,6 +68,7 @@ nlohmann::json to_json(const RunSummary& s) {
   j["sumo_clipped_steps"] = s.sumo_clipped_steps;
   j["guide_line_builds"] = s.guide_line_builds;
   j["guide_line_deferred"] = s.guide_line_deferred;
+  j["lane_changes_held_s"] = finite(s.lane_changes_held_s);
   j["guide_line_ms_max"] = finite(s.guide_line_ms_max);
   j["guide_line_failures"] = s.guide_line_failures;
   if (s.guide_line_failures > 0) j["guide_line_error"] = s.guide_line_error;
