@@ -106,29 +106,29 @@ std::vector<Point2> phase_one_polyline(const LaneSequence& lanes, const LaneLook
 
 // The lanes' curvature spans (path arc length) in the line's arc length (span ends
 // projected onto the line).
-std::vector<CurvatureSpan> lane_curvature_on_line(const LaneSequence& lanes_, const GuideLine& line_,
-                                                  const std::vector<CurvatureSpan>& lane_curvature_) {
+std::vector<CurvatureSpan> lane_curvature_on_line(const LaneSequence& lanes, const GuideLine& line,
+                                                  const std::vector<CurvatureSpan>& spans) {
   std::vector<CurvatureSpan> out;
-  out.reserve(lane_curvature_.size());
+  out.reserve(spans.size());
   // Spans tile the path: each boundary is projected once, hinted by the last one (guide
   // and path arc lengths drift apart along a curvy road).
   double offset_m = 0.0;  // line s - path s at the last boundary
   double last_path_s = -1.0, last_line_s = 0.0;
-  const double path_length = lanes_.path.length();
+  const double path_length = lanes.path.length();
   const auto to_line = [&](double path_s) {
     // Off the path (the first lane's part behind its start, or past its end) arc lengths
     // go on one to one; projecting the clamped end point would only find the line's end,
     // and a wrong offset there would misplace every span after it.
     if (path_s <= 0.0) return path_s;
-    if (path_s >= path_length) return line_.length() + (path_s - path_length);
+    if (path_s >= path_length) return line.length() + (path_s - path_length);
     if (path_s == last_path_s) return last_line_s;
-    const Point2 p = lanes_.path.point_at(path_s);
-    last_line_s = line_.project(p.x, p.y, std::max(0.0, path_s + offset_m)).s;
+    const Point2 p = lanes.path.point_at(path_s);
+    last_line_s = line.project(p.x, p.y, std::max(0.0, path_s + offset_m)).s;
     last_path_s = path_s;
     offset_m = last_line_s - path_s;
     return last_line_s;
   };
-  for (const CurvatureSpan& span : lane_curvature_) {
+  for (const CurvatureSpan& span : spans) {
     const double begin = to_line(span.s_begin_m);
     out.push_back({begin, std::max(begin, to_line(span.s_end_m)), span.kappa});
   }
