@@ -114,8 +114,7 @@ class SpeedPlanner::Solve {
   PlanResult run() {
     prepare();
     if (!start_admits_plan_) {
-      notes_ << "start v = " << in_.start.v << " m/s, a = " << in_.start.a
-             << " m/s^2 cannot release its braking within the jerk limit before v < 0: no plan within the limits; ";
+      notes_ << no_plan_reason_;
     } else {
       if (settings_.use_stagewise) run_stagewise();
       if (!solved_ && !soft_deadline_braking_) {
@@ -155,6 +154,9 @@ class SpeedPlanner::Solve {
     // braking in time (e.g. SUMO braked harder than planned, just before standstill) no
     // solver can succeed, and proving infeasibility costs them hundreds of milliseconds.
     start_admits_plan_ = can_release_brake_in_time(in_.start, in_.limits, in_.dt_s);
+    if (!start_admits_plan_)
+      no_plan_reason_ = "start v = " + std::to_string(in_.start.v) + " m/s, a = " + std::to_string(in_.start.a) +
+                        " m/s^2 cannot release its braking within the jerk limit before v < 0: no plan within the limits; ";
     // Braking is the slowest motion: if even it breaks a constraint, the start is
     // infeasible and the problem is solved softened (least violation).
     SpeedProblemDefinition check = def_;
@@ -163,7 +165,28 @@ class SpeedPlanner::Solve {
     def_.soft = max_violation(*hard_, states_of(brake_)) > 1e-7;
     start_infeasible_ = def_.soft;
     real_limits_.emplace(real_limits_problem(def_));  // the attempts below change only def_.soft
+    // v <= v_max is hard too: a car SUMO inserted faster than v_max that even braking
+    // keeps above it at a later grid point (a10kw's motorway, 30-34 m/s) has no plan
+    // either; the solvers spent 40-330 ms CPU proving it (the 250 s penetration study).
+    if (start_admits_plan_) {
+      const int over = first_point_braking_exceeds_v_max();
+      if (over > 0) {
+        start_admits_plan_ = false;
+        no_plan_reason_ = "start v = " + std::to_string(in_.start.v) + " m/s: braking still exceeds v_max = " +
+                          std::to_string(in_.limits.v_max_mps) + " m/s at point " + std::to_string(over) +
+                          ": no plan within the limits; ";
+      }
+    }
     budgeted_ = warm_ != nullptr && (timed() || settings_.replan_budget_iterations > 0);
+  }
+
+  // The first grid point after the start where the braking profile (the slowest motion)
+  // is above the problem's bound on v, 0 when there is none.
+  int first_point_braking_exceeds_v_max() const {
+    const double bound = std::max(0.0, in_.limits.v_max_mps - def_.v_margin_mps);
+    for (int i = 1; i < static_cast<int>(brake_.size()); ++i)
+      if (brake_[i].v > bound + 1e-9) return i;
+    return 0;
   }
 
   std::vector<TrajectoryPoint> cold_guess() const {
@@ -396,6 +419,7 @@ class SpeedPlanner::Solve {
   std::optional<SpeedProblem> hard_, soft_;  // current_problem()
   bool start_on_previous_plan_ = false;
   bool start_admits_plan_ = true;
+  std::string no_plan_reason_;  // why no plan within the limits exists, when !start_admits_plan_
   bool budgeted_ = false;
   bool solved_ = false;
   // A softened replan out of time whose candidates break the limits more than braking.

@@ -20,6 +20,8 @@ constexpr double kDt = 0.1;
 constexpr double kClosedLoopHorizon = 8.0;
 constexpr double kTol = 1e-5;
 
+GuideLine straight_line_for_speed_tests() { return GuideLine({{0, 0, 0, 0, 0}, {2000.0, 0, 0, 0, 0}}, {2000.0}); }
+
 SpeedPlannerInput cruise(double horizon_s, MotionState start = {0.0, 15.0, 0.0}) {
   SpeedPlannerInput in;
   in.start = start;
@@ -226,6 +228,27 @@ TEST(SpeedPlanner, StartThatCannotReleaseItsBrakeGoesStraightToBraking) {
     EXPECT_EQ(next.rung, Rung::Ipopt) << next.message;
     EXPECT_EQ(next.status, PlanStatus::Optimal) << next.message;
   }
+}
+
+// v <= v_max is never softened either: SUMO inserts a10kw's motorway cars at up to 34
+// m/s (v_max 30), and every solver failed on them before the braking fallback, at
+// 40-330 ms CPU per step (the 250 s penetration study's slowest vehicles).
+TEST(SpeedPlanner, AStartAboveVMaxThatBrakingCannotShedGoesStraightToBraking) {
+  SpeedPlanner planner(straight_line_for_speed_tests());
+  auto in = cruise(kClosedLoopHorizon, {10.0, 31.0, 0.0});
+  in.v_ref_mps = 30.0;
+  const PlanResult r = planner.plan(in);
+  EXPECT_EQ(r.rung, Rung::Braking) << r.message;
+  EXPECT_EQ(r.status, PlanStatus::Fallback) << r.message;
+  EXPECT_EQ(r.solve_ms, 0.0) << r.message;  // no solver ran
+  EXPECT_NE(r.message.find("exceeds v_max"), std::string::npos) << r.message;
+  // Just above, where braking is under v_max from the next point on, it is planned (and
+  // flagged for the start's own excess).
+  in.start = {10.0, 30.01, 0.0};
+  const PlanResult next = planner.plan(in);
+  EXPECT_NE(next.rung, Rung::Braking) << next.message;
+  EXPECT_EQ(next.status, PlanStatus::LeastViolation) << next.message;
+  for (size_t i = 1; i < next.trajectory.size(); ++i) EXPECT_LE(next.trajectory[i].v, 30.0) << i;
 }
 
 // The plan executed for one step, as the car would (constant jerk).
