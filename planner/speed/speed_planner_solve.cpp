@@ -126,6 +126,7 @@ class SpeedPlanner::Solve {
       if (!settings_.use_slsqp) notes_ << "slsqp disabled; ";
       else if (start_infeasible_ && !settings_.slsqp_on_softened)
         notes_ << "slsqp not tried on the softened problem of an infeasible start; ";
+      else if (result_.past_budget) notes_ << "slsqp not tried past the budget; ";
       else run_slsqp();
     }
     if (!solved_) fall_back_to_braking();
@@ -322,6 +323,10 @@ class SpeedPlanner::Solve {
     }
     notes_ << describe(late) << " (hard); ";
     def_.soft = true;  // as after any failed hard attempt: try the least-violation form
+    // ... within the replan's budget again, and without SLSQP (run()): unbounded, the
+    // softened Ipopt and SLSQP after a failed late solve took 2.4-4.5 s CPU a step (a10kw,
+    // town37 at t = 119.9 s).
+    budgeted_ = true;
     return Attempt::Retry;
   }
 

@@ -162,6 +162,31 @@ TEST(SpeedReplanBudget, SolvesOnPastTheBudgetWhenNoCandidateKeepsTheLimits) {
   for (const auto& p : r.trajectory) EXPECT_LE(p.s, kStandingCar_m + kTol) << p.t;
 }
 
+// The late solve past the budget fails too (here: one iteration): the least-violation
+// form then keeps the replan's budget, and SLSQP is not tried. Unbounded, the two took
+// 2.4-4.5 s CPU a step on a10kw (town37 at t = 119.9 s, stagewise first).
+TEST(SpeedReplanBudget, AFailedLateSolveLeavesTheRestWithinTheBudgetAndSkipsSlsqp) {
+  auto in = sport_cruise({0.0, 15.0, 0.0});
+  SpeedPlanner planner(fixtures::smoothed_uturn());
+  const PlanResult first = planner.plan(in);
+  ASSERT_EQ(first.status, PlanStatus::Optimal) << first.message;
+  planner.settings().replan_budget_ms = 1000.0;
+  planner.settings().ipopt.max_iterations = 0;       // the budgeted solves
+  planner.settings().ipopt_warm.max_iterations = 1;  // the late one
+  in.start = after_one_step(first);
+  in.start.v += 0.3;  // off the previous plan
+  in.s_max.assign(in.num_points(), 45.0);  // a standing car: the previous plan is cut
+  const PlanResult r = planner.replan(in, kDt);
+  EXPECT_TRUE(r.past_budget) << r.message;
+  EXPECT_NE(r.message.find("after 1 iterations (hard)"), std::string::npos) << r.message;
+  EXPECT_EQ(r.message.find("slsqp: "), std::string::npos) << r.message;
+  // The softened form stopped at the budget and chose among the candidates.
+  EXPECT_NE(r.message.find("(hard); ipopt: Maximum_Iterations_Exceeded after 0 iterations (budget"), std::string::npos)
+      << r.message;
+  EXPECT_NE(r.rung, Rung::Slsqp) << r.message;
+  ASSERT_EQ(static_cast<int>(r.trajectory.size()), in.num_points());
+}
+
 // A softened replan (a car already 1 m behind the ego's front: no plan keeps s_max) out
 // of time: braking breaks the limit least here (the choice among the candidates is
 // tested in speed_deadline_test); never SLSQP, which cannot keep a deadline.
