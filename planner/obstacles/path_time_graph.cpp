@@ -137,6 +137,9 @@ std::string validate_input(const EgoGeometry& ego, double ego_s_front0, double e
     if (v.poses.empty()) return name_of(predictions, j) + ".poses: expected at least one pose";
     if (std::isnan(v.block_from_s) || std::isnan(v.block_to_s) || v.block_from_s > v.block_to_s)
       return name_of(predictions, j) + ".block_from_s, block_to_s: expected block_from_s <= block_to_s";
+    if (!(v.lateral_margin_m >= 0.0) ||
+        !(0.5 * ego.width_m + options.lateral_margin_m + v.lateral_margin_m < options.max_lateral_m))
+      return name_of(predictions, j) + ".lateral_margin_m: expected >= 0 and a corridor narrower than options.max_lateral_m";
     for (std::size_t k = 0; k < v.poses.size(); ++k) {
       const PredictedPose& p = v.poses[k];
       // Messages are built only on failure: this loop runs over every pose of every call.
@@ -188,10 +191,10 @@ PathTimeGraph build_path_time_graph(const LineProjector& projector, const EgoGeo
   extra.reserve(graph.blocked.capacity());
   std::vector<BlockedRange> ranges(m);
   FootprintProjectionOptions footprint_options;
-  footprint_options.corridor_half_width_m = 0.5 * ego.width_m + options.lateral_margin_m;
   footprint_options.max_lateral_m = options.max_lateral_m;
   for (std::size_t j = 0; j < m; ++j) {
     const PredictedVehicle& vehicle = predictions[j];
+    footprint_options.corridor_half_width_m = 0.5 * ego.width_m + options.lateral_margin_m + vehicle.lateral_margin_m;
     ObstacleDecisionRecord& record = graph.decisions[j];
     record.id = vehicle.id;
     ranges[j].begin = graph.blocked.size();

@@ -48,6 +48,11 @@ struct PredictedVehicle {
   // (at a tight junction corner a car waiting at its stop line can), so that the two do
   // not wait for each other.
   bool waits_at_link = false;
+  // Widens the ego's corridor on each side for this vehicle only (m, >= 0): the caller
+  // knows that where the two may meet, the ego's body can be this far off the guide line
+  // (SUMO drives the ego on its lanes' centre lines, which the smoothed line leaves by
+  // decimetres, and checks collisions there).
+  double lateral_margin_m = 0.0;
 };
 
 }  // namespace inlane

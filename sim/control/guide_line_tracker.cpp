@@ -7,6 +7,7 @@
 
 #include "planner/geometry/knots.hpp"
 #include "planner/geometry/lane_jogs.hpp"
+#include "planner/geometry/line_projector.hpp"
 #include "planner/solvers/fault_injection.hpp"
 #include "sim/control/insertion_check.hpp"
 
@@ -230,6 +231,7 @@ void GuideLineTracker::adopt(Build&& next) {
   stub_ = false;
   road_ends_ = next.road_ends;
   lane_curvature_ = std::move(next.lane_curvature);
+  sample_lane_offsets();
   planning_curvature_ = std::move(next.planning);
   pending_.reset();
   ego_lane_index_ = 0;
@@ -395,6 +397,34 @@ void GuideLineTracker::build_failed(const EgoState& ego, const std::string& erro
   stub_ = true;
   planning_curvature_.reset();
   lane_curvature_.clear();
+  lane_offsets_.clear();
+}
+
+void GuideLineTracker::sample_lane_offsets() {
+  lane_offsets_.clear();
+  const double length = lanes_.path.length();
+  if (length <= 0.0) return;
+  // A metre apart, as the path-time graph samples the line: a lane joint's kink shows.
+  constexpr double kStep_m = 1.0;
+  const LineProjector projector(line_);
+  int hint = -1;
+  lane_offsets_.reserve(static_cast<std::size_t>(length / kStep_m) + 2);
+  for (double path_s = 0.0;; path_s = std::min(path_s + kStep_m, length)) {
+    const Point2 p = lanes_.path.point_at(path_s);
+    const LineFoot foot = projector.project(p.x, p.y, hint);
+    if (foot.s >= 0.0 && foot.s <= line_.length() &&
+        (lane_offsets_.empty() || foot.s >= lane_offsets_.back().s))
+      lane_offsets_.push_back({foot.s, std::abs(foot.d)});
+    if (path_s >= length) break;
+  }
+}
+
+double GuideLineTracker::lane_offset_max_m(double s_from, double s_to) const {
+  const auto first = std::lower_bound(lane_offsets_.begin(), lane_offsets_.end(), s_from,
+                                      [](const LaneOffset& o, double s) { return o.s < s; });
+  double out = 0.0;
+  for (auto it = first; it != lane_offsets_.end() && it->s <= s_to; ++it) out = std::max(out, it->abs_d);
+  return out;
 }
 
 double GuideLineTracker::line_s_of_path_s(double path_s) const {

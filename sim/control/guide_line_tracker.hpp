@@ -101,6 +101,10 @@ class GuideLineTracker {
   // the lanes within a window (planner/geometry/curvature_envelope.hpp), so that the lateral limit
   // holds on the lanes as SUMO draws them too. Valid until the next rebuild's line.
   CurvatureFunction planning_curvature() const;
+  // Largest distance of the lanes' centre line (where SUMO drives the ego and checks its
+  // collisions) from line() between line arc lengths s_from and s_to; 0 where the lanes
+  // have no sample (a stub line, beyond the lanes' end).
+  double lane_offset_max_m(double s_from, double s_to) const;
 
   int builds() const { return builds_; }
   double last_build_ms() const { return last_build_ms_; }
@@ -150,6 +154,8 @@ class GuideLineTracker {
   void build_failed(const EgoState& ego, const std::string& error);
   // Polyline arc length -> guide-line arc length, by projection.
   double line_s_of_path_s(double path_s) const;
+  // |d| of lanes_.path from line_ every lane_offset_step_m, by line s (after a rebuild).
+  void sample_lane_offsets();
 
   GuideLineTrackerOptions options_;
   GuideLineBuilder builder_;
@@ -161,6 +167,11 @@ class GuideLineTracker {
   double ego_d_ = 0.0;
   double ego_path_s_ = 0.0;  // front bumper arc length on lanes_.path
   std::vector<CurvatureSpan> lane_curvature_;
+  struct LaneOffset {
+    double s;      // on line_
+    double abs_d;  // of the lanes' centre line from line_
+  };
+  std::vector<LaneOffset> lane_offsets_;  // increasing s
   std::shared_ptr<const CurvatureEnvelope> planning_curvature_;
   double route_offset_m_ = 0.0;
   bool road_ends_ = false;

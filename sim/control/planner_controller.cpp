@@ -34,6 +34,9 @@ TrajectoryPoint plan_at(const std::vector<TrajectoryPoint>& trajectory, double t
   return trajectory.back();
 }
 
+// The most a crossing car's corridor is widened by the lanes' offset from the guide line.
+constexpr double kMaxLaneOffsetMarginM = 1.0;
+
 bool is_internal_lane(const std::string& lane_id) { return !lane_id.empty() && lane_id[0] == ':'; }
 
 std::string relation_of(const std::string& id, const ControlInput& input) {
@@ -110,6 +113,15 @@ std::vector<PredictedVehicle> PlannerController::predict_neighbours(const Contro
     if (by_lanes) {
       p.block_from_s = a->block_from_s;
       p.block_to_s = a->block_to_s;
+      // SUMO checks a junction's collisions on the lanes, where it drives the ego: a car
+      // waiting at a wait point that reaches a few centimetres into the ego's lane there
+      // (osm-town's cluster junction: the left turn's wait point, 0.15 m into the straight
+      // lane it yields to) is in the ego's way though clear of the guide line's corridor.
+      // (Capped: where the line bridges a lateral jog of the lanes, metres off them, a
+      // corridor that wide would take in the next lane's traffic.)
+      if (a->lanes.relation == LaneRelation::Crossing)
+        p.lateral_margin_m =
+            std::min(input.guide.lane_offset_max_m(a->block_from_s, a->block_to_s), kMaxLaneOffsetMarginM);
     }
     if (!options_.respect_right_of_way || a == nullptr) continue;
     p.right_of_way = a->right_of_way;

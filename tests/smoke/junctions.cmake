@@ -18,3 +18,15 @@ add_test(NAME smoke_merge_priority_wait
          COMMAND ${CMAKE_COMMAND} -E env SUMO_HOME=/usr/share/sumo
                  sh -c "$<TARGET_FILE:inlane> sim --config ${PROJECT_SOURCE_DIR}/routes/a10kw.sumocfg --ego town26,town27 --end 100 --out ${CMAKE_BINARY_DIR}/smoke/merge-wait -- --seed 42 --no-warnings true --collision-output ${CMAKE_BINARY_DIR}/smoke/merge-wait-collisions.xml >/dev/null && /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/check_vehicle.py ${CMAKE_BINARY_DIR}/smoke/merge-wait ${CMAKE_BINARY_DIR}/smoke/merge-wait-collisions.xml town26,town27")
 set_tests_properties(smoke_merge_priority_wait PROPERTIES LABELS "smoke;fleet" TIMEOUT 300 PASS_REGULAR_EXPRESSION "vehicles ok")
+# A left-turner standing at its internal wait point with its front corner 0.15 m into the
+# straight lane it yields to (osm-town's cluster_1704693650_..., link 18 across link 7:
+# 4 of the soak's 5 collision pairs with planner-driven vehicles; SUMO's own drivers run
+# into it too). The guide line runs 0.2 m off that lane's centre line there, so the car
+# was outside the line's corridor ("never in corridor") while SUMO, checking on the
+# lanes, found the planner-driven ego in it. The corridor for a crossing car is widened by
+# the lanes' offset from the guide line (planner_controller.cpp): the ego waits, the
+# left-turner turns, the ego arrives. Before: 4 collision records ego/lt from t = 24.0 s.
+add_test(NAME smoke_junction_waitpoint
+         COMMAND ${CMAKE_COMMAND} -E env SUMO_HOME=/usr/share/sumo
+                 sh -c "$<TARGET_FILE:inlane> sim --config ${PROJECT_SOURCE_DIR}/tests/reliability/junction_waitpoint/waitpoint.sumocfg --out ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint -- --seed 42 --no-warnings true --collision-output ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint-collisions.xml >/dev/null && /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/check_vehicle.py ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint-collisions.xml ego --arrived")
+set_tests_properties(smoke_junction_waitpoint PROPERTIES LABELS "smoke;fleet" TIMEOUT 300 PASS_REGULAR_EXPRESSION "vehicles ok")

@@ -727,6 +727,26 @@ TEST(PathTimeGraph, RandomTrafficKeepsEveryBoundConsistentWithItsDecisions) {
   EXPECT_GT(compared - oracle_blocked, 100);  // ...and footprints near the line that do not
 }
 
+TEST(PathTimeGraph, AVehiclesOwnLateralMarginWidensTheCorridorForItAlone) {
+  // osm-town's wait point: a car standing oncoming, its near edge 0.95 m off the guide
+  // line (the ego's corridor reaches 0.9 m), where SUMO drives the ego 0.2 m off the
+  // line towards it. Outside the line's corridor; with its own 0.2 m margin it holds the
+  // ego, and a second car beside it, without one, still never blocks.
+  const GuideLine line = straight_line(200.0);
+  auto waiting = along_line(line, "waiting", [](double t) { return constant(60.0, t); },
+                            [](double t) { return constant(-1.85, t); }, true);
+  auto other = along_line(line, "other", [](double t) { return constant(80.0, t); },
+                          [](double t) { return constant(-1.85, t); }, true);
+  const PathTimeGraph plain = build_path_time_graph(line, {}, 5.0, 10.0, {waiting, other}, grid81());
+  EXPECT_EQ(plain.decisions[0].reason, DecisionReason::NeverInCorridor);
+  waiting.lateral_margin_m = 0.2;
+  const PathTimeGraph g = build_path_time_graph(line, {}, 5.0, 10.0, {waiting, other}, grid81());
+  EXPECT_EQ(g.decisions[0].decision, ObstacleDecision::Yield);
+  EXPECT_EQ(g.decisions[1].reason, DecisionReason::NeverInCorridor);
+  EXPECT_LE(g.s_max[0], 60.0 - 2.5 - kBuffer + 1e-9);
+  expect_consistent(g);
+}
+
 TEST(PathTimeGraph, RejectsBadInputNamingTheField) {
   const GuideLine line = straight_line(100.0);
   auto message = [&](const EgoGeometry& ego, double v0, const std::vector<PredictedVehicle>& p, const TimeGrid& grid,
@@ -752,6 +772,11 @@ TEST(PathTimeGraph, RejectsBadInputNamingTheField) {
   EXPECT_NE(message({}, 10.0, {thin}, grid81(), {}).find("predictions[0] ('thin').width"), std::string::npos);
   PredictedVehicle empty{"empty", 5.0, 1.8, {}, RightOfWay::Unknown, std::nullopt};
   EXPECT_NE(message({}, 10.0, {empty}, grid81(), {}).find("poses"), std::string::npos);
+  PredictedVehicle wide = ok;
+  wide.lateral_margin_m = -0.1;
+  EXPECT_NE(message({}, 10.0, {wide}, grid81(), {}).find("predictions[0] ('ok').lateral_margin_m"), std::string::npos);
+  wide.lateral_margin_m = 5.2;  // with the ego's 0.9 m, past max_lateral_m (6 m)
+  EXPECT_NE(message({}, 10.0, {wide}, grid81(), {}).find("lateral_margin_m"), std::string::npos);
   EXPECT_THROW(build_path_time_graph(GuideLine{}, {}, 0.0, 10.0, {}, grid81()), std::invalid_argument);
   EXPECT_EQ(validate_input({}, 0.0, 10.0, {ok}, grid81(), {}), "");
 }
