@@ -43,4 +43,18 @@ void hold_before_junction(SpeedPlannerInput& input, const JunctionSpan& span, co
   }
 }
 
+void rest_at_waiting_line(SpeedPlannerInput& input, const JunctionSpan& span, const KeepClearOptions& options,
+                          double min_horizon_s) {
+  const double line = std::max(span.entry_s - options.stop_margin_m, input.start.s);
+  const double distance = line - input.start.s;
+  if (distance > 0.5 * input.start.v * input.horizon_s + 15.0) return;
+  input.task = SpeedTask::Stop;
+  input.stop_s = line;
+  const double time_to_stop = 2.0 * distance / std::max(input.start.v, 0.5);
+  input.horizon_s = std::clamp(time_to_stop + 1.0, std::min(min_horizon_s, input.horizon_s), input.horizon_s);
+  const auto n = static_cast<std::size_t>(input.num_points());
+  if (input.s_max.size() > n) input.s_max.resize(n);
+  if (input.s_min.size() > n) input.s_min.resize(n);
+}
+
 }  // namespace inlane::sim

@@ -59,4 +59,14 @@ bool can_wait_before(const JunctionSpan& span, double s0_m, double v0_mps, const
 // The plan's bounds with the front held at the waiting line before the junction.
 void hold_before_junction(SpeedPlannerInput& input, const JunctionSpan& span, const KeepClearOptions& options);
 
+// The hold as a rest at the waiting line once it is near (within half the horizon's
+// travel + 15 m, as a signal's stop): the Stop task on a horizon shrunk towards the time
+// a steady slow-down needs (2 d / v + 1 s, at least min_horizon_s), the bounds cut to
+// it. A bound alone let the plan reach the line only at the horizon's end, so the car
+// crept towards it for many seconds, and a creeping car is a link request: the car
+// standing at the wait point the hold is for waited for it (osm-town's cluster
+// junction: 18 s at 0.1-0.5 m/s, tests/reliability/junction_waitpoint).
+void rest_at_waiting_line(SpeedPlannerInput& input, const JunctionSpan& span, const KeepClearOptions& options,
+                          double min_horizon_s);
+
 }  // namespace inlane::sim

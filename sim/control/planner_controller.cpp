@@ -290,6 +290,7 @@ PlanResult PlannerController::plan_keeping_clear(const SpeedPlannerInput& in, do
   planner_->restore_warm_memory(std::move(before));
   SpeedPlannerInput held = in;
   hold_before_junction(held, *span, keep);
+  rest_at_waiting_line(held, *span, keep, options_.min_stop_horizon_s);
   PlanResult waiting = solve(held);
   waiting.solve_ms += plan.solve_ms;
   if (waiting.status != PlanStatus::Optimal && waiting.status != PlanStatus::Feasible) {

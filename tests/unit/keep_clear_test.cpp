@@ -75,6 +75,37 @@ TEST(KeepClear, HoldingCapsTheUpperBoundAtTheLineAndKeepsTheBoundsOrdered) {
   EXPECT_DOUBLE_EQ(empty_bounds.s_max.back(), 99.8);
 }
 
+TEST(KeepClear, ANearHoldIsARestAtTheLineOnAShorterHorizon) {
+  SpeedPlannerInput in;  // 8 s horizon
+  in.start.s = 90.0;
+  in.start.v = 4.0;
+  const int n = in.num_points();
+  in.s_max.assign(n, kNlpInfinity);
+  in.s_min.assign(n, -kNlpInfinity);
+  hold_before_junction(in, kSpan, KeepClearOptions{});
+  rest_at_waiting_line(in, kSpan, KeepClearOptions{}, 3.0);
+  EXPECT_EQ(in.task, SpeedTask::Stop);
+  EXPECT_DOUBLE_EQ(in.stop_s, 99.8);
+  EXPECT_NEAR(in.horizon_s, 2.0 * 9.8 / 4.0 + 1.0, 1e-12);  // 5.9 s
+  EXPECT_EQ(static_cast<int>(in.s_max.size()), in.num_points());
+  EXPECT_EQ(static_cast<int>(in.s_min.size()), in.num_points());
+  EXPECT_DOUBLE_EQ(in.s_max.back(), 99.8);
+
+  SpeedPlannerInput at_line = in;  // standing at it: the shortest horizon
+  at_line.start.s = 99.8;
+  at_line.start.v = 0.0;
+  at_line.horizon_s = 8.0;
+  rest_at_waiting_line(at_line, kSpan, KeepClearOptions{}, 3.0);
+  EXPECT_DOUBLE_EQ(at_line.horizon_s, 3.0);
+
+  SpeedPlannerInput far;  // 60 m before it at 2 m/s: the bound alone
+  far.start.s = 39.8;
+  far.start.v = 2.0;
+  rest_at_waiting_line(far, kSpan, KeepClearOptions{}, 3.0);
+  EXPECT_EQ(far.task, SpeedTask::Cruise);
+  EXPECT_DOUBLE_EQ(far.horizon_s, 8.0);
+}
+
 TEST(KeepClear, NearAnIntersectionMeansInsideOneOrOneWithinReach) {
   LaneInfo crossing_lane;
   crossing_lane.id = ":J_0_0";
