@@ -31,7 +31,12 @@ struct PlannerControllerOptions {
   PredictorOptions predictor;
   PathTimeOptions path_time;
   double default_v_ref_mps = -1.0;     // when the ego has no inlane.vref param: the lane limit
-  double stop_margin_m = 0.2;          // rest this far before a signal's stop line (SUMO: at it)
+  // Rest this far before a red or yellow signal's stop line: where SUMO holds the car
+  // (jmStoplineGap, 1 m unless its vType sets another; libsumo 1.15 does not report it).
+  // At 0.2 m the plan crept on towards a point SUMO never let it reach (osm-town sport at
+  // joinedS_2: 0.03 m/s commanded for 92 s, each step clipped to 0; and its approach
+  // ended with SUMO's brake from 0.2 m/s to 0 in one step).
+  double stop_margin_m = 1.0;
   // A stop ahead becomes a slow zone of the planner's envelope (its braking pass then
   // slows the car early enough, beyond the horizon); zones must be > 0 m/s.
   double stop_zone_speed_mps = 0.3;

@@ -30,3 +30,13 @@ add_test(NAME smoke_junction_waitpoint
          COMMAND ${CMAKE_COMMAND} -E env SUMO_HOME=/usr/share/sumo
                  sh -c "$<TARGET_FILE:inlane> sim --config ${PROJECT_SOURCE_DIR}/tests/reliability/junction_waitpoint/waitpoint.sumocfg --out ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint -- --seed 42 --no-warnings true --collision-output ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint-collisions.xml >/dev/null && /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/check_vehicle.py ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint-collisions.xml ego --arrived")
 set_tests_properties(smoke_junction_waitpoint PROPERTIES LABELS "smoke;fleet" TIMEOUT 300 PASS_REGULAR_EXPRESSION "vehicles ok")
+# At a red light SUMO holds a car jmStoplineGap (1 m) before the stop line: the planner
+# rests there too (planner_controller.hpp stop_margin_m), so SUMO never drives another
+# speed than commanded while the ego stops and waits (before, resting 0.2 m before the
+# line: the plan crept on at cm/s, SUMO braked it to 0 from 0.2 m/s in one step, 2
+# clipped steps and a 39 m/s³ jerk here; osm-town sport commanded 0.03 m/s for 92 s at
+# joinedS_2). tests/reliability/red_light.
+add_test(NAME smoke_red_light_rest
+         COMMAND ${CMAKE_COMMAND} -E env SUMO_HOME=/usr/share/sumo
+                 sh -c "$<TARGET_FILE:inlane> sim --config ${PROJECT_SOURCE_DIR}/tests/reliability/red_light/red_light.sumocfg --out ${CMAKE_BINARY_DIR}/smoke/red-light -- --seed 42 --no-warnings true --collision-output ${CMAKE_BINARY_DIR}/smoke/red-light-collisions.xml >/dev/null && /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/check_vehicle.py ${CMAKE_BINARY_DIR}/smoke/red-light ${CMAKE_BINARY_DIR}/smoke/red-light-collisions.xml ego --arrived --max-clipped 0")
+set_tests_properties(smoke_red_light_rest PROPERTIES LABELS "smoke" TIMEOUT 300 PASS_REGULAR_EXPRESSION "vehicles ok")
