@@ -64,6 +64,23 @@ void describe_holder(const PathTimeGraph& graph, const std::optional<double>& st
   }
 }
 
+// Along its chain from its front to its wait point inside the junction: the end of the
+// first internal lane whose link into the next chain lane passes an internal junction
+// (SUMO makes a car that must yield there wait with its front at that lane's end); nullopt
+// when its lanes have none.
+std::optional<double> wait_point_ahead(const NeighbourState& n, const LaneChain& chain, const LaneLookup& lanes) {
+  if (!lanes) return std::nullopt;
+  double distance = -n.lane_pos_m;
+  for (size_t k = 0; k + 1 < chain.lane_ids.size(); ++k) {
+    const LaneInfo& lane = lanes(chain.lane_ids[k]);
+    distance += lane.length_m;
+    if (!lane.internal()) continue;
+    for (const auto& link : lane.links)
+      if (!link.via_lane.empty() && link.via_lane == chain.lane_ids[k + 1]) return std::max(distance, 0.0);
+  }
+  return std::nullopt;
+}
+
 // Per prediction: it moves less than travel_m over the horizon (it stands).
 std::vector<bool> standing_vehicles(const std::vector<PredictedVehicle>& predictions, double travel_m) {
   std::vector<bool> out(predictions.size());
@@ -109,7 +126,8 @@ std::vector<PredictedVehicle> PlannerController::predict_neighbours(const Contro
     const bool by_lanes = options_.use_lane_relations && a != nullptr && a->lanes.relation != LaneRelation::GeometryOnly;
     out.push_back(by_lanes ? predict_on_chain(n, a->chain, input) : predict_by_geometry(n, input));
     PredictedVehicle& p = out.back();
-    if (options_.use_shared_plans && adopt_shared_plan(n, input, p)) ++shared_used;
+    const bool shared = options_.use_shared_plans && adopt_shared_plan(n, input, p);
+    if (shared) ++shared_used;
     if (by_lanes) {
       p.block_from_s = a->block_from_s;
       p.block_to_s = a->block_to_s;
@@ -126,6 +144,19 @@ std::vector<PredictedVehicle> PlannerController::predict_neighbours(const Contro
     if (!options_.respect_right_of_way || a == nullptr) continue;
     p.right_of_way = a->right_of_way;
     if (p.right_of_way == RightOfWay::Obstacle) p.yield_line_s = input.relations->yield_line_s;
+    // A crossing car that gives way to the ego inside the junction waits at its wait
+    // point (the end of an internal lane before an internal junction: a left turn's), as
+    // SUMO's driver does; where that point lies in the ego's path (osm-town's cluster
+    // junction, 0.15 m into the straight lane) it stands there as an obstacle, not a car
+    // that gives way: the ego then waits before the junction rather than entering it and
+    // standing behind the car on its foe lane, each waiting for the other.
+    if (by_lanes && !shared && p.right_of_way == RightOfWay::Ego && a->lanes.relation == LaneRelation::Crossing) {
+      if (const auto wait = wait_point_ahead(n, a->chain, input.lanes)) {
+        const PredictedVehicle held = predict_on_chain(n, a->chain, input, *wait);
+        p.poses = held.poses;
+        p.right_of_way = RightOfWay::Unknown;
+      }
+    }
     // Standing before its link while the ego has the right of way: it waits for the ego.
     p.waits_at_link = p.right_of_way == RightOfWay::Ego && n.speed_mps < 0.1 && !is_internal_lane(n.lane_id);
   }
@@ -133,13 +164,15 @@ std::vector<PredictedVehicle> PlannerController::predict_neighbours(const Contro
 }
 
 PredictedVehicle PlannerController::predict_on_chain(const NeighbourState& n, const LaneChain& chain,
-                                                     const ControlInput& input) const {
+                                                     const ControlInput& input, double hold_at_m) const {
   const double wanted = predicted_travel_m(n, options_.predictor) + n.length_m + 5.0;
   const LaneSequence lanes = make_lane_sequence(chain.lane_ids, input.lanes, n.lane_pos_m, wanted);
   // Lanes that end before the prediction does: at the end of its route it leaves the
   // scene; where only our knowledge ends (a lane change it must make) it waits.
   const PathEnd end = chain.reaches_route_end ? PathEnd::Leaves : PathEnd::Holds;
-  return predict_along_path(n, lanes.path, end, options_.predictor, n.red_light_ahead_m);
+  double hold = n.red_light_ahead_m;
+  if (hold_at_m >= 0.0) hold = hold < 0.0 ? hold_at_m : std::min(hold, hold_at_m);
+  return predict_along_path(n, lanes.path, end, options_.predictor, hold);
 }
 
 PredictedVehicle PlannerController::predict_by_geometry(const NeighbourState& n, const ControlInput& input) const {

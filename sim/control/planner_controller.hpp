@@ -118,7 +118,10 @@ class PlannerController final : public Controller {
   // Only neighbours whose lanes meet the ego's path (input.relations), each along its
   // lanes or by its shared plan (counted in shared_used).
   std::vector<PredictedVehicle> predict_neighbours(const ControlInput& input, int& shared_used) const;
-  PredictedVehicle predict_on_chain(const NeighbourState& n, const LaneChain& chain, const ControlInput& input) const;
+  // hold_at_m >= 0: its front never passes that distance along the chain (it waits
+  // there); a red light ahead of it holds it too.
+  PredictedVehicle predict_on_chain(const NeighbourState& n, const LaneChain& chain, const ControlInput& input,
+                                    double hold_at_m = -1.0) const;
   // A controlled neighbour's own plan instead (input.plans), when it agrees with SUMO.
   bool adopt_shared_plan(const NeighbourState& n, const ControlInput& input, PredictedVehicle& prediction) const;
   // Relation GeometryOnly (or none assessed): along its own lanes if it has any.

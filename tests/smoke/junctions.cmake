@@ -40,3 +40,13 @@ add_test(NAME smoke_red_light_rest
          COMMAND ${CMAKE_COMMAND} -E env SUMO_HOME=/usr/share/sumo
                  sh -c "$<TARGET_FILE:inlane> sim --config ${PROJECT_SOURCE_DIR}/tests/reliability/red_light/red_light.sumocfg --out ${CMAKE_BINARY_DIR}/smoke/red-light -- --seed 42 --no-warnings true --collision-output ${CMAKE_BINARY_DIR}/smoke/red-light-collisions.xml >/dev/null && /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/check_vehicle.py ${CMAKE_BINARY_DIR}/smoke/red-light ${CMAKE_BINARY_DIR}/smoke/red-light-collisions.xml ego --arrived --max-clipped 0")
 set_tests_properties(smoke_red_light_rest PROPERTIES LABELS "smoke" TIMEOUT 300 PASS_REGULAR_EXPRESSION "vehicles ok")
+# The same junction with lt reaching its wait point as the ego reaches the junction: lt
+# gives way to the ego, but where SUMO makes it wait its body is in the ego's lane. It is
+# predicted to wait there (planner_controller.cpp wait_point_ahead) as an obstacle rather
+# than ignored as a car that gives way, so the ego waits before the junction, lt turns,
+# the ego arrives. Before: the ego entered, stopped behind lt inside the junction, and each
+# waited for the other to the end of the run (90 s; the soak's soak664 and soak698).
+add_test(NAME smoke_junction_waitpoint_arrive
+         COMMAND ${CMAKE_COMMAND} -E env SUMO_HOME=/usr/share/sumo
+                 sh -c "$<TARGET_FILE:inlane> sim --config ${PROJECT_SOURCE_DIR}/tests/reliability/junction_waitpoint/arrive.sumocfg --out ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint-arrive -- --seed 42 --no-warnings true --collision-output ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint-arrive-collisions.xml >/dev/null && /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/check_vehicle.py ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint-arrive ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint-arrive-collisions.xml ego --arrived")
+set_tests_properties(smoke_junction_waitpoint_arrive PROPERTIES LABELS "smoke;fleet" TIMEOUT 300 PASS_REGULAR_EXPRESSION "vehicles ok")
