@@ -394,6 +394,32 @@ TEST(GuideLineTracker, ALaneChangeLineReadsACoarseBendAsTheOldLineDid) {
   }
 }
 
+TEST(GuideLineTracker, LaneOffsetIsHowFarTheLanesCentreLineIsFromTheLine) {
+  TwoLaneRoad road;
+  GuideLineTracker tracker(short_lookahead(), phase_one_builder(), road.lookup());
+  tracker.update(ego_at("r_0", 100.0, 0.0));
+  const GuideLine& line = tracker.line();
+  // The lanes' centre line r_0 then b_0 every 0.25 m, projected on the line on its own.
+  auto measured = [&](double s_from, double s_to) {
+    double out = 0.0;
+    auto take = [&](double x, double y) {
+      const FrenetPoint f = line.project(x, y);
+      if (f.s >= s_from && f.s <= s_to) out = std::max(out, std::abs(f.d));
+    };
+    for (double x = 0.0; x <= 300.0; x += 0.25) take(x, 0.0);
+    for (double phi = -M_PI / 2; phi <= 0.0; phi += 0.25 / 50.0) take(300 + 50 * std::cos(phi), 50 + 50 * std::sin(phi));
+    return out;
+  };
+  const double s_bend = line.project(300.0, 0.0).s;
+  const double on_straight = tracker.lane_offset_max_m(s_bend - 150.0, s_bend - 60.0);
+  const double into_bend = tracker.lane_offset_max_m(s_bend - 20.0, s_bend + 40.0);
+  EXPECT_NEAR(on_straight, measured(s_bend - 150.0, s_bend - 60.0), 0.005);
+  EXPECT_NEAR(into_bend, measured(s_bend - 20.0, s_bend + 40.0), 0.005);
+  EXPECT_GT(into_bend, on_straight);  // Phase I rounds the bend's entry off the lanes
+  EXPECT_LT(into_bend, 0.5);
+  EXPECT_DOUBLE_EQ(tracker.lane_offset_max_m(line.length() + 10.0, line.length() + 20.0), 0.0);
+}
+
 }  // namespace
 
 // A continuing rebuild whose new line reads the road under the ego sharper than the old
