@@ -34,7 +34,9 @@ TrajectoryPoint plan_at(const std::vector<TrajectoryPoint>& trajectory, double t
   return trajectory.back();
 }
 
-// The most a crossing car's corridor is widened by the lanes' offset from the guide line.
+// The most a crossing car's corridor is widened by the lanes' offset from the guide line
+// (where the line bridges a lateral jog of the lanes, metres off them, a corridor that
+// wide would take in the next lane's traffic).
 constexpr double kMaxLaneOffsetMarginM = 1.0;
 
 bool is_internal_lane(const std::string& lane_id) { return !lane_id.empty() && lane_id[0] == ':'; }
@@ -131,16 +133,8 @@ std::vector<PredictedVehicle> PlannerController::predict_neighbours(const Contro
     if (by_lanes) {
       p.block_from_s = a->block_from_s;
       p.block_to_s = a->block_to_s;
-      // SUMO checks a junction's collisions on the lanes, where it drives the ego: a car
-      // waiting at a wait point that reaches a few centimetres into the ego's lane there
-      // (osm-town's cluster junction: the left turn's wait point, 0.15 m into the straight
-      // lane it yields to) is in the ego's way though clear of the guide line's corridor.
-      // (Capped: where the line bridges a lateral jog of the lanes, metres off them, a
-      // corridor that wide would take in the next lane's traffic.)
-      if (a->lanes.relation == LaneRelation::Crossing)
-        p.lateral_margin_m =
-            std::min(input.guide.lane_offset_max_m(a->block_from_s, a->block_to_s), kMaxLaneOffsetMarginM);
     }
+    if (by_lanes) p.lateral_margin_m = crossing_margin_m(p, *a, input);
     if (!options_.respect_right_of_way || a == nullptr) continue;
     p.right_of_way = a->right_of_way;
     if (p.right_of_way == RightOfWay::Obstacle) p.yield_line_s = input.relations->yield_line_s;
@@ -155,12 +149,30 @@ std::vector<PredictedVehicle> PlannerController::predict_neighbours(const Contro
         const PredictedVehicle held = predict_on_chain(n, a->chain, input, *wait);
         p.poses = held.poses;
         p.right_of_way = RightOfWay::Unknown;
+        p.lateral_margin_m = crossing_margin_m(p, *a, input);
       }
     }
     // Standing before its link while the ego has the right of way: it waits for the ego.
     p.waits_at_link = p.right_of_way == RightOfWay::Ego && n.speed_mps < 0.1 && !is_internal_lane(n.lane_id);
   }
   return out;
+}
+
+double PlannerController::crossing_margin_m(const PredictedVehicle& p, const NeighbourAssessment& a,
+                                            const ControlInput& input) const {
+  if (a.lanes.relation != LaneRelation::Crossing || p.poses.size() < 2 || !projector_) return 0.0;
+  // Standing at the horizon's end: within 10 cm over its last second.
+  const PredictedPose& last = p.poses.back();
+  const auto before = std::find_if(p.poses.rbegin(), p.poses.rend(),
+                                   [&](const PredictedPose& q) { return q.t_s <= last.t_s - 1.0; });
+  if (before == p.poses.rend() || std::hypot(last.x - before->x, last.y - before->y) > 0.1) return 0.0;
+  int hint = -1;
+  const double s = projector_->project(last.x, last.y, hint).s;
+  const double reach = 0.5 * p.length + 5.0;
+  const double from = std::max(a.block_from_s, s - reach);
+  const double to = std::min(a.block_to_s, s + reach);
+  if (from > to) return 0.0;
+  return std::min(input.guide.lane_offset_max_m(from, to), kMaxLaneOffsetMarginM);
 }
 
 PredictedVehicle PlannerController::predict_on_chain(const NeighbourState& n, const LaneChain& chain,

@@ -118,6 +118,15 @@ class PlannerController final : public Controller {
   // Only neighbours whose lanes meet the ego's path (input.relations), each along its
   // lanes or by its shared plan (counted in shared_used).
   std::vector<PredictedVehicle> predict_neighbours(const ControlInput& input, int& shared_used) const;
+  // SUMO checks a junction's collisions on the lanes, where it drives the ego: a car that
+  // stands (at the horizon's end) at a wait point reaching a few centimetres into the
+  // ego's lane (osm-town's cluster junction: 0.15 m into the straight lane, where the guide
+  // line runs 0.2 m off it) is in the ego's way though clear of the line's corridor. Its
+  // corridor is widened by the lanes' largest offset from the line around where it stands
+  // (capped). Not for a crossing car that moves: it crosses the corridor anyway, and the
+  // offset over the whole conflict zone (0.55 m at osm-town's cluster_2697454314_...) made
+  // one that the ego would pass ahead of a blocker it stopped for inside the junction.
+  double crossing_margin_m(const PredictedVehicle& p, const NeighbourAssessment& a, const ControlInput& input) const;
   // hold_at_m >= 0: its front never passes that distance along the chain (it waits
   // there); a red light ahead of it holds it too.
   PredictedVehicle predict_on_chain(const NeighbourState& n, const LaneChain& chain, const ControlInput& input,
