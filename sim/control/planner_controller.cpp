@@ -70,7 +70,11 @@ void describe_holder(const PathTimeGraph& graph, const std::optional<double>& st
 // first internal lane whose link into the next chain lane passes an internal junction
 // (SUMO makes a car that must yield there wait with its front at that lane's end); nullopt
 // when its lanes have none.
-std::optional<double> wait_point_ahead(const NeighbourState& n, const LaneChain& chain, const LaneLookup& lanes) {
+struct WaitPoint {
+  double distance_m = 0.0;
+  bool has_priority = false;  // of its link there
+};
+std::optional<WaitPoint> wait_point_ahead(const NeighbourState& n, const LaneChain& chain, const LaneLookup& lanes) {
   if (!lanes) return std::nullopt;
   double distance = -n.lane_pos_m;
   for (size_t k = 0; k + 1 < chain.lane_ids.size(); ++k) {
@@ -78,7 +82,8 @@ std::optional<double> wait_point_ahead(const NeighbourState& n, const LaneChain&
     distance += lane.length_m;
     if (!lane.internal()) continue;
     for (const auto& link : lane.links)
-      if (!link.via_lane.empty() && link.via_lane == chain.lane_ids[k + 1]) return std::max(distance, 0.0);
+      if (!link.via_lane.empty() && link.via_lane == chain.lane_ids[k + 1])
+        return WaitPoint{std::max(distance, 0.0), link.has_priority};
   }
   return std::nullopt;
 }
@@ -144,9 +149,22 @@ std::vector<PredictedVehicle> PlannerController::predict_neighbours(const Contro
     // junction, 0.15 m into the straight lane) it stands there as an obstacle, not a car
     // that gives way: the ego then waits before the junction rather than entering it and
     // standing behind the car on its foe lane, each waiting for the other.
-    if (by_lanes && !shared && p.right_of_way == RightOfWay::Ego && a->lanes.relation == LaneRelation::Crossing) {
-      if (const auto wait = wait_point_ahead(n, a->chain, input.lanes)) {
-        const PredictedVehicle held = predict_on_chain(n, a->chain, input, *wait);
+    // Also once it is inside, before that point (right of way Unknown there), when its
+    // link at the point has no priority and the ego's into the junction has; and moving
+    // off at its current acceleration (a left-turner starting at the ego's green was at
+    // constant speed still short of the point at the horizon's end, and never a blocker).
+    const auto wait = by_lanes && !shared && a->lanes.relation == LaneRelation::Crossing
+                          ? wait_point_ahead(n, a->chain, input.lanes)
+                          : std::nullopt;
+    const auto& entry = input.relations->ego_entry;
+    const bool yields_inside = wait && !wait->has_priority && p.right_of_way == RightOfWay::Unknown &&
+                               is_internal_lane(n.lane_id) && entry && entry->has_priority &&
+                               junction_of_lane(n.lane_id) == entry->junction_id;
+    if (wait && (p.right_of_way == RightOfWay::Ego || yields_inside)) {
+      {
+        PredictorOptions moving_off = options_.predictor;
+        if (n.accel_mps2 > 0.0) moving_off.model = PredictionModel::ConstantAcceleration;
+        const PredictedVehicle held = predict_on_chain(n, a->chain, input, wait->distance_m, &moving_off);
         p.poses = held.poses;
         p.right_of_way = RightOfWay::Unknown;
         p.lateral_margin_m = crossing_margin_m(p, *a, input);
@@ -176,15 +194,17 @@ double PlannerController::crossing_margin_m(const PredictedVehicle& p, const Nei
 }
 
 PredictedVehicle PlannerController::predict_on_chain(const NeighbourState& n, const LaneChain& chain,
-                                                     const ControlInput& input, double hold_at_m) const {
-  const double wanted = predicted_travel_m(n, options_.predictor) + n.length_m + 5.0;
+                                                     const ControlInput& input, double hold_at_m,
+                                                     const PredictorOptions* predictor) const {
+  const PredictorOptions& model = predictor != nullptr ? *predictor : options_.predictor;
+  const double wanted = predicted_travel_m(n, model) + n.length_m + 5.0;
   const LaneSequence lanes = make_lane_sequence(chain.lane_ids, input.lanes, n.lane_pos_m, wanted);
   // Lanes that end before the prediction does: at the end of its route it leaves the
   // scene; where only our knowledge ends (a lane change it must make) it waits.
   const PathEnd end = chain.reaches_route_end ? PathEnd::Leaves : PathEnd::Holds;
   double hold = n.red_light_ahead_m;
   if (hold_at_m >= 0.0) hold = hold < 0.0 ? hold_at_m : std::min(hold, hold_at_m);
-  return predict_along_path(n, lanes.path, end, options_.predictor, hold);
+  return predict_along_path(n, lanes.path, end, model, hold);
 }
 
 PredictedVehicle PlannerController::predict_by_geometry(const NeighbourState& n, const ControlInput& input) const {

@@ -130,7 +130,7 @@ class PlannerController final : public Controller {
   // hold_at_m >= 0: its front never passes that distance along the chain (it waits
   // there); a red light ahead of it holds it too.
   PredictedVehicle predict_on_chain(const NeighbourState& n, const LaneChain& chain, const ControlInput& input,
-                                    double hold_at_m = -1.0) const;
+                                    double hold_at_m = -1.0, const PredictorOptions* predictor = nullptr) const;
   // A controlled neighbour's own plan instead (input.plans), when it agrees with SUMO.
   bool adopt_shared_plan(const NeighbourState& n, const ControlInput& input, PredictedVehicle& prediction) const;
   // Relation GeometryOnly (or none assessed): along its own lanes if it has any.
