@@ -234,7 +234,8 @@ TEST(SpeedPlanner, StartThatCannotReleaseItsBrakeGoesStraightToBraking) {
 // m/s (v_max 30), and every solver failed on them before the braking fallback, at
 // 40-330 ms CPU per step (the 250 s penetration study's slowest vehicles).
 TEST(SpeedPlanner, AStartAboveVMaxThatBrakingCannotShedGoesStraightToBraking) {
-  SpeedPlanner planner(straight_line_for_speed_tests());
+  const GuideLine line = straight_line_for_speed_tests();  // the planner keeps a reference to it
+  SpeedPlanner planner(line);
   auto in = cruise(kClosedLoopHorizon, {10.0, 31.0, 0.0});
   in.v_ref_mps = 30.0;
   const PlanResult r = planner.plan(in);
