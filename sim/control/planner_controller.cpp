@@ -34,6 +34,11 @@ TrajectoryPoint plan_at(const std::vector<TrajectoryPoint>& trajectory, double t
   return trajectory.back();
 }
 
+// The most a crossing car's corridor is widened by the lanes' offset from the guide line
+// (where the line bridges a lateral jog of the lanes, metres off them, a corridor that
+// wide would take in the next lane's traffic).
+constexpr double kMaxLaneOffsetMarginM = 1.0;
+
 bool is_internal_lane(const std::string& lane_id) { return !lane_id.empty() && lane_id[0] == ':'; }
 
 std::string relation_of(const std::string& id, const ControlInput& input) {
@@ -59,6 +64,28 @@ void describe_holder(const PathTimeGraph& graph, const std::optional<double>& st
     out.held_by = record.id + " " + relation_of(record.id, input) + " " + to_string(record.reason);
     out.bound_ahead_m = graph.s_max[at] - s0;
   }
+}
+
+// Along its chain from its front to its wait point inside the junction: the end of the
+// first internal lane whose link into the next chain lane passes an internal junction
+// (SUMO makes a car that must yield there wait with its front at that lane's end); nullopt
+// when its lanes have none.
+struct WaitPoint {
+  double distance_m = 0.0;
+  bool has_priority = false;  // of its link there
+};
+std::optional<WaitPoint> wait_point_ahead(const NeighbourState& n, const LaneChain& chain, const LaneLookup& lanes) {
+  if (!lanes) return std::nullopt;
+  double distance = -n.lane_pos_m;
+  for (size_t k = 0; k + 1 < chain.lane_ids.size(); ++k) {
+    const LaneInfo& lane = lanes(chain.lane_ids[k]);
+    distance += lane.length_m;
+    if (!lane.internal()) continue;
+    for (const auto& link : lane.links)
+      if (!link.via_lane.empty() && link.via_lane == chain.lane_ids[k + 1])
+        return WaitPoint{std::max(distance, 0.0), link.has_priority};
+  }
+  return std::nullopt;
 }
 
 // Per prediction: it moves less than travel_m over the horizon (it stands).
@@ -106,28 +133,78 @@ std::vector<PredictedVehicle> PlannerController::predict_neighbours(const Contro
     const bool by_lanes = options_.use_lane_relations && a != nullptr && a->lanes.relation != LaneRelation::GeometryOnly;
     out.push_back(by_lanes ? predict_on_chain(n, a->chain, input) : predict_by_geometry(n, input));
     PredictedVehicle& p = out.back();
-    if (options_.use_shared_plans && adopt_shared_plan(n, input, p)) ++shared_used;
+    const bool shared = options_.use_shared_plans && adopt_shared_plan(n, input, p);
+    if (shared) ++shared_used;
     if (by_lanes) {
       p.block_from_s = a->block_from_s;
       p.block_to_s = a->block_to_s;
     }
+    if (by_lanes) p.lateral_margin_m = crossing_margin_m(p, *a, input);
     if (!options_.respect_right_of_way || a == nullptr) continue;
     p.right_of_way = a->right_of_way;
     if (p.right_of_way == RightOfWay::Obstacle) p.yield_line_s = input.relations->yield_line_s;
+    // A crossing car that gives way to the ego inside the junction waits at its wait
+    // point (the end of an internal lane before an internal junction: a left turn's), as
+    // SUMO's driver does; where that point lies in the ego's path (osm-town's cluster
+    // junction, 0.15 m into the straight lane) it stands there as an obstacle, not a car
+    // that gives way: the ego then waits before the junction rather than entering it and
+    // standing behind the car on its foe lane, each waiting for the other.
+    // Also once it is inside, before that point (right of way Unknown there), when its
+    // link at the point has no priority and the ego's into the junction has; and moving
+    // off at its current acceleration (a left-turner starting at the ego's green was at
+    // constant speed still short of the point at the horizon's end, and never a blocker).
+    const auto wait = by_lanes && !shared && a->lanes.relation == LaneRelation::Crossing
+                          ? wait_point_ahead(n, a->chain, input.lanes)
+                          : std::nullopt;
+    const auto& entry = input.relations->ego_entry;
+    const bool yields_inside = wait && !wait->has_priority && p.right_of_way == RightOfWay::Unknown &&
+                               is_internal_lane(n.lane_id) && entry && entry->has_priority &&
+                               junction_of_lane(n.lane_id) == entry->junction_id;
+    if (wait && (p.right_of_way == RightOfWay::Ego || yields_inside)) {
+      {
+        PredictorOptions moving_off = options_.predictor;
+        if (n.accel_mps2 > 0.0) moving_off.model = PredictionModel::ConstantAcceleration;
+        const PredictedVehicle held = predict_on_chain(n, a->chain, input, wait->distance_m, &moving_off);
+        p.poses = held.poses;
+        p.right_of_way = RightOfWay::Unknown;
+        p.lateral_margin_m = crossing_margin_m(p, *a, input);
+      }
+    }
     // Standing before its link while the ego has the right of way: it waits for the ego.
     p.waits_at_link = p.right_of_way == RightOfWay::Ego && n.speed_mps < 0.1 && !is_internal_lane(n.lane_id);
   }
   return out;
 }
 
+double PlannerController::crossing_margin_m(const PredictedVehicle& p, const NeighbourAssessment& a,
+                                            const ControlInput& input) const {
+  if (a.lanes.relation != LaneRelation::Crossing || p.poses.size() < 2 || !projector_) return 0.0;
+  // Standing at the horizon's end: within 10 cm over its last second.
+  const PredictedPose& last = p.poses.back();
+  const auto before = std::find_if(p.poses.rbegin(), p.poses.rend(),
+                                   [&](const PredictedPose& q) { return q.t_s <= last.t_s - 1.0; });
+  if (before == p.poses.rend() || std::hypot(last.x - before->x, last.y - before->y) > 0.1) return 0.0;
+  int hint = -1;
+  const double s = projector_->project(last.x, last.y, hint).s;
+  const double reach = 0.5 * p.length + 5.0;
+  const double from = std::max(a.block_from_s, s - reach);
+  const double to = std::min(a.block_to_s, s + reach);
+  if (from > to) return 0.0;
+  return std::min(input.guide.lane_offset_max_m(from, to), kMaxLaneOffsetMarginM);
+}
+
 PredictedVehicle PlannerController::predict_on_chain(const NeighbourState& n, const LaneChain& chain,
-                                                     const ControlInput& input) const {
-  const double wanted = predicted_travel_m(n, options_.predictor) + n.length_m + 5.0;
+                                                     const ControlInput& input, double hold_at_m,
+                                                     const PredictorOptions* predictor) const {
+  const PredictorOptions& model = predictor != nullptr ? *predictor : options_.predictor;
+  const double wanted = predicted_travel_m(n, model) + n.length_m + 5.0;
   const LaneSequence lanes = make_lane_sequence(chain.lane_ids, input.lanes, n.lane_pos_m, wanted);
   // Lanes that end before the prediction does: at the end of its route it leaves the
   // scene; where only our knowledge ends (a lane change it must make) it waits.
   const PathEnd end = chain.reaches_route_end ? PathEnd::Leaves : PathEnd::Holds;
-  return predict_along_path(n, lanes.path, end, options_.predictor, n.red_light_ahead_m);
+  double hold = n.red_light_ahead_m;
+  if (hold_at_m >= 0.0) hold = hold < 0.0 ? hold_at_m : std::min(hold, hold_at_m);
+  return predict_along_path(n, lanes.path, end, model, hold);
 }
 
 PredictedVehicle PlannerController::predict_by_geometry(const NeighbourState& n, const ControlInput& input) const {
@@ -278,6 +355,7 @@ PlanResult PlannerController::plan_keeping_clear(const SpeedPlannerInput& in, do
   planner_->restore_warm_memory(std::move(before));
   SpeedPlannerInput held = in;
   hold_before_junction(held, *span, keep);
+  rest_at_waiting_line(held, *span, keep, options_.min_stop_horizon_s);
   PlanResult waiting = solve(held);
   waiting.solve_ms += plan.solve_ms;
   if (waiting.status != PlanStatus::Optimal && waiting.status != PlanStatus::Feasible) {

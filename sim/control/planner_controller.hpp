@@ -31,7 +31,12 @@ struct PlannerControllerOptions {
   PredictorOptions predictor;
   PathTimeOptions path_time;
   double default_v_ref_mps = -1.0;     // when the ego has no inlane.vref param: the lane limit
-  double stop_margin_m = 0.2;          // rest this far before a signal's stop line (SUMO: at it)
+  // Rest this far before a red or yellow signal's stop line: where SUMO holds the car
+  // (jmStoplineGap, 1 m unless its vType sets another; libsumo 1.15 does not report it).
+  // At 0.2 m the plan crept on towards a point SUMO never let it reach (osm-town sport at
+  // joinedS_2: 0.03 m/s commanded for 92 s, each step clipped to 0; and its approach
+  // ended with SUMO's brake from 0.2 m/s to 0 in one step).
+  double stop_margin_m = 1.0;
   // A stop ahead becomes a slow zone of the planner's envelope (its braking pass then
   // slows the car early enough, beyond the horizon); zones must be > 0 m/s.
   double stop_zone_speed_mps = 0.3;
@@ -113,7 +118,19 @@ class PlannerController final : public Controller {
   // Only neighbours whose lanes meet the ego's path (input.relations), each along its
   // lanes or by its shared plan (counted in shared_used).
   std::vector<PredictedVehicle> predict_neighbours(const ControlInput& input, int& shared_used) const;
-  PredictedVehicle predict_on_chain(const NeighbourState& n, const LaneChain& chain, const ControlInput& input) const;
+  // SUMO checks a junction's collisions on the lanes, where it drives the ego: a car that
+  // stands (at the horizon's end) at a wait point reaching a few centimetres into the
+  // ego's lane (osm-town's cluster junction: 0.15 m into the straight lane, where the guide
+  // line runs 0.2 m off it) is in the ego's way though clear of the line's corridor. Its
+  // corridor is widened by the lanes' largest offset from the line around where it stands
+  // (capped). Not for a crossing car that moves: it crosses the corridor anyway, and the
+  // offset over the whole conflict zone (0.55 m at osm-town's cluster_2697454314_...) made
+  // one that the ego would pass ahead of a blocker it stopped for inside the junction.
+  double crossing_margin_m(const PredictedVehicle& p, const NeighbourAssessment& a, const ControlInput& input) const;
+  // hold_at_m >= 0: its front never passes that distance along the chain (it waits
+  // there); a red light ahead of it holds it too.
+  PredictedVehicle predict_on_chain(const NeighbourState& n, const LaneChain& chain, const ControlInput& input,
+                                    double hold_at_m = -1.0, const PredictorOptions* predictor = nullptr) const;
   // A controlled neighbour's own plan instead (input.plans), when it agrees with SUMO.
   bool adopt_shared_plan(const NeighbourState& n, const ControlInput& input, PredictedVehicle& prediction) const;
   // Relation GeometryOnly (or none assessed): along its own lanes if it has any.
