@@ -155,9 +155,12 @@ class SpeedPlanner::Solve {
     // braking in time (e.g. SUMO braked harder than planned, just before standstill) no
     // solver can succeed, and proving infeasibility costs them hundreds of milliseconds.
     start_admits_plan_ = can_release_brake_in_time(in_.start, in_.limits, in_.dt_s);
-    if (!start_admits_plan_)
-      no_plan_reason_ = "start v = " + std::to_string(in_.start.v) + " m/s, a = " + std::to_string(in_.start.a) +
-                        " m/s^2 cannot release its braking within the jerk limit before v < 0: no plan within the limits; ";
+    if (!start_admits_plan_) {
+      std::ostringstream why;
+      why << "start v = " << in_.start.v << " m/s, a = " << in_.start.a
+          << " m/s^2 cannot release its braking within the jerk limit before v < 0: no plan within the limits; ";
+      no_plan_reason_ = why.str();
+    }
     // Braking is the slowest motion: if even it breaks a constraint, the start is
     // infeasible and the problem is solved softened (least violation).
     SpeedProblemDefinition check = def_;
@@ -173,9 +176,10 @@ class SpeedPlanner::Solve {
       const int over = first_point_braking_exceeds_v_max();
       if (over > 0) {
         start_admits_plan_ = false;
-        no_plan_reason_ = "start v = " + std::to_string(in_.start.v) + " m/s: braking still exceeds v_max = " +
-                          std::to_string(in_.limits.v_max_mps) + " m/s at point " + std::to_string(over) +
-                          ": no plan within the limits; ";
+        std::ostringstream why;
+        why << "start v = " << in_.start.v << " m/s: braking still exceeds v_max = " << in_.limits.v_max_mps
+            << " m/s at point " << over << ": no plan within the limits; ";
+        no_plan_reason_ = why.str();
       }
     }
     budgeted_ = warm_ != nullptr && (timed() || settings_.replan_budget_iterations > 0);
