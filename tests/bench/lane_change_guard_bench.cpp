@@ -9,6 +9,7 @@
 #include <map>
 
 #include "sim/control/lane_change_guard.hpp"
+#include "tests/support/lane_shapes.hpp"
 
 namespace {
 
@@ -19,15 +20,7 @@ std::map<std::string, LaneInfo> three_lane_bend() {
   std::map<std::string, LaneInfo> lanes;
   const auto add = [&](const std::string& id, const std::string& edge, std::vector<Point2> shape,
                        std::vector<LaneLink> links) {
-    LaneInfo info;
-    info.id = id;
-    info.edge_id = edge;
-    for (size_t i = 1; i < shape.size(); ++i)
-      info.length_m += std::hypot(shape[i].x - shape[i - 1].x, shape[i].y - shape[i - 1].y);
-    info.shape = std::move(shape);
-    info.max_speed_mps = 20.0;
-    info.links = std::move(links);
-    lanes[id] = info;
+    lanes[id] = test_lanes::lane_from_shape(id, edge, std::move(shape), std::move(links));
   };
   for (int lane = 0; lane < 3; ++lane) {
     const double radius = 60.0 - 3.2 * lane;

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "sim/control/lane_change_guard.hpp"
+#include "tests/support/lane_shapes.hpp"
 
 namespace inlane::sim {
 namespace {
@@ -33,15 +34,7 @@ class BendRoad {
 
  private:
   void add(const std::string& id, const std::string& edge, std::vector<Point2> shape, std::vector<LaneLink> links) {
-    LaneInfo info;
-    info.id = id;
-    info.edge_id = edge;
-    for (size_t i = 1; i < shape.size(); ++i)
-      info.length_m += std::hypot(shape[i].x - shape[i - 1].x, shape[i].y - shape[i - 1].y);
-    info.shape = std::move(shape);
-    info.max_speed_mps = 20.0;
-    info.links = std::move(links);
-    lanes_[id] = info;
+    lanes_[id] = test_lanes::lane_from_shape(id, edge, std::move(shape), std::move(links));
   }
   std::map<std::string, LaneInfo> lanes_;
 };
