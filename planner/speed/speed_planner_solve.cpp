@@ -65,6 +65,17 @@ std::vector<double> point_of(const SpeedProblem& problem, const std::vector<Traj
   return x;
 }
 
+// The values the problem fixes (the start; v = a = 0 at a stop's rest point) are the
+// definition's, not a solver's estimate of them: SLSQP met a rest point's v = 0 only to
+// its tolerance (v = -4e-6 m/s, a fuzz input), a speed no plan should command.
+std::vector<double> with_fixed_values(const SpeedProblem& problem, std::vector<double> x) {
+  std::vector<double> lo(problem.num_variables()), hi(problem.num_variables());
+  problem.variable_bounds(lo.data(), hi.data());
+  for (int k = 0; k < problem.layout().state_count(); ++k)
+    if (lo[k] == hi[k]) x[k] = lo[k];
+  return x;
+}
+
 // The real limits every answer is judged by: the problem hard and without the
 // between-grid margins. Built once per solve (a SpeedProblem's set-up is not free, and a
 // budget stop judges up to three candidates).
@@ -364,7 +375,8 @@ class SpeedPlanner::Solve {
     planner_.last_ipopt_.reset();
   }
 
-  void finish(const SpeedProblem& problem, const std::vector<double>& x, Rung rung, int iterations) {
+  void finish(const SpeedProblem& problem, const std::vector<double>& solved_x, Rung rung, int iterations) {
+    const std::vector<double> x = with_fixed_values(problem, solved_x);
     result_.rung = rung;
     result_.trajectory = problem.trajectory(x.data());
     result_.iterations = iterations;

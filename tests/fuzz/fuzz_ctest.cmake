@@ -3,7 +3,8 @@
 # builds tests/fuzz in build/fuzz with clang, ASan and UBSan (-DINLANE_FUZZ=ON
 # -DINLANE_SANITIZE=ON, only the fuzz targets: the planner and the CSV readers); each
 # fuzz_<target> then runs INLANE_FUZZ_SECONDS (30) from the seed corpus in
-# tests/fuzz/corpus/<target>/ (read only; new inputs go to build/fuzz/corpus/).
+# tests/fuzz/corpus/<target>/ (read only; new inputs go to build/fuzz/corpus/), and
+# fuzz_<target>_regressions replays tests/fuzz/regressions/<target>/ strictly (INLANE_FUZZ_STRICT).
 if(INLANE_FUZZ)
   return()  # this is the fuzz build itself
 endif()
@@ -31,4 +32,10 @@ foreach(target fuzz_csv_readers fuzz_phase_one fuzz_phase_two fuzz_path_time)
                    -P ${CMAKE_CURRENT_LIST_DIR}/run_fuzzer.cmake)
   math(EXPR fuzz_timeout "${INLANE_FUZZ_SECONDS} * 3 + 120")
   set_tests_properties(${target} PROPERTIES LABELS fuzz FIXTURES_REQUIRED fuzzers TIMEOUT ${fuzz_timeout})
+  if(IS_DIRECTORY ${CMAKE_CURRENT_LIST_DIR}/regressions/${target})
+    add_test(NAME ${target}_regressions
+             COMMAND ${CMAKE_COMMAND} -DFUZZER=${fuzz_binary_dir}/tests/fuzz/${target}
+                     -DINPUTS=${CMAKE_CURRENT_LIST_DIR}/regressions/${target} -P ${CMAKE_CURRENT_LIST_DIR}/run_regressions.cmake)
+    set_tests_properties(${target}_regressions PROPERTIES LABELS fuzz FIXTURES_REQUIRED fuzzers TIMEOUT 300)
+  endif()
 endforeach()

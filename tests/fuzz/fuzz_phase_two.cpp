@@ -66,7 +66,8 @@ std::vector<double> fuzz_bounds(FuzzedDataProvider& data, int n, double s0, bool
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* bytes, std::size_t size) {
   FuzzedDataProvider data(bytes, size);
-  const inlane::GuideLine& line = roads()[data.ConsumeIntegralInRange<std::size_t>(0, roads().size() - 1)];
+  const std::size_t road = data.ConsumeIntegralInRange<std::size_t>(0, roads().size() - 1);
+  const inlane::GuideLine& line = roads()[road];
   // The first rung: Ipopt in one execution of eight (under ASan its solve at 81 points costs
   // ~30 ms CPU, mostly its own setup and MUMPS; it is also the rung behind a failed
   // stagewise solve), SLSQP in two (on short grids), the stagewise solver in the rest.
@@ -108,9 +109,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* bytes, std::size_t siz
   const bool valid = planner.validate_input(in).empty();
   static const bool trace = std::getenv("INLANE_FUZZ_TRACE") != nullptr;
   if (trace)
-    std::fprintf(stderr, "trace limits v %g a [%g, %g] jerk [%g, %g] ac %g start (%g, %g, %g) dt %g horizon %g v_ref %g "
-                 "weights jerk %g ref %g task %d stop %g bounds %zu/%zu\n",
-                 in.limits.v_max_mps, in.limits.a_min_mps2, in.limits.a_max_mps2, in.limits.jerk_min_mps3,
+    std::fprintf(stderr, "trace road %zu limits v %.17g a [%.17g, %.17g] jerk [%.17g, %.17g] ac %.17g start (%.17g, %.17g, "
+                 "%.17g) dt %.17g horizon %.17g v_ref %.17g weights jerk %.17g ref %.17g task %d stop %.17g bounds %zu/%zu\n",
+                 road, in.limits.v_max_mps, in.limits.a_min_mps2, in.limits.a_max_mps2, in.limits.jerk_min_mps3,
                  in.limits.jerk_max_mps3, in.limits.ac_max_mps2, in.start.s, in.start.v, in.start.a, in.dt_s, in.horizon_s,
                  in.v_ref_mps, in.weights.jerk, in.weights.ref_speed, static_cast<int>(in.task), in.stop_s, in.s_min.size(),
                  in.s_max.size());
