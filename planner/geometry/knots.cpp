@@ -276,9 +276,17 @@ std::vector<Point2> prepare_knots(const std::vector<Point2>& points, const KnotS
     curvature = polyline_curvature(p);
   }
 
+  // A corner closer than min_spacing_m to either end is chorded over, not kept: a path
+  // cut 0.25 m past a lane joint that turns 36 degrees (a10kw pre578's third build at
+  // P = 1) ended in a 0.25 m knot interval that Phase I (0.1 m discs, C2 spirals) could
+  // only close with kappa of order 1/m; the stagewise solver and Ipopt stalled and the
+  // retry's "acceptable" point looped all along the 940 m line (kappa 0.5 on straights).
+  const std::vector<double> along = arc_lengths(p);
+  const double end_margin = std::min(settings.min_spacing_m, *settings.spacing_m);
   std::vector<std::size_t> anchors = {0};
   for (std::size_t i = 1; i + 1 < p.size(); ++i)
-    if (turn_at(p, i) > settings.corner_angle_rad) anchors.push_back(i);
+    if (turn_at(p, i) > settings.corner_angle_rad && along[i] >= end_margin && along.back() - along[i] >= end_margin)
+      anchors.push_back(i);
   anchors.push_back(p.size() - 1);
 
   std::vector<Point2> knots;

@@ -270,6 +270,39 @@ TEST(Knots, RefinedPiecesAreShortOnALongChord) {
   }
 }
 
+// A path cut just past a lane joint that turns (a10kw pre578's third build: 0.25 m past
+// a 36-degree joint) or that starts just before one: the corner is no knot, so no knot
+// interval is shorter than min_spacing_m would allow and Phase I solves as on any road
+// (with the 0.25 m interval the stagewise solver and Ipopt ran out of iterations and the
+// retry's point looped along the whole line).
+TEST(Knots, ACornerNextToThePathsEndIsChordedOver) {
+  const double turn = 36.0 * M_PI / 180.0, stub = 0.25;
+  std::vector<Point2> ending;
+  for (double x = 0.0; x <= 200.0; x += 20.0) ending.push_back({x, 0.0});
+  ending.push_back({200.0 + stub * std::cos(turn), stub * std::sin(turn)});
+  std::vector<Point2> starting = {{-stub * std::cos(turn), -stub * std::sin(turn)}};
+  for (double x = 0.0; x <= 200.0; x += 20.0) starting.push_back({x, 0.0});
+  KnotSettings settings;
+  settings.spacing_m = 8.0;
+  settings.max_turn_per_knot_rad = 0.15;
+  settings.min_spacing_m = 1.0;
+  settings.round_coarse_arcs = true;
+  for (const auto* road : {&ending, &starting}) {
+    const std::vector<Point2> knots = prepare_knots(*road, settings);
+    for (std::size_t i = 1; i < knots.size(); ++i)
+      ASSERT_GT(std::hypot(knots[i].x - knots[i - 1].x, knots[i].y - knots[i - 1].y), 0.5) << i;
+    EXPECT_EQ(knots.front().x, road->front().x);  // the ends stay where they are
+    EXPECT_EQ(knots.back().x, road->back().x);
+    SmootherSettings smoother;
+    smoother.solver = SmootherSolver::Stagewise;
+    const SmoothResult result = smooth_guide_line(knots, smoother);
+    EXPECT_EQ(result.status, SmoothStatus::Solved) << result.message;
+    double most = 0.0;
+    for (double s = 0.0; s < result.line.length(); s += 0.25) most = std::max(most, std::abs(result.line.kappa(s)));
+    EXPECT_LT(most, 0.2);  // the chord turns 36 degrees within a few knot intervals
+  }
+}
+
 TEST(Knots, RejectsBadInput) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   auto message = [](const std::vector<Point2>& points, KnotSettings settings = {}) {
