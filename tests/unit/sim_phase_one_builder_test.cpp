@@ -9,10 +9,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "planner/geometry/lane_jogs.hpp"
 #include "sim/control/phase_one_builder.hpp"
+#include "sim/io/knots_csv.hpp"
 
 namespace inlane::sim {
 namespace {
@@ -60,6 +62,28 @@ TEST(PhaseOneBuilder, Pre578sThirdBuildIsSmoothAlongItsLanes) {
   // The turn and the line's end (the cut past the lane joint) read as the lanes do.
   EXPECT_LT(max_abs_kappa(line, 640.0, line.length()), 0.3);
   EXPECT_LT(max_abs_kappa(line, 700.0, line.length()), 0.01);
+}
+
+
+TEST(PhaseOneBuilder, ALineThatLoopsIsCaught) {
+  // The knots Phase I had for that build before corners next to the ends were chorded
+  // over (tests/fixtures/knots/pre578_build3_before_fix.csv, prepare_knots of a018449's
+  // parent on the bridged path above: the 36-degree joint 0.25 m before the end a knot).
+  // Phase I loops on them again; line_loops says so (phase_one_builder() then throws:
+  // a failed build).
+  const std::vector<Point2> knots =
+      read_knots_csv(std::string(INLANE_SOURCE_DIR) + "/tests/fixtures/knots/pre578_build3_before_fix.csv");
+  ASSERT_EQ(knots.size(), 142u);
+  const SmootherStartPose start{1332.336815, 2642.037381, -0.6516081926, -0.0005103104596, 1.086939475e-05};
+  const SmoothResult looping = smooth_guide_line(knots, phase_one_smoother_settings(), start);
+  ASSERT_FALSE(looping.line.empty());
+  EXPECT_GT(max_abs_kappa(looping.line, 50.0, 180.0), 0.1);  // the loops
+  EXPECT_NE(line_loops(looping.line, knots).find("loops"), std::string::npos)
+      << looping.line.length() << " m on " << polyline_length(knots) << " m";
+  // The line on today's knots of the same lanes does not loop.
+  const BridgedPolyline polyline = bridge_jogs(pre578_build3_path(), [](double) { return 27.78; });
+  const std::vector<Point2> today = prepare_knots(polyline.points, phase_one_knot_settings());
+  EXPECT_EQ(line_loops(smooth_guide_line(today, phase_one_smoother_settings(), start).line, today), "");
 }
 
 }  // namespace
