@@ -67,8 +67,9 @@ TEST(PhaseOneBuilder, Pre578sThirdBuildIsSmoothAlongItsLanes) {
 
 TEST(PhaseOneBuilder, ALineThatLoopsIsCaught) {
   // The knots Phase I had for that build before corners next to the ends were chorded
-  // over (tests/fixtures/knots/pre578_build3_before_fix.csv, prepare_knots of a018449's
-  // parent on the bridged path above: the 36-degree joint 0.25 m before the end a knot).
+  // over (tests/fixtures/knots/pre578_build3_before_fix.csv: prepare_knots as it was
+  // before 6a635a3, on the bridged path above; the 36-degree joint 0.25 m before the end
+  // a knot).
   // Phase I loops on them again; line_loops says so (phase_one_builder() then throws:
   // a failed build).
   const std::vector<Point2> knots =
