@@ -1,6 +1,7 @@
 #include "sim/control/keep_clear.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace inlane::sim {
 
@@ -25,6 +26,20 @@ bool blocked_inside(const std::vector<double>& s_max, const std::vector<int>& s_
     if (s_max[i] > span.entry_s && s_max[i] - ego_length_m < span.exit_s) return true;
   }
   return false;
+}
+
+bool ends_held_inside(const std::vector<TrajectoryPoint>& plan, const std::vector<double>& s_max,
+                      const std::vector<int>& s_max_obstacle, const JunctionSpan& span, double ego_length_m,
+                      double dt_s, double still_s, double still_m) {
+  const size_t n = std::min(s_max.size(), s_max_obstacle.size());
+  if (plan.empty() || n == 0 || plan.back().s <= span.entry_s) return false;
+  const double end = s_max[n - 1];
+  if (s_max_obstacle[n - 1] < 0 || end <= span.entry_s || end - ego_length_m >= span.exit_s) return false;
+  const auto still_points = static_cast<size_t>(std::ceil(still_s / std::max(dt_s, 1e-3) - 1e-9));
+  if (still_points >= n) return false;  // a horizon too short to tell
+  for (size_t i = n - 1 - still_points; i < n; ++i)
+    if (s_max_obstacle[i] < 0 || std::abs(s_max[i] - end) > still_m) return false;
+  return true;
 }
 
 bool can_wait_before(const JunctionSpan& span, double s0_m, double v0_mps, const KeepClearOptions& options) {

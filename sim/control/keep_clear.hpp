@@ -53,6 +53,17 @@ bool stands_inside(const std::vector<TrajectoryPoint>& plan, const JunctionSpan&
 bool blocked_inside(const std::vector<double>& s_max, const std::vector<int>& s_max_obstacle,
                     const std::vector<bool>& standing, const JunctionSpan& span, double ego_length_m);
 
+// Whether the plan enters `span` and its bound at the horizon's end holds the front inside
+// it behind an obstacle that stands there (s_max set by an obstacle, within still_m over
+// the last still_s): the plan need not rest inside within the horizon (stands_inside),
+// but it must stop short of that bound after it. A left-turner starting at the ego's
+// green reaches its wait point in the ego's path 4 s later; the plan from rest at the
+// line reached the bound only at the horizon's end, at 3.7 m/s, so the ego entered and
+// stood behind it for 125 s on its foes' lanes (osm-town soak, soak664 behind soak698).
+bool ends_held_inside(const std::vector<TrajectoryPoint>& plan, const std::vector<double>& s_max,
+                      const std::vector<int>& s_max_obstacle, const JunctionSpan& span, double ego_length_m,
+                      double dt_s, double still_s = 1.0, double still_m = 0.1);
+
 // Whether braking at wait_decel stops the front before the waiting line.
 bool can_wait_before(const JunctionSpan& span, double s0_m, double v0_mps, const KeepClearOptions& options);
 

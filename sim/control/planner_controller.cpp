@@ -334,7 +334,7 @@ ControlOutput PlannerController::brake_without_line(const ControlInput& input,
 
 PlanResult PlannerController::plan_keeping_clear(const SpeedPlannerInput& in, double elapsed_s,
                                                  const ControlInput& input, bool vehicle_inside,
-                                                 ControlOutput& out) {
+                                                 const PathTimeGraph& graph, ControlOutput& out) {
   const auto solve = [&](const SpeedPlannerInput& problem) {
     return have_plan_ ? planner_->replan(problem, elapsed_s) : planner_->plan(problem);
   };
@@ -349,7 +349,10 @@ PlanResult PlannerController::plan_keeping_clear(const SpeedPlannerInput& in, do
   PlanResult plan = solve(in);
   // Behind a car standing inside, the plan may still creep at the horizon's end: it
   // ends up standing there all the same.
-  if (!vehicle_inside && !stands_inside(plan.trajectory, *span, input.world.ego.length_m, keep.standing_speed_mps))
+  // Or it ends short of a bound inside that will not move: it stops there after the horizon.
+  const double length = input.world.ego.length_m;
+  if (!vehicle_inside && !stands_inside(plan.trajectory, *span, length, keep.standing_speed_mps) &&
+      !ends_held_inside(plan.trajectory, graph.s_max, graph.s_max_obstacle, *span, length, in.dt_s))
     return plan;
   SpeedPlanner::WarmMemory tried = planner_->warm_memory();
   planner_->restore_warm_memory(std::move(before));
@@ -465,7 +468,7 @@ ControlOutput PlannerController::control(const ControlInput& input) {
                               blocked_inside(graph.s_max, graph.s_max_obstacle,
                                              standing_vehicles(predictions, options_.keep_clear.standing_travel_m),
                                              *input.relations->ego_junction, ego.length_m);
-  plan = plan_keeping_clear(in, elapsed, input, vehicle_inside, out);
+  plan = plan_keeping_clear(in, elapsed, input, vehicle_inside, graph, out);
   have_plan_ = !plan.trajectory.empty();
   last_plan_time_s_ = input.world.time_s;
 

@@ -141,8 +141,10 @@ class PlannerController final : public Controller {
   // inside the next junction (keep_clear.hpp); names the junction in out.held_by then.
   // vehicle_inside: a vehicle bounds the ego's front inside the next junction
   // (blocked_inside); the ego then waits before it braking up to its full limit.
+  // graph: the plan's bounds and who set them, for a plan that ends held inside
+  // (ends_held_inside: waits as when it would stand inside).
   PlanResult plan_keeping_clear(const SpeedPlannerInput& in, double elapsed_s, const ControlInput& input,
-                                bool vehicle_inside, ControlOutput& out);
+                                bool vehicle_inside, const PathTimeGraph& graph, ControlOutput& out);
   void ensure_planner(const ControlInput& input, const std::optional<double>& stop_s);
   // No guide line covers the ego (a failed build): the braking profile's next speed.
   ControlOutput brake_without_line(const ControlInput& input, std::chrono::steady_clock::time_point start,
