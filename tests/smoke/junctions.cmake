@@ -50,3 +50,15 @@ add_test(NAME smoke_junction_waitpoint_arrive
          COMMAND ${CMAKE_COMMAND} -E env SUMO_HOME=/usr/share/sumo
                  sh -c "$<TARGET_FILE:inlane> sim --config ${PROJECT_SOURCE_DIR}/tests/reliability/junction_waitpoint/arrive.sumocfg --out ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint-arrive -- --seed 42 --no-warnings true --collision-output ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint-arrive-collisions.xml >/dev/null && /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/check_vehicle.py ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint-arrive ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint-arrive-collisions.xml ego --arrived")
 set_tests_properties(smoke_junction_waitpoint_arrive PROPERTIES LABELS "smoke;fleet" TIMEOUT 300 PASS_REGULAR_EXPRESSION "vehicles ok")
+# The same junction with the ego and lt both waiting at red lines and moving off at the
+# same green (tests/reliability/junction_waitpoint/green.*): lt reaches its wait point in
+# the ego's lane about 4 s later. The plan from rest reached that bound only at the
+# horizon's end, still moving, so it neither rested inside (stands_inside) nor was held:
+# the ego entered and stood 13.5 m inside behind lt, which waited for it, to the end of
+# the run (the soak's soak664 behind soak698, then run into by SUMO's left-turners). A
+# plan that ends short of a still bound inside the junction now waits at the line
+# (keep_clear.hpp ends_held_inside): lt turns, the ego arrives.
+add_test(NAME smoke_junction_waitpoint_green
+         COMMAND ${CMAKE_COMMAND} -E env SUMO_HOME=/usr/share/sumo
+                 sh -c "$<TARGET_FILE:inlane> sim --config ${PROJECT_SOURCE_DIR}/tests/reliability/junction_waitpoint/green.sumocfg --out ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint-green -- --seed 42 --no-warnings true --collision-output ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint-green-collisions.xml >/dev/null && /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/check_vehicle.py ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint-green ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint-green-collisions.xml ego --arrived")
+set_tests_properties(smoke_junction_waitpoint_green PROPERTIES LABELS "smoke;fleet" TIMEOUT 300 PASS_REGULAR_EXPRESSION "vehicles ok")

@@ -52,6 +52,43 @@ TEST(KeepClear, AStandingCarInTheJunctionBlocksItAMovingLeaderDoesNot) {
   EXPECT_FALSE(blocked_inside(bounds(108.0), {-1, 2, 2}, standing, kSpan, kLength));   // index out of range
 }
 
+TEST(KeepClear, APlanEndingShortOfAStillBoundInsideEndsHeldThere) {
+  // 0.5 s grid to 8 s; the plan drives on at 3 m/s and ends at 108 (past the line at 100).
+  constexpr double kDt = 0.5;
+  std::vector<TrajectoryPoint> plan;
+  for (int i = 0; i <= 16; ++i) plan.push_back({i * kDt, 84.0 + 1.5 * i, 3.0, 0.0, 0.0});
+  const auto bound_from = [](double t_from, double s) {  // free, then s from t_from on
+    std::vector<double> s_max(17, kNlpInfinity);
+    for (int i = 0; i <= 16; ++i)
+      if (i * kDt >= t_from) s_max[i] = s;
+    return s_max;
+  };
+  const auto set_by = [](const std::vector<double>& s_max) {
+    std::vector<int> who(s_max.size(), -1);
+    for (size_t i = 0; i < s_max.size(); ++i)
+      if (s_max[i] < kNlpInfinity) who[i] = 0;
+    return who;
+  };
+  const auto waiting = bound_from(4.0, 110.0);  // a yielder at its wait point from 4 s on
+  EXPECT_TRUE(ends_held_inside(plan, waiting, set_by(waiting), kSpan, kLength, kDt));
+  EXPECT_FALSE(ends_held_inside(plan, waiting, std::vector<int>(17, -1), kSpan, kLength, kDt));  // no obstacle
+  const auto late = bound_from(7.6, 110.0);  // reached only at the last point: moving before
+  EXPECT_FALSE(ends_held_inside(plan, late, set_by(late), kSpan, kLength, kDt));
+  const auto beyond = bound_from(4.0, 126.0);  // room for the whole car behind the junction
+  EXPECT_FALSE(ends_held_inside(plan, beyond, set_by(beyond), kSpan, kLength, kDt));
+  const auto rear_inside = bound_from(4.0, 124.0);  // the rear would stay 1 m inside
+  EXPECT_TRUE(ends_held_inside(plan, rear_inside, set_by(rear_inside), kSpan, kLength, kDt));
+  // A leader driving through: the bound moves 0.5 m a step.
+  std::vector<double> moving(17);
+  for (int i = 0; i <= 16; ++i) moving[i] = 104.0 + 0.5 * i;
+  EXPECT_FALSE(ends_held_inside(plan, moving, std::vector<int>(17, 0), kSpan, kLength, kDt));
+  // A plan that ends before the line is the stop line's business, not a hold inside.
+  std::vector<TrajectoryPoint> short_of_line = plan;
+  for (auto& p : short_of_line) p.s = std::min(p.s, 99.0);
+  EXPECT_FALSE(ends_held_inside(short_of_line, waiting, set_by(waiting), kSpan, kLength, kDt));
+  EXPECT_FALSE(ends_held_inside({}, waiting, set_by(waiting), kSpan, kLength, kDt));
+}
+
 TEST(KeepClear, HoldingCapsTheUpperBoundAtTheLineAndKeepsTheBoundsOrdered) {
   SpeedPlannerInput in;
   in.horizon_s = 1.0;
