@@ -6,7 +6,9 @@
 // links open after the ego's closed (town, seed 42: the ego waited 15 s at a left-turn
 // wait point through the crossing street's green; 35 collision steps). The planner
 // therefore tries each plan; when it would stand inside the next junction and the ego
-// can still wait before it, it plans again with the stop line as a bound.
+// can still wait before it, it plans again with the stop line as a bound. Only at an
+// intersection (JunctionSpan::has_foes): SUMO's junction-blocking check is for links
+// with foes, and a car standing in a diverge or a bend's joint blocks nobody.
 #include <optional>
 #include <vector>
 

@@ -344,7 +344,13 @@ PlanResult PlannerController::plan_keeping_clear(const SpeedPlannerInput& in, do
   // U-turner at its wait point waits for the ego): waiting before the junction is worth
   // the ego's full braking then, where a queue's wait is worth only a comfortable one.
   if (vehicle_inside) keep.wait_decel_mps2 = std::max(keep.wait_decel_mps2, -limits_.a_min_mps2);
-  if (!keep.enabled || !span || !can_wait_before(*span, in.start.s, in.start.v, keep)) return solve(in);
+  // Only an intersection: standing in a junction without foes (a motorway diverge, a
+  // bend's joint) is in nobody's way, and SUMO's drivers enter one with no room behind
+  // it (its junction-blocking check is for links with foes). a10kw P = 0.1: pre829 was
+  // held 2.9 m before diverge 9671124 for 40 s while the ramp's queue had room for all
+  // but its rear.
+  if (!keep.enabled || !span || !span->has_foes || !can_wait_before(*span, in.start.s, in.start.v, keep))
+    return solve(in);
   SpeedPlanner::WarmMemory before = planner_->warm_memory();
   PlanResult plan = solve(in);
   // Behind a car standing inside, the plan may still creep at the horizon's end: it
