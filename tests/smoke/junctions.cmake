@@ -62,3 +62,12 @@ add_test(NAME smoke_junction_waitpoint_green
          COMMAND ${CMAKE_COMMAND} -E env SUMO_HOME=/usr/share/sumo
                  sh -c "$<TARGET_FILE:inlane> sim --config ${PROJECT_SOURCE_DIR}/tests/reliability/junction_waitpoint/green.sumocfg --out ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint-green -- --seed 42 --no-warnings true --collision-output ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint-green-collisions.xml >/dev/null && /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/check_vehicle.py ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint-green ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint-green-collisions.xml ego --arrived")
 set_tests_properties(smoke_junction_waitpoint_green PROPERTIES LABELS "smoke;fleet" TIMEOUT 300 PASS_REGULAR_EXPRESSION "vehicles ok")
+# No keep-clear hold at a junction without foes (tests/reliability/diverge_queue): b
+# stands on a10kw's exit ramp with its rear 7 m behind the diverge 9671124, room for all
+# but the ego's rear. The planner held the ego 0.2 m before the diverge, 10 m behind b:
+# 13.1 stalled seconds here (a10kw P = 0.1: pre829, 40 s). SUMO's drivers drive in
+# behind b (junction blocking is for links with foes); the ego now does too.
+add_test(NAME smoke_diverge_queue
+         COMMAND ${CMAKE_COMMAND} -E env SUMO_HOME=/usr/share/sumo
+                 sh -c "$<TARGET_FILE:inlane> sim --config ${PROJECT_SOURCE_DIR}/tests/reliability/diverge_queue/diverge_queue.sumocfg --out ${CMAKE_BINARY_DIR}/smoke/diverge-queue -- --seed 42 --no-warnings true --collision-output ${CMAKE_BINARY_DIR}/smoke/diverge-queue-collisions.xml >/dev/null && /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/check_vehicle.py ${CMAKE_BINARY_DIR}/smoke/diverge-queue ${CMAKE_BINARY_DIR}/smoke/diverge-queue-collisions.xml ego --arrived")
+set_tests_properties(smoke_diverge_queue PROPERTIES LABELS "smoke;fleet" TIMEOUT 300 PASS_REGULAR_EXPRESSION "vehicles ok")
