@@ -73,6 +73,7 @@ void describe_holder(const PathTimeGraph& graph, const std::optional<double>& st
 struct WaitPoint {
   double distance_m = 0.0;
   bool has_priority = false;  // of its link there
+  std::string next_lane;      // the internal lane that link leads into
 };
 std::optional<WaitPoint> wait_point_ahead(const NeighbourState& n, const LaneChain& chain, const LaneLookup& lanes) {
   if (!lanes) return std::nullopt;
@@ -83,9 +84,22 @@ std::optional<WaitPoint> wait_point_ahead(const NeighbourState& n, const LaneCha
     if (!lane.internal()) continue;
     for (const auto& link : lane.links)
       if (!link.via_lane.empty() && link.via_lane == chain.lane_ids[k + 1])
-        return WaitPoint{std::max(distance, 0.0), link.has_priority};
+        return WaitPoint{std::max(distance, 0.0), link.has_priority, chain.lane_ids[k + 1]};
   }
   return std::nullopt;
+}
+
+// Whether a car at `wait` waits there for the ego: its link there has no priority and
+// the lane it leads into has the ego's internal lane into that junction among its foes
+// (SUMO's internal junction at the point checks that lane and its approach). The links'
+// priorities alone do not say it where both enter by minor links (osm-town 1560223962:
+// the U-turn, link 15, and the left turn, link 10, are both 'm'; link 15's response
+// bits yield to link 10, and its internal junction lists the left turn's lane).
+bool waits_for_ego_at(const WaitPoint& wait, const std::optional<JunctionEntry>& ego_entry, const LaneLookup& lanes) {
+  if (wait.has_priority || !ego_entry || !lanes || junction_of_lane(wait.next_lane) != ego_entry->junction_id)
+    return false;
+  const auto& foes = lanes(wait.next_lane).internal_foes;
+  return std::find(foes.begin(), foes.end(), ego_entry->via_lane) != foes.end();
 }
 
 // Per prediction: it moves less than travel_m over the horizon (it stands).
@@ -153,14 +167,22 @@ std::vector<PredictedVehicle> PlannerController::predict_neighbours(const Contro
     // link at the point has no priority and the ego's into the junction has; and moving
     // off at its current acceleration (a left-turner starting at the ego's green was at
     // constant speed still short of the point at the horizon's end, and never a blocker).
-    const auto wait = by_lanes && !shared && a->lanes.relation == LaneRelation::Crossing
-                          ? wait_point_ahead(n, a->chain, input.lanes)
-                          : std::nullopt;
+    // The same for a car that merges into the ego's lane after its wait point: a U-turner
+    // whose trip ends turning into the lane the ego turns left into waits at the end of
+    // its first internal lane with its front corner in the ego's path (osm-town
+    // 1560223962, link 15 yielding to link 10). Seen as a merging car that gives way, it
+    // became an obstacle only once inside, when the ego had just entered: it braked to a
+    // stop inside behind it and each waited for the other (the soak's soak464 behind
+    // soak386, 120 s until SUMO teleported it).
+    const bool may_wait_in_path =
+        a != nullptr && (a->lanes.relation == LaneRelation::Crossing || a->lanes.relation == LaneRelation::Merge);
+    const auto wait =
+        by_lanes && !shared && may_wait_in_path ? wait_point_ahead(n, a->chain, input.lanes) : std::nullopt;
     const auto& entry = input.relations->ego_entry;
     const bool yields_inside = wait && !wait->has_priority && p.right_of_way == RightOfWay::Unknown &&
                                is_internal_lane(n.lane_id) && entry && entry->has_priority &&
                                junction_of_lane(n.lane_id) == entry->junction_id;
-    if (wait && (p.right_of_way == RightOfWay::Ego || yields_inside)) {
+    if (wait && (p.right_of_way == RightOfWay::Ego || yields_inside || waits_for_ego_at(*wait, entry, input.lanes))) {
       {
         PredictorOptions moving_off = options_.predictor;
         if (n.accel_mps2 > 0.0) moving_off.model = PredictionModel::ConstantAcceleration;

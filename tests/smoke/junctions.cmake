@@ -71,3 +71,17 @@ add_test(NAME smoke_diverge_queue
          COMMAND ${CMAKE_COMMAND} -E env SUMO_HOME=/usr/share/sumo
                  sh -c "$<TARGET_FILE:inlane> sim --config ${PROJECT_SOURCE_DIR}/tests/reliability/diverge_queue/diverge_queue.sumocfg --out ${CMAKE_BINARY_DIR}/smoke/diverge-queue -- --seed 42 --no-warnings true --collision-output ${CMAKE_BINARY_DIR}/smoke/diverge-queue-collisions.xml >/dev/null && /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/check_vehicle.py ${CMAKE_BINARY_DIR}/smoke/diverge-queue ${CMAKE_BINARY_DIR}/smoke/diverge-queue-collisions.xml ego --arrived")
 set_tests_properties(smoke_diverge_queue PROPERTIES LABELS "smoke;fleet" TIMEOUT 300 PASS_REGULAR_EXPRESSION "vehicles ok")
+# A U-turner reaching its wait point in the ego's path as the ego nears the junction,
+# both links minor (tests/reliability/junction_uturn/uturn_minor.rou.xml, osm-town
+# 1560223962): the right of way by link priorities is Unknown, so u was predicted to
+# drive through until it stood; the ego, already inside, braked to a stop behind it and
+# each waited for the other to the end of the run (the soak's soak464). A car whose wait
+# point's internal junction lists the ego's lane among its foes is now predicted to wait
+# there (planner_controller.cpp waits_for_ego_at): the ego waits before the junction, u
+# turns, the ego arrives. Both solvers (the soak plans with stagewise).
+foreach(solver ipopt stagewise)
+  add_test(NAME smoke_junction_uturn_minor_${solver}
+           COMMAND ${CMAKE_COMMAND} -E env SUMO_HOME=/usr/share/sumo
+                   sh -c "$<TARGET_FILE:inlane> sim --config ${PROJECT_SOURCE_DIR}/tests/reliability/junction_uturn/uturn_minor.sumocfg --solver ${solver} --out ${CMAKE_BINARY_DIR}/smoke/junction-uturn-minor-${solver} -- --seed 42 --no-warnings true --collision-output ${CMAKE_BINARY_DIR}/smoke/junction-uturn-minor-${solver}-collisions.xml >/dev/null && /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/check_vehicle.py ${CMAKE_BINARY_DIR}/smoke/junction-uturn-minor-${solver} ${CMAKE_BINARY_DIR}/smoke/junction-uturn-minor-${solver}-collisions.xml ego --arrived")
+  set_tests_properties(smoke_junction_uturn_minor_${solver} PROPERTIES LABELS "smoke;fleet" TIMEOUT 300 PASS_REGULAR_EXPRESSION "vehicles ok")
+endforeach()
