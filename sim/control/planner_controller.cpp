@@ -12,6 +12,7 @@
 
 #include "planner/speed/braking_profile.hpp"
 #include "sim/control/keep_clear.hpp"
+#include "sim/control/wait_point.hpp"
 #include "sim/sumo/neighbour_relations.hpp"
 #include "sim/sumo/right_of_way.hpp"
 #include "sim/io/run_artifacts.hpp"
@@ -64,42 +65,6 @@ void describe_holder(const PathTimeGraph& graph, const std::optional<double>& st
     out.held_by = record.id + " " + relation_of(record.id, input) + " " + to_string(record.reason);
     out.bound_ahead_m = graph.s_max[at] - s0;
   }
-}
-
-// Along its chain from its front to its wait point inside the junction: the end of the
-// first internal lane whose link into the next chain lane passes an internal junction
-// (SUMO makes a car that must yield there wait with its front at that lane's end); nullopt
-// when its lanes have none.
-struct WaitPoint {
-  double distance_m = 0.0;
-  bool has_priority = false;  // of its link there
-  std::string next_lane;      // the internal lane that link leads into
-};
-std::optional<WaitPoint> wait_point_ahead(const NeighbourState& n, const LaneChain& chain, const LaneLookup& lanes) {
-  if (!lanes) return std::nullopt;
-  double distance = -n.lane_pos_m;
-  for (size_t k = 0; k + 1 < chain.lane_ids.size(); ++k) {
-    const LaneInfo& lane = lanes(chain.lane_ids[k]);
-    distance += lane.length_m;
-    if (!lane.internal()) continue;
-    for (const auto& link : lane.links)
-      if (!link.via_lane.empty() && link.via_lane == chain.lane_ids[k + 1])
-        return WaitPoint{std::max(distance, 0.0), link.has_priority, chain.lane_ids[k + 1]};
-  }
-  return std::nullopt;
-}
-
-// Whether a car at `wait` waits there for the ego: its link there has no priority and
-// the lane it leads into has the ego's internal lane into that junction among its foes
-// (SUMO's internal junction at the point checks that lane and its approach). The links'
-// priorities alone do not say it where both enter by minor links (osm-town 1560223962:
-// the U-turn, link 15, and the left turn, link 10, are both 'm'; link 15's response
-// bits yield to link 10, and its internal junction lists the left turn's lane).
-bool waits_for_ego_at(const WaitPoint& wait, const std::optional<JunctionEntry>& ego_entry, const LaneLookup& lanes) {
-  if (wait.has_priority || !ego_entry || !lanes || junction_of_lane(wait.next_lane) != ego_entry->junction_id)
-    return false;
-  const auto& foes = lanes(wait.next_lane).internal_foes;
-  return std::find(foes.begin(), foes.end(), ego_entry->via_lane) != foes.end();
 }
 
 // Per prediction: it moves less than travel_m over the horizon (it stands).
@@ -177,7 +142,7 @@ std::vector<PredictedVehicle> PlannerController::predict_neighbours(const Contro
     const bool may_wait_in_path =
         a != nullptr && (a->lanes.relation == LaneRelation::Crossing || a->lanes.relation == LaneRelation::Merge);
     const auto wait =
-        by_lanes && !shared && may_wait_in_path ? wait_point_ahead(n, a->chain, input.lanes) : std::nullopt;
+        by_lanes && !shared && may_wait_in_path ? wait_point_ahead(n.lane_pos_m, a->chain, input.lanes) : std::nullopt;
     const auto& entry = input.relations->ego_entry;
     const bool yields_inside = wait && !wait->has_priority && p.right_of_way == RightOfWay::Unknown &&
                                is_internal_lane(n.lane_id) && entry && entry->has_priority &&
