@@ -85,3 +85,12 @@ foreach(solver ipopt stagewise)
                    sh -c "$<TARGET_FILE:inlane> sim --config ${PROJECT_SOURCE_DIR}/tests/reliability/junction_uturn/uturn_minor.sumocfg --solver ${solver} --out ${CMAKE_BINARY_DIR}/smoke/junction-uturn-minor-${solver} -- --seed 42 --no-warnings true --collision-output ${CMAKE_BINARY_DIR}/smoke/junction-uturn-minor-${solver}-collisions.xml >/dev/null && /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/check_vehicle.py ${CMAKE_BINARY_DIR}/smoke/junction-uturn-minor-${solver} ${CMAKE_BINARY_DIR}/smoke/junction-uturn-minor-${solver}-collisions.xml ego --arrived")
   set_tests_properties(smoke_junction_uturn_minor_${solver} PROPERTIES LABELS "smoke;fleet" TIMEOUT 300 PASS_REGULAR_EXPRESSION "vehicles ok")
 endforeach()
+# The same with U-turners into the ego's exit (tests/reliability/junction_waitpoint/
+# green_uturn.rou.xml, link 19): they merge into the ego's lane after their wait point, so
+# they were predicted to drive on and the ego stood behind the first inside the junction
+# to the end of the run (the soak's soak664 behind soak722). The wait-point rule now
+# covers a car that merges (planner_controller.cpp): the ego waits at its line, arrives.
+add_test(NAME smoke_junction_waitpoint_green_uturn
+         COMMAND ${CMAKE_COMMAND} -E env SUMO_HOME=/usr/share/sumo
+                 sh -c "$<TARGET_FILE:inlane> sim --config ${PROJECT_SOURCE_DIR}/tests/reliability/junction_waitpoint/green_uturn.sumocfg --solver stagewise --out ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint-green-uturn -- --seed 42 --no-warnings true --collision-output ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint-green-uturn-collisions.xml >/dev/null && /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/check_vehicle.py ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint-green-uturn ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint-green-uturn-collisions.xml ego --arrived")
+set_tests_properties(smoke_junction_waitpoint_green_uturn PROPERTIES LABELS "smoke;fleet" TIMEOUT 300 PASS_REGULAR_EXPRESSION "vehicles ok")
