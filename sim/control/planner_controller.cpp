@@ -12,6 +12,7 @@
 
 #include "planner/speed/braking_profile.hpp"
 #include "sim/control/keep_clear.hpp"
+#include "sim/control/wait_point.hpp"
 #include "sim/sumo/neighbour_relations.hpp"
 #include "sim/sumo/right_of_way.hpp"
 #include "sim/io/run_artifacts.hpp"
@@ -64,28 +65,6 @@ void describe_holder(const PathTimeGraph& graph, const std::optional<double>& st
     out.held_by = record.id + " " + relation_of(record.id, input) + " " + to_string(record.reason);
     out.bound_ahead_m = graph.s_max[at] - s0;
   }
-}
-
-// Along its chain from its front to its wait point inside the junction: the end of the
-// first internal lane whose link into the next chain lane passes an internal junction
-// (SUMO makes a car that must yield there wait with its front at that lane's end); nullopt
-// when its lanes have none.
-struct WaitPoint {
-  double distance_m = 0.0;
-  bool has_priority = false;  // of its link there
-};
-std::optional<WaitPoint> wait_point_ahead(const NeighbourState& n, const LaneChain& chain, const LaneLookup& lanes) {
-  if (!lanes) return std::nullopt;
-  double distance = -n.lane_pos_m;
-  for (size_t k = 0; k + 1 < chain.lane_ids.size(); ++k) {
-    const LaneInfo& lane = lanes(chain.lane_ids[k]);
-    distance += lane.length_m;
-    if (!lane.internal()) continue;
-    for (const auto& link : lane.links)
-      if (!link.via_lane.empty() && link.via_lane == chain.lane_ids[k + 1])
-        return WaitPoint{std::max(distance, 0.0), link.has_priority};
-  }
-  return std::nullopt;
 }
 
 // Per prediction: it moves less than travel_m over the horizon (it stands).
@@ -153,14 +132,22 @@ std::vector<PredictedVehicle> PlannerController::predict_neighbours(const Contro
     // link at the point has no priority and the ego's into the junction has; and moving
     // off at its current acceleration (a left-turner starting at the ego's green was at
     // constant speed still short of the point at the horizon's end, and never a blocker).
-    const auto wait = by_lanes && !shared && a->lanes.relation == LaneRelation::Crossing
-                          ? wait_point_ahead(n, a->chain, input.lanes)
-                          : std::nullopt;
+    // The same for a car that merges into the ego's lane after its wait point: a U-turner
+    // whose trip ends turning into the lane the ego turns left into waits at the end of
+    // its first internal lane with its front corner in the ego's path (osm-town
+    // 1560223962, link 15 yielding to link 10). Seen as a merging car that gives way, it
+    // became an obstacle only once inside, when the ego had just entered: it braked to a
+    // stop inside behind it and each waited for the other (the soak's soak464 behind
+    // soak386, 120 s until SUMO teleported it).
+    const bool may_wait_in_path =
+        a != nullptr && (a->lanes.relation == LaneRelation::Crossing || a->lanes.relation == LaneRelation::Merge);
+    const auto wait =
+        by_lanes && !shared && may_wait_in_path ? wait_point_ahead(n.lane_pos_m, a->chain, input.lanes) : std::nullopt;
     const auto& entry = input.relations->ego_entry;
     const bool yields_inside = wait && !wait->has_priority && p.right_of_way == RightOfWay::Unknown &&
                                is_internal_lane(n.lane_id) && entry && entry->has_priority &&
                                junction_of_lane(n.lane_id) == entry->junction_id;
-    if (wait && (p.right_of_way == RightOfWay::Ego || yields_inside)) {
+    if (wait && (p.right_of_way == RightOfWay::Ego || yields_inside || waits_for_ego_at(*wait, entry, input.lanes))) {
       {
         PredictorOptions moving_off = options_.predictor;
         if (n.accel_mps2 > 0.0) moving_off.model = PredictionModel::ConstantAcceleration;
@@ -334,7 +321,7 @@ ControlOutput PlannerController::brake_without_line(const ControlInput& input,
 
 PlanResult PlannerController::plan_keeping_clear(const SpeedPlannerInput& in, double elapsed_s,
                                                  const ControlInput& input, bool vehicle_inside,
-                                                 ControlOutput& out) {
+                                                 const PathTimeGraph& graph, ControlOutput& out) {
   const auto solve = [&](const SpeedPlannerInput& problem) {
     return have_plan_ ? planner_->replan(problem, elapsed_s) : planner_->plan(problem);
   };
@@ -344,12 +331,21 @@ PlanResult PlannerController::plan_keeping_clear(const SpeedPlannerInput& in, do
   // U-turner at its wait point waits for the ego): waiting before the junction is worth
   // the ego's full braking then, where a queue's wait is worth only a comfortable one.
   if (vehicle_inside) keep.wait_decel_mps2 = std::max(keep.wait_decel_mps2, -limits_.a_min_mps2);
-  if (!keep.enabled || !span || !can_wait_before(*span, in.start.s, in.start.v, keep)) return solve(in);
+  // Only an intersection: standing in a junction without foes (a motorway diverge, a
+  // bend's joint) is in nobody's way, and SUMO's drivers enter one with no room behind
+  // it (its junction-blocking check is for links with foes). a10kw P = 0.1: pre829 was
+  // held 2.9 m before diverge 9671124 for 40 s while the ramp's queue had room for all
+  // but its rear.
+  if (!keep.enabled || !span || !span->has_foes || !can_wait_before(*span, in.start.s, in.start.v, keep))
+    return solve(in);
   SpeedPlanner::WarmMemory before = planner_->warm_memory();
   PlanResult plan = solve(in);
   // Behind a car standing inside, the plan may still creep at the horizon's end: it
   // ends up standing there all the same.
-  if (!vehicle_inside && !stands_inside(plan.trajectory, *span, input.world.ego.length_m, keep.standing_speed_mps))
+  // Or it ends short of a bound inside that will not move: it stops there after the horizon.
+  const double length = input.world.ego.length_m;
+  if (!vehicle_inside && !stands_inside(plan.trajectory, *span, length, keep.standing_speed_mps) &&
+      !ends_held_inside(plan.trajectory, graph.s_max, graph.s_max_obstacle, *span, length, in.dt_s))
     return plan;
   SpeedPlanner::WarmMemory tried = planner_->warm_memory();
   planner_->restore_warm_memory(std::move(before));
@@ -465,7 +461,7 @@ ControlOutput PlannerController::control(const ControlInput& input) {
                               blocked_inside(graph.s_max, graph.s_max_obstacle,
                                              standing_vehicles(predictions, options_.keep_clear.standing_travel_m),
                                              *input.relations->ego_junction, ego.length_m);
-  plan = plan_keeping_clear(in, elapsed, input, vehicle_inside, out);
+  plan = plan_keeping_clear(in, elapsed, input, vehicle_inside, graph, out);
   have_plan_ = !plan.trajectory.empty();
   last_plan_time_s_ = input.world.time_s;
 

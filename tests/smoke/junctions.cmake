@@ -50,3 +50,47 @@ add_test(NAME smoke_junction_waitpoint_arrive
          COMMAND ${CMAKE_COMMAND} -E env SUMO_HOME=/usr/share/sumo
                  sh -c "$<TARGET_FILE:inlane> sim --config ${PROJECT_SOURCE_DIR}/tests/reliability/junction_waitpoint/arrive.sumocfg --out ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint-arrive -- --seed 42 --no-warnings true --collision-output ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint-arrive-collisions.xml >/dev/null && /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/check_vehicle.py ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint-arrive ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint-arrive-collisions.xml ego --arrived")
 set_tests_properties(smoke_junction_waitpoint_arrive PROPERTIES LABELS "smoke;fleet" TIMEOUT 300 PASS_REGULAR_EXPRESSION "vehicles ok")
+# The same junction with the ego and lt both waiting at red lines and moving off at the
+# same green (tests/reliability/junction_waitpoint/green.*): lt reaches its wait point in
+# the ego's lane about 4 s later. The plan from rest reached that bound only at the
+# horizon's end, still moving, so it neither rested inside (stands_inside) nor was held:
+# the ego entered and stood 13.5 m inside behind lt, which waited for it, to the end of
+# the run (the soak's soak664 behind soak698, then run into by SUMO's left-turners). A
+# plan that ends short of a still bound inside the junction now waits at the line
+# (keep_clear.hpp ends_held_inside): lt turns, the ego arrives.
+add_test(NAME smoke_junction_waitpoint_green
+         COMMAND ${CMAKE_COMMAND} -E env SUMO_HOME=/usr/share/sumo
+                 sh -c "$<TARGET_FILE:inlane> sim --config ${PROJECT_SOURCE_DIR}/tests/reliability/junction_waitpoint/green.sumocfg --out ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint-green -- --seed 42 --no-warnings true --collision-output ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint-green-collisions.xml >/dev/null && /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/check_vehicle.py ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint-green ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint-green-collisions.xml ego --arrived")
+set_tests_properties(smoke_junction_waitpoint_green PROPERTIES LABELS "smoke;fleet" TIMEOUT 300 PASS_REGULAR_EXPRESSION "vehicles ok")
+# No keep-clear hold at a junction without foes (tests/reliability/diverge_queue): b
+# stands on a10kw's exit ramp with its rear 7 m behind the diverge 9671124, room for all
+# but the ego's rear. The planner held the ego 0.2 m before the diverge, 10 m behind b:
+# 13.1 stalled seconds here (a10kw P = 0.1: pre829, 40 s). SUMO's drivers drive in
+# behind b (junction blocking is for links with foes); the ego now does too.
+add_test(NAME smoke_diverge_queue
+         COMMAND ${CMAKE_COMMAND} -E env SUMO_HOME=/usr/share/sumo
+                 sh -c "$<TARGET_FILE:inlane> sim --config ${PROJECT_SOURCE_DIR}/tests/reliability/diverge_queue/diverge_queue.sumocfg --out ${CMAKE_BINARY_DIR}/smoke/diverge-queue -- --seed 42 --no-warnings true --collision-output ${CMAKE_BINARY_DIR}/smoke/diverge-queue-collisions.xml >/dev/null && /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/check_vehicle.py ${CMAKE_BINARY_DIR}/smoke/diverge-queue ${CMAKE_BINARY_DIR}/smoke/diverge-queue-collisions.xml ego --arrived")
+set_tests_properties(smoke_diverge_queue PROPERTIES LABELS "smoke;fleet" TIMEOUT 300 PASS_REGULAR_EXPRESSION "vehicles ok")
+# A U-turner reaching its wait point in the ego's path as the ego nears the junction,
+# both links minor (tests/reliability/junction_uturn/uturn_minor.rou.xml, osm-town
+# 1560223962): the right of way by link priorities is Unknown, so u was predicted to
+# drive through until it stood; the ego, already inside, braked to a stop behind it and
+# each waited for the other to the end of the run (the soak's soak464). A car whose wait
+# point's internal junction lists the ego's lane among its foes is now predicted to wait
+# there (planner_controller.cpp waits_for_ego_at): the ego waits before the junction, u
+# turns, the ego arrives. Both solvers (the soak plans with stagewise).
+foreach(solver ipopt stagewise)
+  add_test(NAME smoke_junction_uturn_minor_${solver}
+           COMMAND ${CMAKE_COMMAND} -E env SUMO_HOME=/usr/share/sumo
+                   sh -c "$<TARGET_FILE:inlane> sim --config ${PROJECT_SOURCE_DIR}/tests/reliability/junction_uturn/uturn_minor.sumocfg --solver ${solver} --out ${CMAKE_BINARY_DIR}/smoke/junction-uturn-minor-${solver} -- --seed 42 --no-warnings true --collision-output ${CMAKE_BINARY_DIR}/smoke/junction-uturn-minor-${solver}-collisions.xml >/dev/null && /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/check_vehicle.py ${CMAKE_BINARY_DIR}/smoke/junction-uturn-minor-${solver} ${CMAKE_BINARY_DIR}/smoke/junction-uturn-minor-${solver}-collisions.xml ego --arrived")
+  set_tests_properties(smoke_junction_uturn_minor_${solver} PROPERTIES LABELS "smoke;fleet" TIMEOUT 300 PASS_REGULAR_EXPRESSION "vehicles ok")
+endforeach()
+# The same with U-turners into the ego's exit (tests/reliability/junction_waitpoint/
+# green_uturn.rou.xml, link 19): they merge into the ego's lane after their wait point, so
+# they were predicted to drive on and the ego stood behind the first inside the junction
+# to the end of the run (the soak's soak664 behind soak722). The wait-point rule now
+# covers a car that merges (planner_controller.cpp): the ego waits at its line, arrives.
+add_test(NAME smoke_junction_waitpoint_green_uturn
+         COMMAND ${CMAKE_COMMAND} -E env SUMO_HOME=/usr/share/sumo
+                 sh -c "$<TARGET_FILE:inlane> sim --config ${PROJECT_SOURCE_DIR}/tests/reliability/junction_waitpoint/green_uturn.sumocfg --solver stagewise --out ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint-green-uturn -- --seed 42 --no-warnings true --collision-output ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint-green-uturn-collisions.xml >/dev/null && /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/scripts/check_vehicle.py ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint-green-uturn ${CMAKE_BINARY_DIR}/smoke/junction-waitpoint-green-uturn-collisions.xml ego --arrived")
+set_tests_properties(smoke_junction_waitpoint_green_uturn PROPERTIES LABELS "smoke;fleet" TIMEOUT 300 PASS_REGULAR_EXPRESSION "vehicles ok")
