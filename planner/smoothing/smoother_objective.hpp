@@ -14,7 +14,7 @@
 
 namespace inlane {
 
-// Defaults chosen on the paper's U-turn and 108 deg bend (tests/unit/smoother_test.cpp):
+// Defaults chosen on the paper's U-turn and 108 deg bend (tests/unit/planner/smoother_test.cpp):
 // curvature within 10% of the arc's and Ipopt in 8-11 iterations. They apply in the
 // solver's frame (smoother_frame.hpp), i.e. as if knots were 150 m / 16 apart.
 // anchor = 0 gives exactly the paper's objective.

@@ -15,7 +15,7 @@
 #include "planner/speed/speed_planner.hpp"
 #include "planner/speed/speed_previous_plan.hpp"
 #include "tests/fixtures/smoothed_uturn.hpp"
-#include "tests/unit/speed_plan_checks.hpp"
+#include "tests/support/speed_plan_checks.hpp"
 
 namespace inlane {
 namespace {

@@ -1,4 +1,4 @@
-// The paper's Fig. 4 rows (tests/unit/paper_fig4_test.cpp checks them with Ipopt) with
+// The paper's Fig. 4 rows (tests/unit/planner/paper_fig4_test.cpp checks them with Ipopt) with
 // the stagewise interior-point solver as the first rung: comfort and sport cruise, stop
 // at 130 m, a slow lead, an infeasible start. Each row: the stagewise solver produced
 // the plan, with Ipopt's status and objective (both solved to 1e-9), within the bounds.
@@ -9,7 +9,7 @@
 
 #include "planner/speed/speed_planner.hpp"
 #include "tests/fixtures/smoothed_uturn.hpp"
-#include "tests/unit/speed_plan_checks.hpp"
+#include "tests/support/speed_plan_checks.hpp"
 
 namespace inlane {
 namespace {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "planner/speed/braking_profile.hpp"
-#include "tests/unit/speed_plan_checks.hpp"
+#include "tests/support/speed_plan_checks.hpp"
 
 namespace inlane {
 namespace {

@@ -10,7 +10,7 @@
 #include "planner/solvers/nlp.hpp"
 #include "planner/speed/speed_planner.hpp"
 #include "tests/fixtures/smoothed_uturn.hpp"
-#include "tests/unit/speed_plan_checks.hpp"
+#include "tests/support/speed_plan_checks.hpp"
 
 namespace inlane {
 namespace {
