@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace inlane {
 
@@ -43,6 +44,15 @@ CurvatureEnvelope::CurvatureEnvelope(const CurvatureFunction& guide, double leng
     const int hi = std::min(count - 1, static_cast<int>(std::floor((span.s_end_m + w) / step_)));
     for (int k = lo; k <= hi; ++k) nodes_[k] = std::max(nodes_[k], std::abs(span.kappa));
   }
+}
+
+CurvatureEnvelope::CurvatureEnvelope(std::vector<double> node_values, double step_m)
+    : step_(step_m), nodes_(std::move(node_values)) {
+  if (!(step_ > 0.0) || !std::isfinite(step_) || nodes_.empty())
+    throw std::invalid_argument("curvature envelope: need step_m > 0 and at least one node");
+  for (double k : nodes_)
+    if (!(k >= 0.0) || !std::isfinite(k))
+      throw std::invalid_argument("curvature envelope: node values must be finite and >= 0");
 }
 
 CurvatureJet CurvatureEnvelope::operator()(double s) const {

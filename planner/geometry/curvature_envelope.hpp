@@ -32,6 +32,9 @@ class CurvatureEnvelope {
   // in the same arc length. Throws std::invalid_argument on bad sizes or options.
   CurvatureEnvelope(const CurvatureFunction& guide, double length_m, const std::vector<CurvatureSpan>& lane_spans,
                     const CurvatureEnvelopeOptions& options = {});
+  // From node values step_m apart (e.g. node_values() saved with a replan's snapshot).
+  // Throws std::invalid_argument on no nodes, a non-finite or negative value or step_m <= 0.
+  CurvatureEnvelope(std::vector<double> node_values, double step_m);
 
   // kappa_env and its exact s-derivatives; held (zero derivatives) beyond the nodes.
   CurvatureJet operator()(double s) const;

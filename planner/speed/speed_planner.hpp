@@ -145,8 +145,13 @@ class SpeedPlanner {
   // The envelope these limits give (built on first use, kept while they stay).
   const SpeedEnvelope& envelope(const SpeedLimits& limits, double dt_s = 0.1);
   SpeedPlannerSettings& settings() { return settings_; }
+  const SpeedPlannerSettings& settings() const { return settings_; }
   // The definition of the last plan (for tests and tools).
   const std::optional<SpeedProblemDefinition>& last_definition() const { return last_definition_; }
+  // What the planner was built with (for a replan's snapshot: sim/io/replan_snapshot.hpp).
+  const CurvatureFunction& curvature() const { return curvature_; }
+  double road_length_m() const { return road_length_m_; }
+  const std::vector<SpeedLimitZone>& zones() const { return zones_; }
 
  private:
   class Solve;  // one plan() / replan() call, rung by rung (planner/speed/speed_planner_solve.cpp)

@@ -12,6 +12,7 @@
 
 #include "planner/speed/braking_profile.hpp"
 #include "sim/control/keep_clear.hpp"
+#include "sim/control/replan_snapshot_hook.hpp"
 #include "sim/control/wait_point.hpp"
 #include "sim/sumo/neighbour_relations.hpp"
 #include "sim/sumo/right_of_way.hpp"
@@ -461,6 +462,7 @@ ControlOutput PlannerController::control(const ControlInput& input) {
                               blocked_inside(graph.s_max, graph.s_max_obstacle,
                                              standing_vehicles(predictions, options_.keep_clear.standing_travel_m),
                                              *input.relations->ego_junction, ego.length_m);
+  if (have_plan_) maybe_snapshot_replan(ego.id, input.world.time_s, *planner_, in, elapsed);
   plan = plan_keeping_clear(in, elapsed, input, vehicle_inside, graph, out);
   have_plan_ = !plan.trajectory.empty();
   last_plan_time_s_ = input.world.time_s;
