@@ -37,12 +37,16 @@ void EnvelopeConstraints::logical_gradient(const double* x, int k, double* value
 }
 
 void EnvelopeConstraints::logical_hessian_structure(int k, Triplets& out) const {
+  out.add(layout_.s(points_[k]), layout_.s(points_[k]));
   out.add(layout_.v(points_[k]), layout_.v(points_[k]));
 }
 
-// E is piecewise linear: its second derivative is zero between samples.
-void EnvelopeConstraints::logical_hessian_values(const double*, int, double weight, double* values) const {
-  values[0] = 2.0 * weight;
+// E is a cubic between samples (speed_envelope.hpp): its second derivative enters too.
+void EnvelopeConstraints::logical_hessian_values(const double* x, int k, double weight, double* values) const {
+  double curvature = 0.0;
+  envelope_.speed_sq(x[layout_.s(points_[k])], nullptr, &curvature);
+  values[0] = -curvature * weight;
+  values[1] = 2.0 * weight;
 }
 
 StopLineConstraint::StopLineConstraint(SpeedLayout layout, double stop_s, double decel_mps2, int slack_begin)
