@@ -12,9 +12,11 @@
 #include <chrono>
 #include <vector>
 #include <stdexcept>
+#include <string>
 
 #include "planner/smoothing/guide_line_smoother.hpp"
 #include "planner/speed/speed_planner.hpp"
+#include "sim/io/replan_snapshot.hpp"
 #include "tests/fixtures/smoothed_uturn.hpp"
 
 namespace {
@@ -167,4 +169,28 @@ void BM_StagewiseClosedLoopReplan150(benchmark::State& state) {
   closed_loop_replans(state, inlane::SpeedPreset::Comfort, true);
 }
 BENCHMARK(BM_StagewiseClosedLoopReplan150)->Arg(81)->Iterations(150)->Unit(benchmark::kMillisecond);
+}  // namespace
+
+namespace {
+// A replan saved from the closed loop (tests/fixtures/replans/, sim/io/replan_snapshot.hpp):
+// a10kw town37 at t = 119.8 s, 32 m before a tight turnaround, with the loop's warm start,
+// budget (15 iterations) and lane-curvature envelope. The planner is rebuilt, untimed,
+// before each timed replan. Counters: iterations, past_budget, braking (1 when the plan
+// was the braking profile).
+void BM_Town37ApproachReplan(benchmark::State& state) {
+  const inlane::sim::ReplanSnapshot snap = inlane::sim::read_replan_snapshot(
+      std::string(INLANE_SOURCE_DIR) + "/tests/fixtures/replans/town37_t119.8.json");
+  inlane::PlanResult r;
+  for (auto _ : state) {
+    state.PauseTiming();
+    inlane::SpeedPlanner planner = inlane::sim::planner_from_snapshot(snap);
+    state.ResumeTiming();
+    r = planner.replan(snap.input, snap.elapsed_s);
+    benchmark::DoNotOptimize(r.objective);
+  }
+  state.counters["iterations"] = r.iterations;
+  state.counters["past_budget"] = r.past_budget;
+  state.counters["braking"] = r.rung == inlane::Rung::Braking;
+}
+BENCHMARK(BM_Town37ApproachReplan)->Unit(benchmark::kMillisecond);
 }  // namespace

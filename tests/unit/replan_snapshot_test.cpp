@@ -1,14 +1,18 @@
-// Replans saved from the closed loop (sim/io/replan_snapshot.hpp) and replayed offline.
+// Replans saved from the closed loop (sim/io/replan_snapshot.hpp) and replayed offline:
+// the file keeps every number, and the replay repeats the replan.
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <string>
 
-#include "planner/solvers/thread_cpu_time.hpp"
-#include "sim/io/replan_snapshot.hpp"
+#include <memory>
+#include <vector>
+
+#include "planner/geometry/curvature_envelope.hpp"
 #include "planner/solvers/ipopt_solver.hpp"
-#include <algorithm>
+#include "sim/io/replan_snapshot.hpp"
+#include "tests/fixtures/smoothed_uturn.hpp"
+#include "tests/support/temp_files.hpp"
 
 namespace inlane::sim {
 namespace {
@@ -17,67 +21,88 @@ std::string fixture(const std::string& name) {
   return (std::filesystem::path(INLANE_SOURCE_DIR) / "tests" / "fixtures" / "replans" / name).string();
 }
 
-TEST(ReplanSnapshot, Town37Diagnose) {
+SpeedPlannerInput uturn_input(double s, double v) {
+  SpeedPlannerInput in;
+  in.start = {s, v, 0.0};
+  in.v_ref_mps = 20.0;
+  in.horizon_s = 8.0;
+  in.weights = preset_weights(SpeedPreset::Comfort);
+  return in;
+}
+
+TEST(ReplanSnapshot, ReadsBackWhatItWroteAndReplaysTheSameReplan) {
+  SpeedPlannerSettings settings;
+  settings.use_stagewise = true;
+  settings.replan_budget_iterations = 15;
+  // The closed loop plans on a lane-curvature envelope (here of the guide line alone),
+  // which the snapshot keeps exactly by its nodes.
+  const GuideLine& line = fixtures::smoothed_uturn();
+  const auto envelope = std::make_shared<const CurvatureEnvelope>(curvature_of(line), line.length(),
+                                                                  std::vector<CurvatureSpan>{});
+  SpeedPlanner planner(curvature_function(envelope), line.length(), settings, {{50.0, 80.0, 12.0}});
+  const PlanResult first = planner.plan(uturn_input(0.0, 15.0));
+  ASSERT_EQ(first.status, PlanStatus::Optimal) << first.message;
+  SpeedPlannerInput next = uturn_input(first.trajectory[1].s, first.trajectory[1].v);
+  next.s_max.assign(next.num_points(), kNlpInfinity);
+  next.s_max.back() = 150.0;  // a finite bound and free ones (+inf in the file)
+  const ReplanSnapshot snap = take_replan_snapshot(planner, next, 0.1);
+  test_files::TempFiles files("replan_snapshot_");
+  const std::string path = files.write("uturn.json", "");
+  write_replan_snapshot(path, snap);
+  const ReplanSnapshot back = read_replan_snapshot(path);
+  EXPECT_EQ(back.input.s_max, snap.input.s_max);
+  EXPECT_EQ(back.input.start.a, snap.input.start.a);
+  EXPECT_EQ(back.curvature_nodes, snap.curvature_nodes);
+  ASSERT_EQ(back.zones.size(), 1u);
+  EXPECT_EQ(back.zones[0].v_max_mps, 12.0);
+  ASSERT_TRUE(back.warm.multipliers);
+  EXPECT_EQ(back.warm.multipliers->lambda, snap.warm.multipliers->lambda);
+  EXPECT_EQ(back.warm.trajectory.back().s, snap.warm.trajectory.back().s);
+  // Two planners rebuilt from the snapshot (the curvature from the envelope's nodes)
+  // replan alike: the replay depends on the file alone.
+  SpeedPlanner a = planner_from_snapshot(snap), b = planner_from_snapshot(back);
+  const PlanResult ra = a.replan(snap.input, snap.elapsed_s), rb = b.replan(back.input, back.elapsed_s);
+  EXPECT_EQ(ra.status, PlanStatus::Optimal) << ra.message;
+  EXPECT_EQ(ra.iterations, rb.iterations);
+  EXPECT_EQ(ra.trajectory.back().v, rb.trajectory.back().v);
+}
+
+TEST(ReplanSnapshot, ABadFileNamesItself) {
+  test_files::TempFiles files("replan_snapshot_");
+  const std::string path = files.write("bad.json", "{\"input\": {}}");
+  const std::string error = test_files::error_of([&] { read_replan_snapshot(path); });
+  EXPECT_NE(error.find(path), std::string::npos) << error;
+  EXPECT_NE(error.find("not a replan snapshot"), std::string::npos) << error;
+}
+
+// a10kw town37 at t = 119.8 s (s = 109.6, v = 6.9 m/s), 32 m before a 180-degree
+// turnaround whose envelope curvature rises from 0.04 to 1.04 1/m over 3.5 m; the plan's
+// end lies on that rise. With the end envelope linear between its samples, the
+// stagewise solver stopped at the budget, Ipopt's warm (monotone, mu = 1e-5) solve on
+// past it cycled 150 iterations at an end-envelope violation of 0.1-0.3, and the plan
+// was the braking profile (231 ms CPU). `inlane sim --config routes/a10kw.sumocfg --ego
+// town37 --solver stagewise --end 119.9 --out DIR -- --seed 42` with
+// INLANE_REPLAN_SNAPSHOT=FILE INLANE_REPLAN_SNAPSHOT_AT=119.8 wrote the fixture.
+TEST(ReplanSnapshot, Town37sApproachToTheTurnaroundSolvesWithinTheBudget) {
   const ReplanSnapshot snap = read_replan_snapshot(fixture("town37_t119.8.json"));
+  ASSERT_TRUE(snap.use_stagewise);
+  ASSERT_EQ(snap.replan_budget_iterations, 15);
   SpeedPlanner planner = planner_from_snapshot(snap);
-  const double cpu0 = thread_cpu_s();
   const PlanResult plan = planner.replan(snap.input, snap.elapsed_s);
-  const double cpu_ms = 1000.0 * (thread_cpu_s() - cpu0);
-  std::printf("rung %s status %s iters %d cpu %.1f ms past_budget %d\n%s\n", to_string(plan.rung),
-              to_string(plan.status), plan.iterations, cpu_ms, plan.past_budget, plan.message.c_str());
-}
-
-}  // namespace
-}  // namespace inlane::sim
-
-namespace inlane::sim {
-namespace {
-
-void print_violations(const SpeedProblem& p, const std::vector<double>& x) {
-  std::vector<double> g(p.num_constraints()), lo(p.num_constraints()), hi(p.num_constraints());
-  p.constraints(x.data(), g.data());
-  p.constraint_bounds(lo.data(), hi.data());
-  for (size_t k = 0; k < p.constraint_sets().size(); ++k) {
-    const int b = p.set_row_offsets()[k], r = p.constraint_sets()[k]->rows();
-    double worst = 0; int at = -1;
-    for (int j = b; j < b + r; ++j) {
-      const double v = std::max({0.0, lo[j] - g[j], g[j] - hi[j]});
-      if (v > worst) worst = v, at = j - b;
-    }
-    std::printf("  %-14s rows %4d worst %.3g at row %d\n", p.constraint_sets()[k]->name(), r, worst, at);
-  }
-}
-
-TEST(ReplanSnapshot, Town37Explore) {
-  const ReplanSnapshot snap = read_replan_snapshot(fixture("town37_t119.8.json"));
-  SpeedPlanner planner = planner_from_snapshot(snap);
-  planner.replan(snap.input, snap.elapsed_s);
+  EXPECT_EQ(plan.status, PlanStatus::Optimal) << plan.message;
+  EXPECT_EQ(plan.rung, Rung::Stagewise) << plan.message;
+  EXPECT_FALSE(plan.past_budget) << plan.message;
+  EXPECT_LE(plan.iterations, 4 * snap.replan_budget_iterations) << plan.message;
+  // The hard problem itself, from the shifted previous plan with Ipopt's warm settings
+  // (the late solve's; no multipliers): it converged nowhere before.
+  ASSERT_TRUE(planner.last_definition());
   SpeedProblemDefinition def = *planner.last_definition();
   def.soft = false;
-  const SpeedProblem hard(def);
-  const int n = def.num_points;
-  std::printf("n %d vars %d rows %d\n", n, hard.num_variables(), hard.num_constraints());
-  for (int mode = 0; mode < 3; ++mode) {
-    IpoptSettings s = mode == 0 ? SpeedPlannerSettings::default_ipopt() : SpeedPlannerSettings::default_ipopt();
-    s.max_iterations = 3000;
-    s.max_cpu_s = 20;
-    if (mode == 1) s.string_options = {{"mu_strategy", "monotone"}};
-    if (mode == 2) s.print_level = 0, s.max_iterations = 150, s.string_options = {{"mu_strategy", "monotone"}}, s.numeric_options.push_back({"mu_init", 1e-5});
-    const double c0 = thread_cpu_s();
-    const SolveResult r = solve_ipopt(hard, s);
-    std::printf("mode %d: %s %d iters %.1f ms cpu viol %.3g obj %.6g\n", mode, r.status.c_str(), r.iterations,
-                1000 * (thread_cpu_s() - c0), r.max_violation, r.objective);
-    print_violations(hard, r.x);
-    if (mode == 0 && r.success) {
-      const auto tr = hard.trajectory(r.x.data());
-      for (int i = 0; i < n; i += 5) {
-        const double k = def.curvature(tr[i].s).kappa;
-        std::printf("   t %.1f s %.3f v %.3f a %.3f kappa %.4f ac %.3f\n", tr[i].t, tr[i].s, tr[i].v, tr[i].a, k, tr[i].v * tr[i].v * k);
-      }
-      const auto& e = tr.back();
-      std::printf("   end s %.3f v %.3f E %.3f\n", e.s, e.v, def.end_envelope->speed(e.s));
-    }
-  }
+  IpoptSettings warm = SpeedPlannerSettings::default_ipopt_warm();
+  warm.string_options = {{"mu_strategy", "monotone"}};  // mu_init 1e-5 as warm, no multipliers to start from
+  const SolveResult late = solve_ipopt(SpeedProblem(def), warm);
+  EXPECT_TRUE(late.success) << late.status << " after " << late.iterations;
+  EXPECT_LE(late.max_violation, 1e-6);
 }
 
 }  // namespace
