@@ -43,13 +43,6 @@ SpeedEnvelope::SpeedEnvelope(const CurvatureFunction& curvature, double road_len
   }
   // Backward braking pass: v^2(s) <= v^2(s + ds) + 2 b ds.
   for (int k = count - 2; k >= 0; --k) v_sq_[k] = std::min(v_sq_[k], v_sq_[k + 1] + 2.0 * options.decel_mps2 * ds_);
-  // Fritsch-Butland slopes: the harmonic mean of the neighbouring secants where both have
-  // the same sign (at most twice the smaller, so each interval's cubic is monotone), else 0.
-  slope_.assign(count, 0.0);
-  for (int k = 1; k + 1 < count; ++k) {
-    const double m0 = (v_sq_[k] - v_sq_[k - 1]) / ds_, m1 = (v_sq_[k + 1] - v_sq_[k]) / ds_;
-    if (m0 * m1 > 0.0) slope_[k] = 2.0 * m0 * m1 / (m0 + m1);
-  }
 }
 
 double SpeedEnvelope::speed_sq(double s, double* derivative, double* second) const {
@@ -62,21 +55,21 @@ double SpeedEnvelope::speed_sq(double s, double* derivative, double* second) con
   if (s <= 0.0) return v_sq_.front();
   const double u = s / ds_;
   if (u >= last) return v_sq_.back();
+  const double r = std::min(kKinkRadius_m, 0.25 * ds_);
+  const int j = static_cast<int>(std::lround(u));  // the nearest sample
+  const double from_j = s - j * ds_;
+  if (j >= 1 && j < last && std::abs(from_j) < r) {
+    // The parabola tangent to both pieces at j -+ r.
+    const double m0 = (v_sq_[j] - v_sq_[j - 1]) / ds_, m1 = (v_sq_[j + 1] - v_sq_[j]) / ds_;
+    const double x = from_j + r, c = (m1 - m0) / (4.0 * r);
+    if (derivative) *derivative = m0 + 2.0 * c * x;
+    if (second) *second = 2.0 * c;
+    return v_sq_[j] + m0 * from_j + c * x * x;
+  }
   const int k = static_cast<int>(u);
-  const double t = u - k;
-  // Cubic Hermite on [s_k, s_k+1] in t = (s - s_k) / ds, node slopes scaled by ds.
-  const double y0 = v_sq_[k], y1 = v_sq_[k + 1], m0 = slope_[k] * ds_, m1 = slope_[k + 1] * ds_;
-  const double t2 = t * t, t3 = t2 * t;
-  const double h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + t, h01 = -2 * t3 + 3 * t2, h11 = t3 - t2;
-  if (derivative) {
-    const double d00 = 6 * t2 - 6 * t, d10 = 3 * t2 - 4 * t + 1, d01 = -d00, d11 = 3 * t2 - 2 * t;
-    *derivative = (d00 * y0 + d10 * m0 + d01 * y1 + d11 * m1) / ds_;
-  }
-  if (second) {
-    const double e00 = 12 * t - 6, e10 = 6 * t - 4, e01 = -e00, e11 = 6 * t - 2;
-    *second = (e00 * y0 + e10 * m0 + e01 * y1 + e11 * m1) / (ds_ * ds_);
-  }
-  return h00 * y0 + h10 * m0 + h01 * y1 + h11 * m1;
+  const double f = u - k;
+  if (derivative) *derivative = (v_sq_[k + 1] - v_sq_[k]) / ds_;
+  return v_sq_[k] + f * (v_sq_[k + 1] - v_sq_[k]);
 }
 
 double SpeedEnvelope::speed(double s) const { return std::sqrt(std::max(0.0, speed_sq(s))); }

@@ -40,22 +40,26 @@ class SpeedEnvelope {
 
   bool empty() const { return v_sq_.empty(); }
   double road_length_m() const { return road_length_m_; }
-  // v_max(s)^2, a monotone cubic (Fritsch-Butland) between samples: C1, so that the end
-  // row v_end^2 <= E(s_end) has no kinks for Newton's method to cycle on (linear between
-  // samples, Ipopt's warm solve cycled 150 iterations at an end on the steep approach to
-  // a10kw's turnaround: town37 t = 119.8 s, tests/fixtures/replans/). On each interval it
-  // stays between the two samples (as the linear interpolant did), a braking line of
-  // constant deceleration (linear in v^2) stays a line, and the slope is 0 at a sample
-  // that is a local extremum and at the road's ends, beyond which the value is held.
-  // derivative / second (optional) get d(v_max^2)/ds and d2(v_max^2)/ds2.
+  // v_max(s)^2, linear between samples (a constant-deceleration braking curve is linear
+  // in v^2) with each sample's kink rounded over +-kKinkRadius_m by the parabola tangent
+  // to both pieces: C1, so that the end row v_end^2 <= E(s_end) has no kinks for
+  // Newton's method to cycle on (with sharp kinks, Ipopt's warm solve cycled 150
+  // iterations at an end on the steep approach to a10kw's turnaround: town37 t = 119.8 s,
+  // tests/fixtures/replans/). The rounding lies below the linear interpolant at a kink
+  // where the slope falls and above it by at most |slope change| kKinkRadius_m / 4 where
+  // it rises (0.05 m^2/s^2 for a braking line at 2 m/s^2 meeting a flat stretch); held
+  // beyond the road's ends. derivative / second (optional) get d(v_max^2)/ds, d2/ds2.
   double speed_sq(double s, double* derivative = nullptr, double* second = nullptr) const;
   double speed(double s) const;
+  // Half width of the rounding at each sample (a tenth of the default spacing: a wider
+  // one took the sport U-turn's cold plan from 43 to 63-75 Ipopt iterations, a narrower
+  // one 0.02 m left town37's replan at 28 stagewise iterations instead of 12).
+  static constexpr double kKinkRadius_m = 0.05;
 
  private:
   double ds_ = 0.5;
   double road_length_m_ = 0.0;
   std::vector<double> v_sq_;
-  std::vector<double> slope_;  // d(v_max^2)/ds at each sample
 };
 
 }  // namespace inlane

@@ -41,7 +41,7 @@ void EnvelopeConstraints::logical_hessian_structure(int k, Triplets& out) const 
   out.add(layout_.v(points_[k]), layout_.v(points_[k]));
 }
 
-// E is a cubic between samples (speed_envelope.hpp): its second derivative enters too.
+// E's rounded kinks (speed_envelope.hpp) have a second derivative: it enters too.
 void EnvelopeConstraints::logical_hessian_values(const double* x, int k, double weight, double* values) const {
   double curvature = 0.0;
   envelope_.speed_sq(x[layout_.s(points_[k])], nullptr, &curvature);

@@ -1,5 +1,6 @@
 #pragma once
-// (v_i + margin)^2 <= E(s_i) with E a speed envelope's v_max^2 (a C1 cubic in s);
+// (v_i + margin)^2 <= E(s_i) with E a speed envelope's v_max^2 (piecewise linear in s,
+// its kinks rounded: C1);
 // the margin keeps the constant-jerk motion under it between grid points too. Used at the
 // last grid point with the full envelope (recursive feasibility: the end of the horizon
 // can still make the bends beyond it) and at every free point with the speed-limit-only

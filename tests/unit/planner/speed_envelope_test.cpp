@@ -37,12 +37,10 @@ TEST(SpeedEnvelope, CentripetalLimitBrakingPassAndZones) {
   EXPECT_NEAR(env.speed(kRoadLength + 50.0), lim.v_max_mps, 1e-9);
   // In the zone, and braking into it at no more than kDecel.
   EXPECT_LE(env.speed(225.0), 10.0 + 1e-9);
-  // (From sample to sample: between them the cubic may be steeper for a moment where the
-  // braking line meets a bend's limit, speed_envelope.hpp.)
   for (double s = 0.0; s < kRoadLength; s += 0.5) {
-    EXPECT_LE(env.speed_sq(s) - env.speed_sq(s + 0.5), 2.0 * kDecel * 0.5 + 1e-9) << s;
     double slope = 0.0;
     env.speed_sq(s + 0.1, &slope);
+    EXPECT_GE(slope, -2.0 * kDecel - 1e-9) << s;
     const double h = 1e-4;
     EXPECT_NEAR(slope, (env.speed_sq(s + 0.1 + h) - env.speed_sq(s + 0.1 - h)) / (2 * h), 1e-6 * (1.0 + std::abs(slope)))
         << s;
@@ -53,12 +51,13 @@ TEST(SpeedEnvelope, CentripetalLimitBrakingPassAndZones) {
   EXPECT_NEAR(env.speed_sq(s_before) - env.speed_sq(s_before + 1.0), 2.0 * kDecel, 1e-9);
 }
 
-// Between samples the envelope is a monotone cubic: C1 at the samples (Newton's method
-// cycled on the kinks of the linear one at a turnaround's steep approach), never outside
-// the two samples of its interval (so it keeps the bound the samples were taken for),
-// with exact first and second derivatives.
-TEST(SpeedEnvelope, IsC1AndStaysBetweenTheSamplesOfEachInterval) {
-  // A sharp bend: kappa 0.02 -> 1.0 over 3 m, like a10kw's turnaround.
+// The envelope is linear between samples with each kink rounded (speed_envelope.hpp):
+// C1 at the samples (Newton's method cycled on the sharp kinks at a turnaround's steep
+// approach), below the linear interpolant where the slope falls and above it by at most
+// |slope change| r / 4 where it rises, a braking line stays a line, and the first and
+// second derivatives are exact.
+TEST(SpeedEnvelope, KinksAreRoundedC1AndStayNextToTheSamples) {
+  // A sharp bend: kappa 0.02 -> 1.0 over 3 m, like a10kw's turnaround, and a zone.
   const auto sharp = [](double s) -> CurvatureJet {
     if (s < 100.0) return {0.02, 0.0, 0.0};
     if (s < 103.0) return {0.02 + 0.98 * (s - 100.0) / 3.0, 0.98 / 3.0, 0.0};
@@ -66,36 +65,44 @@ TEST(SpeedEnvelope, IsC1AndStaysBetweenTheSamplesOfEachInterval) {
   };
   SpeedLimits lim;
   const SpeedEnvelope env(sharp, 200.0, lim, {{150.0, 160.0, 5.0}});
-  const double ds = 0.5, h = 1e-6;
-  int kinks_in_a_line = 0;
+  const double ds = 0.5, r = SpeedEnvelope::kKinkRadius_m, h = 1e-7;
+  int rounded = 0;
   for (int k = 1; k < 398; ++k) {
     const double s = k * ds;
     double left = 0.0, right = 0.0;
     env.speed_sq(s - h, &left);
     env.speed_sq(s + h, &right);
     EXPECT_NEAR(left, right, 1e-4 * (1.0 + std::abs(left))) << "kink at " << s;
-    const double lo = std::min(env.speed_sq(s), env.speed_sq(s + ds)), hi = std::max(env.speed_sq(s), env.speed_sq(s + ds));
-    for (double t = 0.1; t < 1.0; t += 0.2) {
-      const double x = s + t * ds;
+    // The two pieces at sample s, read where they are not rounded (0.2 m either side).
+    double m0 = 0.0, m1 = 0.0;
+    const double y1 = env.speed_sq(s - 0.2, &m0) + 0.2 * m0;
+    env.speed_sq(s + 0.2, &m1);
+    if (std::abs(m1 - m0) > 1e-9) ++rounded;
+    for (double x = -0.9 * r; x < r; x += 0.3 * r) {
+      const double linear = y1 + (x < 0 ? m0 : m1) * x;
       double d1 = 0.0, d2 = 0.0;
-      const double e = env.speed_sq(x, &d1, &d2);
-      EXPECT_GE(e, lo - 1e-9) << x;
-      EXPECT_LE(e, hi + 1e-9) << x;
-      const double fd = 1e-5;
-      EXPECT_NEAR(d1, (env.speed_sq(x + fd) - env.speed_sq(x - fd)) / (2 * fd), 1e-4 * (1.0 + std::abs(d1))) << x;
+      const double e = env.speed_sq(s + x, &d1, &d2);
+      EXPECT_LE(e, linear + std::max(0.0, m1 - m0) * r / 4.0 + 1e-9) << s + x;
+      EXPECT_GE(e, linear - std::max(0.0, m0 - m1) * r / 4.0 - 1e-9) << s + x;
+      EXPECT_GE(d1, std::min(m0, m1) - 1e-9) << s + x;
+      EXPECT_LE(d1, std::max(m0, m1) + 1e-9) << s + x;
+      const double fd = 1e-6;
+      EXPECT_NEAR(d1, (env.speed_sq(s + x + fd) - env.speed_sq(s + x - fd)) / (2 * fd), 1e-5 * (1.0 + std::abs(d1)))
+          << s + x;
       double up = 0.0, down = 0.0;
-      env.speed_sq(x + fd, &up);
-      env.speed_sq(x - fd, &down);
-      EXPECT_NEAR(d2, (up - down) / (2 * fd), 1e-3 * (1.0 + std::abs(d2))) << x;
+      env.speed_sq(s + x + fd, &up);
+      env.speed_sq(s + x - fd, &down);
+      EXPECT_NEAR(d2, (up - down) / (2 * fd), 1e-4 * (1.0 + std::abs(d2))) << s + x;
     }
-    // Where the braking pass holds on both sides the envelope stays a straight line in v^2.
-    double before = 0.0, after = 0.0;
-    env.speed_sq(s - 0.25, &before);
-    env.speed_sq(s + 0.25, &after);
-    if (s > 78.0 && s < 97.0 && std::abs(before - after) > 1e-9) ++kinks_in_a_line;
   }
-  EXPECT_EQ(kinks_in_a_line, 0);
-  EXPECT_LT(env.speed(85.0), 0.99 * std::sqrt(lim.ac_max_mps2 / 0.02));  // that stretch brakes for the bend
+  EXPECT_GT(rounded, 5);  // the bend's approach and the zone have kinks
+  // On the braking line before the bend (v^2 linear in s) there is nothing to round.
+  double a = 0.0, b = 0.0, second = 1.0;
+  env.speed_sq(90.0 - 0.3, &a);
+  env.speed_sq(90.0, &b, &second);
+  EXPECT_NEAR(a, b, 1e-9);
+  EXPECT_NEAR(b, -2.0 * 2.0, 1e-9);  // the default braking pass, 2 m/s^2
+  EXPECT_EQ(second, 0.0);
 }
 
 TEST(SpeedEnvelope, SpeedLimitOnlyEnvelopeIgnoresCurvature) {
