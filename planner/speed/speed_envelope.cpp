@@ -45,8 +45,9 @@ SpeedEnvelope::SpeedEnvelope(const CurvatureFunction& curvature, double road_len
   for (int k = count - 2; k >= 0; --k) v_sq_[k] = std::min(v_sq_[k], v_sq_[k + 1] + 2.0 * options.decel_mps2 * ds_);
 }
 
-double SpeedEnvelope::speed_sq(double s, double* derivative) const {
+double SpeedEnvelope::speed_sq(double s, double* derivative, double* second) const {
   if (derivative) *derivative = 0.0;
+  if (second) *second = 0.0;
   if (v_sq_.empty()) return 0.0;
   const int last = static_cast<int>(v_sq_.size()) - 1;
   // A solver's NaN iterate must not index the table (static_cast<int>(NaN) read out of bounds).
@@ -54,6 +55,17 @@ double SpeedEnvelope::speed_sq(double s, double* derivative) const {
   if (s <= 0.0) return v_sq_.front();
   const double u = s / ds_;
   if (u >= last) return v_sq_.back();
+  const double r = std::min(kKinkRadius_m, 0.25 * ds_);
+  const int j = static_cast<int>(std::lround(u));  // the nearest sample
+  const double from_j = s - j * ds_;
+  if (j >= 1 && j < last && std::abs(from_j) < r) {
+    // The parabola tangent to both pieces at j -+ r.
+    const double m0 = (v_sq_[j] - v_sq_[j - 1]) / ds_, m1 = (v_sq_[j + 1] - v_sq_[j]) / ds_;
+    const double x = from_j + r, c = (m1 - m0) / (4.0 * r);
+    if (derivative) *derivative = m0 + 2.0 * c * x;
+    if (second) *second = 2.0 * c;
+    return v_sq_[j] + m0 * from_j + c * x * x;
+  }
   const int k = static_cast<int>(u);
   const double f = u - k;
   if (derivative) *derivative = (v_sq_[k + 1] - v_sq_[k]) / ds_;
