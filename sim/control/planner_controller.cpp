@@ -118,8 +118,8 @@ std::vector<PredictedVehicle> PlannerController::predict_neighbours(const Contro
     if (by_lanes) {
       p.block_from_s = a->block_from_s;
       p.block_to_s = a->block_to_s;
+      p.lateral_margin_m = crossing_margin_m(p, *a, input);
     }
-    if (by_lanes) p.lateral_margin_m = crossing_margin_m(p, *a, input);
     if (!options_.respect_right_of_way || a == nullptr) continue;
     p.right_of_way = a->right_of_way;
     if (p.right_of_way == RightOfWay::Obstacle) p.yield_line_s = input.relations->yield_line_s;
@@ -149,14 +149,11 @@ std::vector<PredictedVehicle> PlannerController::predict_neighbours(const Contro
                                is_internal_lane(n.lane_id) && entry && entry->has_priority &&
                                junction_of_lane(n.lane_id) == entry->junction_id;
     if (wait && (p.right_of_way == RightOfWay::Ego || yields_inside || waits_for_ego_at(*wait, entry, input.lanes))) {
-      {
-        PredictorOptions moving_off = options_.predictor;
-        if (n.accel_mps2 > 0.0) moving_off.model = PredictionModel::ConstantAcceleration;
-        const PredictedVehicle held = predict_on_chain(n, a->chain, input, wait->distance_m, &moving_off);
-        p.poses = held.poses;
-        p.right_of_way = RightOfWay::Unknown;
-        p.lateral_margin_m = crossing_margin_m(p, *a, input);
-      }
+      PredictorOptions moving_off = options_.predictor;
+      if (n.accel_mps2 > 0.0) moving_off.model = PredictionModel::ConstantAcceleration;
+      p.poses = predict_on_chain(n, a->chain, input, wait->distance_m, &moving_off).poses;
+      p.right_of_way = RightOfWay::Unknown;
+      p.lateral_margin_m = crossing_margin_m(p, *a, input);  // its poses changed
     }
     // Standing before its link while the ego has the right of way: it waits for the ego.
     p.waits_at_link = p.right_of_way == RightOfWay::Ego && n.speed_mps < 0.1 && !is_internal_lane(n.lane_id);

@@ -9,12 +9,20 @@
 
 namespace inlane::sim {
 
-void maybe_snapshot_replan(const std::string& vehicle_id, double time_s, const SpeedPlanner& planner,
-                           const SpeedPlannerInput& input, double elapsed_s) {
+namespace {
+// Read once: the hook sits in every vehicle's step, the environment does not change.
+struct SnapshotRequest {
   const char* path = std::getenv("INLANE_REPLAN_SNAPSHOT");
   const char* at = std::getenv("INLANE_REPLAN_SNAPSHOT_AT");
-  if (!path || !at) return;
   const char* id = std::getenv("INLANE_REPLAN_SNAPSHOT_ID");
+};
+}  // namespace
+
+void maybe_snapshot_replan(const std::string& vehicle_id, double time_s, const SpeedPlanner& planner,
+                           const SpeedPlannerInput& input, double elapsed_s) {
+  static const SnapshotRequest request;
+  const char *path = request.path, *at = request.at, *id = request.id;
+  if (!path || !at) return;
   if (id && vehicle_id != id) return;
   if (std::abs(time_s - std::atof(at)) > 1e-3) return;  // SUMO times are whole milliseconds
   std::filesystem::path out(path);
